@@ -1,0 +1,138 @@
+"""Stability analysis of one rotor over a speed range."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+
+from .critical import (
+    UNDAMPED_GROWTH_TOL,
+    maximise_growth,
+    point_e_speeds,
+    refine_boundary,
+    shaft_critical_speeds,
+)
+from .errors import ParameterError
+from .polynomial import CharacteristicPolynomial
+from .results import SELF_EXCITED, SHAFT_CRITICAL, StabilityResult, UnstableRange, WhirlSpeeds
+from .rotor import Rotor
+from .tracking import track_roots
+
+__all__ = ["stability", "whirl_speeds", "MAX_POINTS"]
+
+MAX_POINTS = 100_000
+"""Largest speed grid a caller may request (bounds the work of one call)."""
+
+
+def _check_range(omega_min: float, omega_max: float, points: int) -> None:
+    for name, v in (("omega_min", omega_min), ("omega_max", omega_max)):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+            raise ParameterError(name, v, "must be a finite number >= 0")
+    if omega_max <= omega_min:
+        raise ParameterError("omega_max", omega_max, f"must be > omega_min = {omega_min:g}")
+    if isinstance(points, bool) or not isinstance(points, int) or not 10 <= points <= MAX_POINTS:
+        raise ParameterError("points", points, f"must be an integer in [10, {MAX_POINTS}]")
+
+
+def _to_fixed(poly: CharacteristicPolynomial, roots: np.ndarray, omega: np.ndarray) -> np.ndarray:
+    return roots if poly.frame == "fixed" else roots + omega[:, None]
+
+
+def whirl_speeds(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, points: int = 401,
+                 extra=None) -> WhirlSpeeds:
+    """Whirl-speed branches ``w_f(omega)`` (report Figs. 2 and 3).
+
+    Parameters
+    ----------
+    rotor : Rotor
+    omega_max, omega_min : float
+        Speed range in units of ``w_r``.
+    points : int
+        Initial grid; refined adaptively where branches move fast.
+    extra : sequence of float, optional
+        Speeds to include exactly.
+
+    Returns
+    -------
+    WhirlSpeeds
+        Branches in the fixed frame; ``.in_frame("rotating")`` gives eq. 33's ``w_a``.
+    """
+    _check_range(omega_min, omega_max, points)
+    poly = CharacteristicPolynomial(rotor)
+    om, roots = track_roots(poly, omega_min, omega_max, points=points, extra=extra,
+                            max_points=max(20_000, 4 * points))
+    tol = 0.0 if rotor.damped else UNDAMPED_GROWTH_TOL
+    return WhirlSpeeds(om, _to_fixed(poly, roots, om), rotor, tol)
+
+
+def stability(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, points: int = 401) -> StabilityResult:
+    """Shaft-critical speeds, point E and unstable ranges of a rotor.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        Nondimensional rotor (eq. 25 parameters and damping ratios).
+    omega_max, omega_min : float
+        Speed range in units of ``w_r``.
+    points : int
+        Initial speed grid for bracketing; every reported speed is then found
+        by root-finding (see :mod:`coleman.critical`).
+
+    Returns
+    -------
+    StabilityResult
+
+    Notes
+    -----
+    For ``n >= 3`` the roots are those of eq. 31 (fixed frame); for ``n <= 2``
+    on an isotropic pylon, of the rotating-frame determinant (eqs. 33, 38).
+    The lag modes that do not move the blades' common centre of mass
+    (``zeta_0`` and, for ``n >= 4``, the differential modes) are not in eq. 31:
+    they are damped by the lag damper alone and never unstable.
+
+    Examples
+    --------
+    >>> from coleman import Rotor, stability
+    >>> res = stability(Rotor(A1=0.07, A2=0.22, A3=0.1, s=1.0))
+    >>> [round(w**2, 3) for w in res.shaft_critical]
+    [0.779]
+    """
+    _check_range(omega_min, omega_max, points)
+    poly = CharacteristicPolynomial(rotor)
+    sc = [w for w in shaft_critical_speeds(poly, omega_max) if w >= omega_min]
+    pe = [w for w in point_e_speeds(poly, omega_max) if w >= omega_min]
+    om, roots = track_roots(poly, omega_min, omega_max, points=points, extra=sc + pe,
+                            max_points=max(20_000, 4 * points))
+    g = np.max(-roots.imag, axis=1)
+    tol = 0.0 if rotor.damped else UNDAMPED_GROWTH_TOL
+    unstable = g > tol
+    ranges = []
+    i = 0
+    N = len(om)
+    while i < N:
+        if not unstable[i]:
+            i += 1
+            continue
+        j = i
+        while j + 1 < N and unstable[j + 1]:
+            j += 1
+        start = refine_boundary(poly, om[i - 1], om[i]) if i > 0 else None
+        end = refine_boundary(poly, om[j + 1], om[j]) if j + 1 < N else None
+        lo = start.omega if start else om[i]
+        hi = end.omega if end else om[j]
+        seed = om[i + int(np.argmax(g[i:j + 1]))]
+        om_w, gmax, root = maximise_growth(poly, lo, hi, seed)
+        w_f = root if poly.frame == "fixed" else root + om_w
+        if poly.frame == "rotating":
+            start = replace(start, frequency=start.frequency + start.omega) if start else None
+            end = replace(end, frequency=end.frequency + end.omega) if end else None
+        w_a = w_f - om_w
+        kind = SHAFT_CRITICAL if rotor.blades <= 2 and abs(w_a.real) <= 1e-6 * (1 + abs(w_a)) else SELF_EXCITED
+        ranges.append(UnstableRange(kind, start, end, float(gmax), float(om_w), float(w_f.real), float(w_a.real)))
+        i = j + 1
+    extra = sc + pe + [b.omega for r in ranges for b in (r.start, r.end) if b is not None]
+    whirl = whirl_speeds(rotor, omega_max, omega_min=omega_min, points=points, extra=extra)
+    return StabilityResult(rotor, (float(omega_min), float(omega_max)), sc, pe, ranges, whirl)
+

@@ -1,0 +1,108 @@
+"""Plotting (matplotlib).  Imported only when a result's ``.plot()`` is called.
+
+Functions return the artists they draw and never call ``plt.show()``; they
+change no global matplotlib state.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["plot_whirl", "plot_stability", "plot_growth"]
+
+
+def _axes(ax):
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        _, ax = plt.subplots(figsize=(7, 5))
+    return ax
+
+
+def _segments(x: np.ndarray, y: np.ndarray, mask: np.ndarray):
+    """Split ``(x, y)`` into runs where ``mask`` holds."""
+    idx = np.flatnonzero(np.diff(np.r_[0, mask.astype(int), 0]))
+    for a, b in zip(idx[::2], idx[1::2]):
+        yield x[a:b], y[a:b]
+
+
+def plot_whirl(whirl, ax=None, frame: str = "fixed", show_complex: bool = True, color: str = "k",
+               ls="-", label: str | None = None):
+    """Real whirl speeds against rotor speed (report Fig. 2).
+
+    Real roots are drawn solid; the real part of complex roots
+    (``Im w_f < 0``, self-excited, and their conjugates) short-dashed.
+    """
+    ax = _axes(ax)
+    om = whirl.omega
+    roots = whirl.in_frame(frame)
+    artists = []
+    tol = max(whirl.growth_tol, 1e-7)
+    for j in range(roots.shape[1]):
+        w = roots[:, j]
+        real = np.abs(w.imag) <= tol * (1 + np.abs(w))
+        for xs, ys in _segments(om, w.real, real):
+            artists += ax.plot(xs, ys, color=color, ls=ls, lw=1.2, label=label)
+            label = None
+        if show_complex:
+            for xs, ys in _segments(om, w.real, ~real):
+                artists += ax.plot(xs, ys, color=color, ls=(0, (2, 2)), lw=1.0)
+    sym = r"\omega_f" if frame == "fixed" else r"\omega_a"
+    ax.set_xlabel(r"rotor speed $\omega/\omega_r$")
+    ax.set_ylabel(rf"whirl speed ${sym}/\omega_r$")
+    ax.axhline(0.0, color="0.6", lw=0.6)
+    return artists
+
+
+def plot_growth(result, ax=None, **kw):
+    """Largest growth rate ``-Im w_f`` against rotor speed, unstable ranges shaded."""
+    ax = _axes(ax)
+    om = result.whirl.omega
+    g = np.max(-result.whirl.roots.imag, axis=1)
+    artists = ax.plot(om, g, "-", color="k", lw=1.2, **kw)
+    ax.axhline(0.0, color="0.6", lw=0.6)
+    _shade(result, ax)
+    ax.set_xlabel(r"rotor speed $\omega/\omega_r$")
+    ax.set_ylabel(r"largest growth rate $-\mathrm{Im}\,\omega_f/\omega_r$")
+    return artists
+
+
+def _shade(result, ax):
+    lo, hi = result.omega_range
+    for r in result.unstable_ranges:
+        a = r.start.omega if r.start else lo
+        b = r.end.omega if r.end else hi
+        ax.axvspan(a, b, color="tab:red", alpha=0.12, lw=0)
+
+
+def plot_stability(result, ax=None, frame: str = "fixed", annotate: bool = True):
+    """Whirl-speed diagram with the critical speeds marked (Fig. 2).
+
+    Marks: the 45-degree line ``w_f = omega`` and the shaft-critical points
+    (A), the starts (B) and ends (D) of the unstable ranges, and point E
+    (``w_f = 0``).  Unstable ranges are shaded.
+    """
+    ax = _axes(ax)
+    artists = plot_whirl(result.whirl, ax=ax, frame=frame, label="coupled")
+    lo, hi = result.omega_range
+    if frame == "fixed":
+        artists += ax.plot([lo, hi], [lo, hi], color="0.5", lw=0.8, ls=(0, (6, 3)), label=r"$\omega_f=\omega$")
+    _shade(result, ax)
+    shift = 0.0 if frame == "fixed" else 1.0
+    marks = [(w, w * (1 - shift), "A", "o") for w in result.shaft_critical]
+    marks += [(w, -w * shift, "E", "s") for w in result.point_e]
+    for r in result.unstable_ranges:
+        for b, lab in ((r.start, "B"), (r.end, "D")):
+            if b is not None:
+                marks.append((b.omega, b.frequency - shift * b.omega, lab, "^"))
+    for x, y, lab, m in marks:
+        artists += ax.plot([x], [y], m, color="tab:blue", ms=5)
+        if annotate:
+            artists.append(ax.annotate(lab, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=9))
+    roots = result.whirl.in_frame(frame).real
+    span = np.nanmax(np.abs(roots[np.isfinite(roots)])) if roots.size else 1.0
+    ax.set_ylim(-min(span, 4.0) * 1.05, min(span, 4.0) * 1.05)
+    ax.set_xlim(lo, hi)
+    r = result.rotor
+    ax.set_title(rf"$A_1={r.A1:g},\ A_2={r.A2:g},\ A_3={r.A3:g},\ s={r.s:g},\ n={r.blades}$", fontsize=10)
+    return artists
