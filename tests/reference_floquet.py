@@ -72,9 +72,11 @@ multipliers ``mu_j`` are its eigenvalues; growth rates are
 ``log|mu_j| / T`` (1/s).  A solution ``e^{i w t}`` of the constant-coefficient
 complex theory has growth ``-Im w``.
 
-Timing (this machine, 2 CPU cores, rtol=1e-11, atol=1e-13, omega = 1.5,
-w_r = 1, worked-example rotor A1=0.07, A2=0.22, A3=0.1): one ``max_growth``
-call takes about 0.04 s for n = 3, 0.05 s for n = 4, 0.08 s for n = 6.
+Timing (2 CPU cores, rtol=1e-11, atol=1e-13, w_r = 1, worked-example rotor
+A1=0.07, A2=0.22, A3=0.1 with light damping, omega = 1.0 and 1.5): one
+``max_growth`` call takes about 30-40 ms for n = 3, 35-40 ms for n = 4 and
+40-45 ms for n = 6 (median of 5).  The cost grows roughly like 1/omega (more
+oscillations per revolution): about 0.1 s at omega = 0.3.
 """
 
 from __future__ import annotations

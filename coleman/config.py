@@ -1,0 +1,256 @@
+'''Rotor files: TOML in, a validated :class:`RotorConfig` out.
+
+Files are read with :mod:`tomllib` only; nothing in them is evaluated
+(no ``eval``, no sympy, no pickle).  Values with units are parsed by
+:func:`coleman.units.parse_quantity`, which accepts ``<number> <unit>``
+strings and nothing else.
+
+Layout
+------
+All keys are at the **top level** of the file (no ``[rotor]`` table).  The
+rotor keys are the fields of :class:`~coleman.physical.PhysicalRotor`; three
+more keys describe the analysis::
+
+    name = "example 4-blade rotor"     # optional, any string
+    blades = 4                         # integer >= 1 (required)
+    blade_mass = "40 kg"               # m_b (required)
+    hinge_offset = "0.3 m"             # a (required)
+    blade_cg_offset = "2.5 m"          # b, hinge to blade c.m. (required)
+    blade_radius_of_gyration = "1.6 m" # r about the blade c.m. ...
+    # blade_inertia = "352.4 kg*m^2"   # ... OR I about the hinge (exactly one)
+    lag_spring = "0 N*m/rad"           # K_beta (default 0)
+    lag_damper = "3000 ft*lbf*s/rad"   # B_beta (default 0)
+    pylon_mass_x = "2500 kg"           # m_x, blades excluded (required)
+    pylon_mass_y = "3500 kg"           # m_y (default pylon_mass_x)
+    stiffness_x = "420 kN/m"           # K_x (required, > 0)
+    stiffness_y = "900 kN/m"           # K_y (default stiffness_x; 0 or "inf" allowed)
+    damping_x = "10 kN*s/m"            # B_x (default 0)
+    damping_y = "12 kN*s/m"            # B_y (default 0, not damping_x)
+    shaft_damping = 0                  # B_a (default 0)
+    range = ["0 rpm", "400 rpm"]       # optional rotor-speed range to analyse
+    points = 801                       # optional, 10 <= points <= 100000
+
+A plain number is in SI units (kg, m, N/m, N s/m, N m/rad, N m s/rad, rad/s,
+kg m^2).  A string carries its own unit; angular speeds accept ``rad/s``,
+``rpm``, ``cpm`` and ``Hz`` (Hz = cycles per second, see
+:mod:`coleman.units`).  ``stiffness_y = inf`` (the TOML float) or ``"inf"``
+means rigid in y.
+
+Errors
+------
+* unreadable file, not UTF-8, invalid TOML (with the line), empty file
+  ("no rotor parameters"), unknown keys (with a "did you mean" suggestion),
+  missing required keys: :class:`~coleman.errors.ConfigError`;
+* a value of the wrong type (bool, table, list, ...), the wrong dimension,
+  NaN, an infinity, or out of range: :class:`~coleman.errors.ParameterError`
+  naming the key.
+'''
+
+from __future__ import annotations
+
+import difflib
+import os
+import re
+import tomllib
+from dataclasses import dataclass, fields
+from pathlib import Path
+
+from .errors import ConfigError, ParameterError
+from .physical import PhysicalRotor
+from .units import parse_quantity
+
+__all__ = ["RotorConfig", "load_rotor", "loads_rotor", "dumps_example", "ROTOR_KEYS", "KEY_DIMENSIONS"]
+
+#: Dimension (see :data:`coleman.units.DIMENSIONS`) of every dimensional rotor key.
+KEY_DIMENSIONS: dict[str, str] = {
+    "blade_mass": "mass",
+    "hinge_offset": "length",
+    "blade_cg_offset": "length",
+    "blade_radius_of_gyration": "length",
+    "blade_inertia": "inertia",
+    "lag_spring": "lag_stiffness",
+    "lag_damper": "lag_damping",
+    "pylon_mass_x": "mass",
+    "pylon_mass_y": "mass",
+    "stiffness_x": "stiffness",
+    "stiffness_y": "stiffness",
+    "damping_x": "damping",
+    "damping_y": "damping",
+    "shaft_damping": "damping",
+}
+
+#: Keys that set :class:`PhysicalRotor` fields.
+ROTOR_KEYS: tuple[str, ...] = tuple(f.name for f in fields(PhysicalRotor))
+_REQUIRED = ("blades", "blade_mass", "hinge_offset", "blade_cg_offset", "pylon_mass_x", "stiffness_x")
+_ANALYSIS_KEYS = ("range", "points", "name")
+_ALL_KEYS = ROTOR_KEYS + _ANALYSIS_KEYS
+_MIN_POINTS, _MAX_POINTS = 10, 100_000
+
+assert set(KEY_DIMENSIONS) | {"blades"} == set(ROTOR_KEYS)
+
+
+@dataclass(frozen=True)
+class RotorConfig:
+    """A loaded rotor file.
+
+    Attributes
+    ----------
+    rotor : PhysicalRotor
+        The rotor, in SI units.
+    speed_range : (float, float) or None
+        Rotor-speed range ``(lo, hi)`` in rad/s, ``0 <= lo < hi``, from ``range``.
+    points : int or None
+        Number of speeds to analyse, from ``points``.
+    name : str or None
+        From ``name``.
+    """
+
+    rotor: PhysicalRotor
+    speed_range: tuple[float, float] | None = None
+    points: int | None = None
+    name: str | None = None
+
+
+def _suggest(key: str) -> str:
+    close = difflib.get_close_matches(key, _ALL_KEYS, n=1, cutoff=0.6)
+    if not close:
+        close = [k for k in _ALL_KEYS if k.lower() == key.lower()]
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def _tagged(err: ParameterError, source: str) -> ParameterError:
+    return ParameterError(err.name, err.value, f"{err.reason} [{source}]")
+
+
+def _parse_range(value) -> tuple[float, float]:
+    if not isinstance(value, list) or len(value) != 2:
+        raise ParameterError("range", value, 'must be a list of two angular speeds, e.g. ["0 rpm", "400 rpm"]')
+    lo, hi = (parse_quantity(f"range[{i}]", v, "angular_speed") for i, v in enumerate(value))
+    if lo < 0:
+        raise ParameterError("range", value, "the lower speed must be >= 0")
+    if not lo < hi:
+        raise ParameterError("range", value, "the lower speed must be below the upper speed")
+    return (lo, hi)
+
+
+def _parse_points(value) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise ParameterError("points", value, "must be an integer")
+    if not _MIN_POINTS <= value <= _MAX_POINTS:
+        raise ParameterError("points", value, f"must be between {_MIN_POINTS} and {_MAX_POINTS}")
+    return value
+
+
+def _parse_blades(value):
+    # Integer-valued floats (4.0) are accepted by PhysicalRotor; everything
+    # else that is not a number is refused here with a clear message.
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ParameterError("blades", value, "must be an integer")
+    return value
+
+
+def _from_document(doc: dict, source: str) -> RotorConfig:
+    if not doc:
+        raise ConfigError(f"{source}: no rotor parameters (the file is empty)")
+
+    unknown = [k for k in doc if k not in _ALL_KEYS]
+    if unknown:
+        parts = []
+        for k in unknown:
+            hint = _suggest(k)
+            if not hint and isinstance(doc[k], dict):
+                hint = " (tables are not used: put the rotor keys at the top level of the file)"
+            parts.append(f"unknown key {k!r}{hint}")
+        raise ConfigError(f"{source}: " + "; ".join(parts))
+
+    if not any(k in doc for k in ROTOR_KEYS):
+        raise ConfigError(f"{source}: no rotor parameters (expected keys such as {', '.join(_REQUIRED)})")
+
+    missing = [k for k in _REQUIRED if k not in doc]
+    if "blade_radius_of_gyration" not in doc and "blade_inertia" not in doc:
+        missing.append("blade_radius_of_gyration (or blade_inertia)")
+    if missing:
+        raise ConfigError(f"{source}: missing required key{'s' if len(missing) > 1 else ''}: {', '.join(missing)}")
+
+    try:
+        kwargs = {}
+        for key in ROTOR_KEYS:
+            if key not in doc:
+                continue
+            if key == "blades":
+                kwargs[key] = _parse_blades(doc[key])
+            else:
+                kwargs[key] = parse_quantity(key, doc[key], KEY_DIMENSIONS[key], allow_inf=(key == "stiffness_y"))
+        rotor = PhysicalRotor(**kwargs)
+        speed_range = _parse_range(doc["range"]) if "range" in doc else None
+        points = _parse_points(doc["points"]) if "points" in doc else None
+        name = doc.get("name")
+        if name is not None and not isinstance(name, str):
+            raise ParameterError("name", name, "must be a string")
+    except ParameterError as err:
+        raise _tagged(err, source) from err
+    return RotorConfig(rotor=rotor, speed_range=speed_range, points=points, name=name)
+
+
+def loads_rotor(text: str, *, source: str = "<string>") -> RotorConfig:
+    """Parse rotor-file text (TOML); ``source`` names it in error messages."""
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        m = re.search(r"line (\d+)", str(err))
+        where = f" line {m.group(1)}:" if m else ""
+        raise ConfigError(f"{source}:{where} invalid TOML: {err}") from None
+    return _from_document(doc, source)
+
+
+def load_rotor(path: str | os.PathLike) -> RotorConfig:
+    """Read and validate a rotor file (layout in the module docstring)."""
+    p = Path(path)
+    try:
+        data = p.read_bytes()
+    except OSError as err:
+        raise ConfigError(f"{p}: cannot read rotor file: {err.strerror or err}") from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        raise ConfigError(f"{p}: rotor file is not UTF-8 text ({err.reason} at byte {err.start})") from None
+    return loads_rotor(text, source=str(p))
+
+
+_EXAMPLE = '''\
+# Coleman ground-resonance rotor file (coleman.config).  All keys are at the
+# top level.  Plain numbers are SI; strings carry units (parsed by pint).
+# Illustrative values for a 4-blade articulated rotor on its landing gear;
+# they give w_r = sqrt(K_x / M_x) = 12.57 rad/s (2.0 Hz, 120 rpm),
+# A1 = 0.085, A2 = 0, A3 = 0.021, s = 2.14, mu = 1.38.
+
+name = "example 4-blade rotor"
+
+# --- rotor ---------------------------------------------------------------
+blades = 4
+blade_mass = "40 kg"                 # m_b
+hinge_offset = "0.3 m"               # a, lag-hinge radius
+blade_cg_offset = "2.5 m"            # b, hinge to blade centre of mass
+blade_radius_of_gyration = "1.6 m"   # r, about the blade's own centre of mass
+# blade_inertia = "352.4 kg*m^2"     # alternatively I about the hinge (give one of the two)
+lag_spring = "0 N*m/rad"             # K_beta
+lag_damper = "3000 ft*lbf*s/rad"     # B_beta (= 4067.5 N m s/rad)
+
+# --- pylon / landing gear (effective values at the hub, blades excluded) --
+pylon_mass_x = "2500 kg"             # m_x
+pylon_mass_y = "3500 kg"             # m_y
+stiffness_x = "420 kN/m"             # K_x
+stiffness_y = "900 kN/m"             # K_y (0, or "inf" for rigid, allowed)
+damping_x = "10 kN*s/m"              # B_x
+damping_y = "12 kN*s/m"              # B_y (defaults to 0, not to damping_x)
+shaft_damping = "0 N*s/m"            # B_a, acting in the rotating shaft
+
+# --- analysis --------------------------------------------------------------
+range = ["0 rpm", "400 rpm"]         # rpm, cpm, Hz (cycles/s) or rad/s
+points = 801
+'''
+
+
+def dumps_example() -> str:
+    """A complete, commented example rotor file (TOML text) that :func:`loads_rotor` accepts."""
+    return _EXAMPLE
