@@ -8,7 +8,7 @@ from dataclasses import replace
 import numpy as np
 
 from .critical import (
-    UNDAMPED_GROWTH_TOL,
+    growth_tolerance,
     maximise_growth,
     point_e_speeds,
     refine_boundary,
@@ -63,8 +63,7 @@ def whirl_speeds(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0
     poly = CharacteristicPolynomial(rotor)
     om, roots = track_roots(poly, omega_min, omega_max, points=points, extra=extra,
                             max_points=max(20_000, 4 * points))
-    tol = 0.0 if rotor.damped else UNDAMPED_GROWTH_TOL
-    return WhirlSpeeds(om, _to_fixed(poly, roots, om), rotor, tol)
+    return WhirlSpeeds(om, _to_fixed(poly, roots, om), rotor, growth_tolerance(rotor.damped))
 
 
 def stability(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, points: int = 401) -> StabilityResult:
@@ -106,8 +105,7 @@ def stability(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, p
     om, roots = track_roots(poly, omega_min, omega_max, points=points, extra=sc + pe,
                             max_points=max(20_000, 4 * points))
     g = np.max(-roots.imag, axis=1)
-    tol = 0.0 if rotor.damped else UNDAMPED_GROWTH_TOL
-    unstable = g > tol
+    unstable = g > growth_tolerance(rotor.damped)
     ranges = []
     i = 0
     N = len(om)

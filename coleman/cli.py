@@ -15,6 +15,9 @@ from .errors import ColemanError
 
 __all__ = ["main"]
 
+DEFAULT_OMEGA_MAX = 3.0
+DEFAULT_POINTS = 401
+
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str):  # one line, status 2
@@ -56,7 +59,7 @@ def format_table(d: dict) -> str:
     if not d["unstable_ranges"]:
         lines.append("  none: stable over the speed range")
     for r in d["unstable_ranges"]:
-        lines.append(f"  {r['kind']}")
+        lines.append(f"  {r['kind']}" + ("  (marginal: growth at rounding level)" if r["marginal"] else ""))
         lines.append("    start: " + (_speed_table(r["start"]) if r["start"] else "below the speed range"))
         lines.append("    end:   " + (_speed_table(r["end"]) if r["end"] else "beyond the speed range"))
         wm = r["worst_mode"]
@@ -71,16 +74,25 @@ def _stability(args) -> int:
     from .analysis import stability
     from .rotor import Rotor
 
+    nondim = ("A1", "A2", "A3", "s", "mu", "lambda_x", "lambda_y", "lambda_beta", "lambda_a", "blades", "wr")
     if args.rotor_file is not None:
         from .config import load_rotor
 
+        given = [n for n in nondim if getattr(args, n) is not None]
+        if given:
+            raise ColemanError(f"give ROTOR.toml or the nondimensional options, not both (got {args.rotor_file} "
+                               f"and {', '.join('--' + n.replace('_', '-') for n in given)})")
         cfg = load_rotor(args.rotor_file)
         rotor = cfg.rotor.to_rotor()
         if cfg.speed_range is not None:
+            if args.omega_max is not None:
+                raise ColemanError(f"--omega-max conflicts with range in {args.rotor_file}")
             omega_min, omega_max = (w / rotor.w_r for w in cfg.speed_range)
         else:
-            omega_min, omega_max = 0.0, args.omega_max
-        points = cfg.points or args.points
+            omega_min, omega_max = 0.0, DEFAULT_OMEGA_MAX if args.omega_max is None else args.omega_max
+        if cfg.points is not None and args.points is not None:
+            raise ColemanError(f"--points conflicts with points in {args.rotor_file}")
+        points = next((p for p in (cfg.points, args.points) if p is not None), DEFAULT_POINTS)
     else:
         missing = [n for n in ("A1", "A2", "A3") if getattr(args, n) is None]
         if missing:
@@ -90,10 +102,12 @@ def _stability(args) -> int:
             from .units import parse_quantity
 
             w_r = parse_quantity("wr", args.wr, "angular_speed")
-        rotor = Rotor(A1=args.A1, A2=args.A2, A3=args.A3, s=args.s, mu=args.mu, lambda_x=args.lambda_x,
-                      lambda_y=args.lambda_y, lambda_beta=args.lambda_beta, lambda_a=args.lambda_a,
-                      blades=args.blades, w_r=w_r)
-        omega_min, omega_max, points = 0.0, args.omega_max, args.points
+        defaults = dict(s=1.0, mu=1.0, lambda_x=0.0, lambda_y=0.0, lambda_beta=0.0, lambda_a=0.0, blades=4)
+        given = {k: (getattr(args, k) if getattr(args, k) is not None else v) for k, v in defaults.items()}
+        rotor = Rotor(A1=args.A1, A2=args.A2, A3=args.A3, w_r=w_r, **given)
+        omega_min = 0.0
+        omega_max = DEFAULT_OMEGA_MAX if args.omega_max is None else args.omega_max
+        points = DEFAULT_POINTS if args.points is None else args.points
     res = stability(rotor, omega_max, omega_min=omega_min, points=points)
     d = res.to_dict()
     print(json.dumps(d, indent=2, allow_nan=False) if args.json else format_table(d))
@@ -118,18 +132,18 @@ def build_parser() -> argparse.ArgumentParser:
     st.add_argument("--A1", type=_number("A1"), help="m_b a b / I")
     st.add_argument("--A2", type=_number("A2"), help="K_beta / (I w_r^2)")
     st.add_argument("--A3", type=_number("A3"), help="n m_b^2 b^2 / (2 M_x I)")
-    st.add_argument("--s", type=_number("s", allow_inf=True), default=1.0, help="K_y/K_x; 'inf' allowed (default 1)")
-    st.add_argument("--mu", type=_number("mu"), default=1.0, help="M_y/M_x (default 1)")
-    st.add_argument("--lambda-x", dest="lambda_x", type=_number("lambda-x"), default=0.0, help="B_x/(M_x w_r)")
-    st.add_argument("--lambda-y", dest="lambda_y", type=_number("lambda-y"), default=0.0, help="B_y/(M_y w_r)")
-    st.add_argument("--lambda-beta", dest="lambda_beta", type=_number("lambda-beta"), default=0.0,
+    st.add_argument("--s", type=_number("s", allow_inf=True), default=None, help="K_y/K_x; 'inf' allowed (default 1)")
+    st.add_argument("--mu", type=_number("mu"), default=None, help="M_y/M_x (default 1)")
+    st.add_argument("--lambda-x", dest="lambda_x", type=_number("lambda-x"), help="B_x/(M_x w_r)")
+    st.add_argument("--lambda-y", dest="lambda_y", type=_number("lambda-y"), help="B_y/(M_y w_r)")
+    st.add_argument("--lambda-beta", dest="lambda_beta", type=_number("lambda-beta"),
                     help="B_beta/(I w_r)")
-    st.add_argument("--lambda-a", dest="lambda_a", type=_number("lambda-a"), default=0.0,
+    st.add_argument("--lambda-a", dest="lambda_a", type=_number("lambda-a"),
                     help="B_a/(M_x w_r), rotating-shaft damping")
-    st.add_argument("--blades", type=int, default=4, help="number of blades n (default 4)")
-    st.add_argument("--omega-max", dest="omega_max", type=_number("omega-max"), default=3.0,
+    st.add_argument("--blades", type=int, help="number of blades n (default 4)")
+    st.add_argument("--omega-max", dest="omega_max", type=_number("omega-max"),
                     help="largest speed omega/w_r (default 3)")
-    st.add_argument("--points", type=int, default=401, help="initial speed grid (default 401, max 100000)")
+    st.add_argument("--points", type=int, help="initial speed grid (default 401, max 100000)")
     st.add_argument("--wr", help="reference frequency w_r with units, e.g. '155 cpm', '2.58 Hz', '16.2 rad/s'")
     st.add_argument("--json", action="store_true", help="print one JSON object")
     st.set_defaults(func=_stability)

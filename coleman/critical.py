@@ -16,7 +16,10 @@
 Stability verdict: with ``g = max(-Im w)`` the largest growth rate (in units
 of ``w_r``), a speed is unstable when ``g > growth_tol``.  Undamped roots are
 computed to about ``1e-8`` near double roots, so ``growth_tol = 1e-7`` for
-undamped rotors; damped rotors use ``growth_tol = 0`` and the exact crossing.
+undamped rotors.  Damped rotors use ``growth_tol = 1e-11``: simple roots are
+accurate to about ``1e-15``, and the margin keeps a mode that no damper
+reaches (neutral, ``g = 0`` up to rounding) from being reported as a range.
+The reported limits are then the exact crossings of ``g = 0``.
 """
 
 from __future__ import annotations
@@ -38,9 +41,17 @@ __all__ = [
     "refine_boundary",
     "maximise_growth",
     "UNDAMPED_GROWTH_TOL",
+    "DAMPED_GROWTH_TOL",
+    "growth_tolerance",
 ]
 
 UNDAMPED_GROWTH_TOL = 1e-7
+DAMPED_GROWTH_TOL = 1e-11
+
+
+def growth_tolerance(damped: bool) -> float:
+    """Growth rate above which a speed counts as unstable (see module notes)."""
+    return DAMPED_GROWTH_TOL if damped else UNDAMPED_GROWTH_TOL
 _RTOL = 1e-13
 
 
@@ -196,8 +207,7 @@ def _growth_scalar(poly: CharacteristicPolynomial, om: float) -> float:
 
 
 def _is_unstable(poly: CharacteristicPolynomial, om: float) -> bool:
-    tol = 0.0 if poly.rotor.damped else UNDAMPED_GROWTH_TOL
-    return _growth_scalar(poly, om) > tol
+    return _growth_scalar(poly, om) > growth_tolerance(poly.rotor.damped)
 
 
 def _bisect(poly: CharacteristicPolynomial, lo: float, hi: float) -> float:
@@ -228,8 +238,13 @@ def refine_boundary(poly: CharacteristicPolynomial, om_stable: float, om_unstabl
     inside = lambda om: lo - 1e-9 * max(1.0, hi) <= om <= hi + 1e-9 * max(1.0, hi)  # noqa: E731
     if poly.rotor.damped:
         g = lambda om: _growth_scalar(poly, om)  # noqa: E731
-        om_g = brentq(g, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
-        w_c = worst_root(poly, om_g)
+        # the exact crossing g = 0 where it is bracketed, else the verdict threshold
+        shift = 0.0 if g(om_stable) < 0 < g(om_unstable) else DAMPED_GROWTH_TOL
+        om_g = brentq(lambda om: g(om) - shift, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
+        # the crossing root: the one nearest the unstable side's worst root (neutral modes that
+        # no damper reaches may tie with it on growth at om_g)
+        r_g = poly.roots(np.array([om_g]))[0]
+        w_c = complex(r_g[np.argmin(np.abs(r_g - worst_root(poly, om_unstable)))])
         sol = _coleman(poly, w_c.real, om_g)
         if sol is not None and inside(sol[1]) and abs(sol[1] - om_g) <= 1e-7 * max(1.0, om_g):
             return Boundary(float(sol[1]), float(sol[0]), "coleman", float(om_g))

@@ -5,6 +5,12 @@ the symbolic layer.  For ``n >= 3`` blades the polynomial is eq. 31 in the
 fixed-frame whirl ``w_f``; for ``n = 1, 2`` on an isotropic pylon it is the
 rotating-frame determinant in ``w_a = w_f - omega`` (eqs. 33, 38).
 
+Isotropic pylon (``s = mu = 1``, ``lambda_x = lambda_y``) with ``n >= 3``:
+eq. 31 factors into eq. 32 and its mirror image, so the degree-4 factor of
+eq. 32 is solved and the mirror roots ``-conj(w_f)`` are appended.  Solving
+the product instead would put every root twice at ``omega = 0`` and lose half
+the digits there.
+
 Stiffness ratio: eq. 31 is affine in ``s``, ``D = D0 + s D1``.  ``s = 0`` uses
 ``D0`` and ``s = inf`` uses ``D1`` exactly; ``s > 1`` uses ``D1 + D0 / s`` so
 no coefficient overflows.  Exactly-zero trailing coefficients (the neutral
@@ -80,6 +86,11 @@ class CharacteristicPolynomial:
     def frame(self) -> str:
         return "fixed" if self.rotor.blades >= 3 else "rotating"
 
+    @property
+    def mirrored(self) -> bool:
+        """``True`` when only eq. 32 is solved and its mirror roots appended."""
+        return self.rotor.blades >= 3 and self.rotor.isotropic
+
     def _combine(self, parts: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
         s = self.rotor.s
         c0, c1 = parts
@@ -94,13 +105,15 @@ class CharacteristicPolynomial:
 
     def _args(self, omega):
         r = self.rotor
-        if self.frame == "fixed":
+        if self.frame == "fixed" and not self.mirrored:
             return (omega, r.A1, r.A2, r.A3, r.mu, r.lambda_x, r.lambda_y, r.lambda_beta, r.lambda_a)
         return (omega, r.A1, r.A2, r.A3, r.lambda_x, r.lambda_beta, r.lambda_a)
 
     def coefficients(self, omega) -> np.ndarray:
         """Coefficients at rotor speed(s) ``omega``, shape ``omega.shape + (d + 1,)``."""
         omega = np.asarray(omega, dtype=float)
+        if self.mirrored:
+            return gen.isotropic(*self._args(omega))[0]
         if self.frame == "fixed":
             return self._combine(gen.fixed_frame(*self._args(omega)))
         fn = gen.rotating_1 if self.rotor.blades == 1 else gen.rotating_2
@@ -109,6 +122,8 @@ class CharacteristicPolynomial:
     def coefficients_domega(self, omega) -> np.ndarray:
         """``d/d omega`` of :meth:`coefficients`, same layout."""
         omega = np.asarray(omega, dtype=float)
+        if self.mirrored:
+            return gen.isotropic_domega(*self._args(omega))[0]
         if self.frame == "fixed":
             return self._combine(gen.fixed_frame_domega(*self._args(omega)))
         fn = gen.rotating_1_domega if self.rotor.blades == 1 else gen.rotating_2_domega
@@ -132,16 +147,26 @@ class CharacteristicPolynomial:
         return c / c[..., :1]
 
     def roots(self, omega) -> np.ndarray:
-        """Whirl speeds at each ``omega`` in this polynomial's own frame, ``(N, d)``."""
+        """Whirl speeds at each ``omega`` in this polynomial's own frame, ``(N, d)``.
+
+        All roots of eq. 31 (or of the rotating-frame determinant), including
+        the mirror roots of eq. 32 on an isotropic pylon.
+        """
         omega = np.atleast_1d(np.asarray(omega, dtype=float))
-        return batched_roots(self.reduced_coefficients(omega))
+        r = batched_roots(self.reduced_coefficients(omega))
+        return np.concatenate([r, -np.conj(r)], axis=-1) if self.mirrored else r
 
     @property
     def degree(self) -> int:
-        return self.reduced_coefficients(np.array([1.0])).shape[-1] - 1
+        """Number of roots :meth:`roots` returns (structural zero roots deflated)."""
+        return self.roots(np.array([1.0])).shape[-1]
 
     def evaluate(self, w, omega, *, dw: int = 0, domega: bool = False) -> np.ndarray:
-        """``P``, ``P_w``, ``P_ww`` (``dw``) or their ``omega``-derivative at ``(w, omega)``."""
+        """``P``, ``P_w``, ``P_ww`` (``dw``) or their ``omega``-derivative at ``(w, omega)``.
+
+        ``P`` is eq. 32 on an isotropic pylon: a root of its mirror is found
+        as the mirror of a root of ``P``.
+        """
         c = self.coefficients_domega(omega) if domega else self.coefficients(omega)
         for _ in range(dw):
             c = polyder(c)
@@ -171,4 +196,6 @@ class CharacteristicPolynomial:
         r = self.rotor
         if r.blades <= 2:
             raise ValueError("point E is defined for n >= 3 in the fixed frame")
+        if self.mirrored:
+            return np.real(gen.point_e_isotropic(r.A1, r.A2, r.A3)[0])
         return np.real(self._combine(gen.point_e(r.A1, r.A2, r.A3, r.mu)))

@@ -14,6 +14,8 @@ from .rotor import Rotor
 __all__ = ["speed_record", "WhirlSpeeds", "UnstableRange", "StabilityResult"]
 
 ORDINARY, SELF_EXCITED, SHAFT_CRITICAL = "ordinary", "self-excited", "shaft-critical"
+MARGINAL_GROWTH = 1e-6
+"""Growth rate (per ``w_r``) below which an unstable range is flagged marginal."""
 
 
 def speed_record(omega: float, w_r: float | None) -> dict:
@@ -94,6 +96,11 @@ class UnstableRange:
         Speed of the largest growth.
     frequency_fixed, frequency_rotating : float
         Real part of the worst mode's whirl speed there, in each frame.
+
+    A range whose ``max_growth`` is below :data:`MARGINAL_GROWTH` is flagged
+    ``marginal``: its growth is at the level of rounding in a multiple root
+    (for example a lag mode that no damper reaches), and it is reported,
+    never dropped, because a marginal case must not be called stable.
     """
 
     kind: str
@@ -103,6 +110,11 @@ class UnstableRange:
     omega_max_growth: float
     frequency_fixed: float
     frequency_rotating: float
+
+    @property
+    def marginal(self) -> bool:
+        """``True`` when the growth is too small to tell from rounding (see class notes)."""
+        return self.max_growth < MARGINAL_GROWTH
 
     def to_dict(self, w_r: float | None) -> dict:
         def end(b: Boundary | None):
@@ -119,6 +131,7 @@ class UnstableRange:
             "start": end(self.start),
             "end": end(self.end),
             "max_growth": self.max_growth,
+            "marginal": self.marginal,
             "worst_mode": {
                 **speed_record(self.omega_max_growth, w_r),
                 "frequency_fixed": self.frequency_fixed,

@@ -435,3 +435,23 @@ def test_rotor_one_or_two_blades_on_anisotropic_pylon_needs_floquet(blades):
     with pytest.raises(FloquetRequired):
         Rotor(**BASE, blades=blades, lambda_x=0.01)  # unequal pylon damping is anisotropic too
     Rotor(**BASE, blades=blades)  # isotropic pylon: fine
+
+
+def test_rotor_file_with_nondimensional_options_is_rejected(tmp_path, capsys):
+    from coleman.cli import main
+    from coleman.config import dumps_example
+
+    f = tmp_path / "rotor.toml"
+    f.write_text(dumps_example())
+    assert main(["stability", str(f), "--A1", "0.1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "not both" in err[0] and "--A1" in err[0]
+    assert main(["stability", str(f), "--omega-max", "2"]) == 2
+    assert "--omega-max conflicts" in capsys.readouterr().err
+
+
+def test_points_zero_is_rejected_not_defaulted(capsys):
+    from coleman.cli import main
+
+    assert main(["stability", "--A1", "0.07", "--A2", "0.22", "--A3", "0.1", "--points", "0"]) == 2
+    assert "points" in capsys.readouterr().err

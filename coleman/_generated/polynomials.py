@@ -190,6 +190,53 @@ def shaft_critical(A1, A2, A3, mu):
     return (_np.stack([_zero + (A3**2 + _x1 - _x3 - _x4*mu + _x5*mu + _x6), _zero + (0), _zero + (-A2*_x2 + A2*_x8*mu - _x1 + _x3 + _x4 - _x5 + _x7*mu + _x7), _zero + (0), _zero + (A2*(A2*mu - A3 - _x8*mu + 4*mu)), _zero + (0), _zero + (-_x9*mu), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (-_x0 + _x10 - _x6), _zero + (0), _zero + (-A2*_x8 + 4*A2 + _x0 - _x10 - _x7), _zero + (0), _zero + (A2*(2*A1 - A2 - 4)), _zero + (0), _zero + (_x9)], axis=-1))
 
 
+def isotropic(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
+    """Eq. 32, the isotropic pylon's factor, coefficients in ``w_f`` (highest first).
+
+    Degrees: 4.
+    """
+    _zero = _np.zeros(_np.broadcast(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a).shape, dtype=complex)
+    _x0 = 1j*lambda_a
+    _x1 = 1j*lambda_x
+    _x2 = 2*omega
+    _x3 = 1j*lambda_beta
+    _x4 = _x2 + _x3
+    _x5 = lambda_a*lambda_beta
+    _x6 = lambda_beta*lambda_x
+    _x7 = omega**2
+    _x8 = A1*_x7
+    _x9 = _x3*omega
+    _x10 = A2*_x0
+    _x11 = omega**3
+    return (_np.stack([_zero + (1 - A3), _zero + (-_x0 - _x1 - _x4), _zero + (-A2 - _x5 - _x6 + _x7 - _x8 + _x9 + 3*1j*lambda_a*omega + 2*1j*lambda_x*omega - 1), _zero + (A2*_x1 - 3*_x0*_x7 + _x0*_x8 - _x1*_x7 + _x1*_x8 + _x10 + _x2*_x5 + _x4 + _x6*omega), _zero + (-A1*_x0*_x11 + A2 - _x10*omega + 1j*_x11*lambda_a - _x5*_x7 - _x7 + _x8 - _x9)], axis=-1),)
+
+
+def isotropic_domega(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
+    """``d/d omega`` of :func:`isotropic`.
+
+    Degrees: 4.
+    """
+    _zero = _np.zeros(_np.broadcast(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a).shape, dtype=complex)
+    _x0 = 1j*lambda_x
+    _x1 = 1j*lambda_a
+    _x2 = 3*_x1
+    _x3 = 2*omega
+    _x4 = A1*_x3
+    _x5 = _x3 - _x4 + 1j*lambda_beta
+    _x6 = lambda_a*lambda_beta
+    _x7 = omega**2
+    return (_np.stack([_zero + (0), _zero + (-2), _zero + (2*_x0 + _x2 + _x5), _zero + (-_x0*_x3 + _x0*_x4 + _x1*_x4 - 6*_x1*omega + 2*_x6 + lambda_beta*lambda_x + 2), _zero + (-A1*_x2*_x7 - A2*_x1 - _x3*_x6 - _x5 + 3*1j*_x7*lambda_a)], axis=-1),)
+
+
+def point_e_isotropic(A1, A2, A3):
+    """Undamped eq. 32 at ``w_f = 0`` as a polynomial in ``omega``.
+
+    Degrees: 2.
+    """
+    _zero = _np.zeros(_np.broadcast(A1, A2, A3).shape, dtype=complex)
+    return (_np.stack([_zero + (A1 - 1), _zero + (0), _zero + (A2)], axis=-1),)
+
+
 def shaft_critical_isotropic(A1, A2, A3):
     """Undamped eq. 32 at ``w_f = omega`` (eq. 39) as a polynomial in ``omega``.
 

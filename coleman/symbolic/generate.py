@@ -50,6 +50,7 @@ def specs() -> list[Spec]:
     und = fixed.subs(UNDAMPED)
     sc0, sc1 = _split_s(sp.expand(und.subs(S.w, S.omega)))
     e0, e1 = _split_s(sp.expand(und.subs(S.w, 0)))
+    iso = sp.expand(isotropic_factor())
     out = [
         Spec("fixed_frame", "Eq. 31, ``D = D0 + s D1``, coefficients in ``w_f`` (highest first).",
              (f0, f1), S.w, FIXED_ARGS),
@@ -58,9 +59,15 @@ def specs() -> list[Spec]:
              (sp.degree(f0, S.w), sp.degree(f1, S.w))),
         Spec("shaft_critical", "Undamped eq. 31 at ``w_f = omega``, as polynomials in ``omega`` (D0, D1).",
              (sc0, sc1), S.omega, STATIC_ARGS),
+        Spec("isotropic", "Eq. 32, the isotropic pylon's factor, coefficients in ``w_f`` (highest first).",
+             (iso,), S.w, ROT_ARGS),
+        Spec("isotropic_domega", "``d/d omega`` of :func:`isotropic`.",
+             (sp.diff(iso, S.omega),), S.w, ROT_ARGS, (sp.degree(iso, S.w),)),
+        Spec("point_e_isotropic", "Undamped eq. 32 at ``w_f = 0`` as a polynomial in ``omega``.",
+             (sp.expand(iso.subs(UNDAMPED).subs(S.w, 0)),), S.omega, STATIC_ROT_ARGS),
         Spec("shaft_critical_isotropic",
              "Undamped eq. 32 at ``w_f = omega`` (eq. 39) as a polynomial in ``omega``.",
-             (sp.expand(isotropic_factor().subs(UNDAMPED).subs(S.w, S.omega)),), S.omega, STATIC_ROT_ARGS),
+             (sp.expand(iso.subs(UNDAMPED).subs(S.w, S.omega)),), S.omega, STATIC_ROT_ARGS),
         Spec("point_e", "Undamped eq. 31 at ``w_f = 0``, as polynomials in ``omega`` (D0, D1).",
              (e0, e1), S.omega, STATIC_ARGS),
     ]
