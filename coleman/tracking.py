@@ -74,9 +74,10 @@ def track_roots(
     while pending:
         w_next, r_next = pending.pop()
         prev = out[-1]
-        if len(out) >= 2:
-            h0 = om[-1] - om[-2]
-            pred = prev + (prev - out[-2]) * ((w_next - om[-1]) / h0 if h0 > 0 else 0.0)
+        h0 = om[-1] - om[-2] if len(out) >= 2 else 0.0
+        if h0 > 1e-9 * (1 + abs(om[-1])):
+            # linear extrapolation, capped so a short previous step cannot throw it far
+            pred = prev + (prev - out[-2]) * min((w_next - om[-1]) / h0, 4.0)
         else:
             pred = prev
         matched, step, miss = _match(prev, pred, r_next)
