@@ -91,7 +91,7 @@ def fig3(out: Path, formats: list[str], dpi: int) -> list[Path]:
     ax = fig.subplots()
     ax.plot(om, w.real, "-k", label=r"$\mathrm{Re}\,\omega_f/\omega_r$")
     ax.plot(om, w.imag, "--k", label=r"$\mathrm{Im}\,\omega_f/\omega_r$")
-    ax.plot(om, -w.imag, ":k", lw=0.8)
+    ax.plot(om, -w.imag, ":k", lw=0.8, label=r"$\mathrm{Im}$ of the conjugate root (decaying)")
     ax.axhline(0, color="0.6", lw=0.6)
     ax.set_xlabel(r"rotor speed $\omega/\omega_r$")
     ax.set_ylabel(r"$\omega_f/\omega_r$")

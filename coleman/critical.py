@@ -27,8 +27,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
-
 from .polynomial import CharacteristicPolynomial
 
 __all__ = [
@@ -233,6 +231,8 @@ def refine_boundary(poly: CharacteristicPolynomial, om_stable: float, om_unstabl
     om_stable, om_unstable : float
         Neighbouring grid speeds, the first stable and the second unstable.
     """
+    from scipy.optimize import brentq  # scipy is loaded on first use, not at import
+
     lo, hi = sorted((om_stable, om_unstable))
     h = hi - lo
     inside = lambda om: lo - 1e-9 * max(1.0, hi) <= om <= hi + 1e-9 * max(1.0, hi)  # noqa: E731
@@ -267,6 +267,8 @@ def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: 
 
     Returns ``(omega, growth, root)``.
     """
+    from scipy.optimize import minimize_scalar
+
     width = hi - lo
     a = max(lo, seed - 0.05 * width)
     b = min(hi, seed + 0.05 * width)

@@ -11,14 +11,14 @@ best assignment is not clearly better than a swapped one).
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
-
 from .polynomial import CharacteristicPolynomial
 
 __all__ = ["track_roots"]
 
 
 def _match(prev: np.ndarray, pred: np.ndarray, new: np.ndarray) -> tuple[np.ndarray, float, float]:
+    from scipy.optimize import linear_sum_assignment  # loaded on first use, not at import
+
     cost = np.abs(new[None, :] - pred[:, None])
     rows, cols = linear_sum_assignment(cost)
     perm = cols[np.argsort(rows)]

@@ -245,3 +245,10 @@ def test_checkers_catch_violations(tmp_path, monkeypatch):
     code = _code_text(fake)
     assert "no pickle" not in code
     assert _hits(EVAL_CALL, code) and _hits(TEXT_EVALUATORS, code) and _hits(SYMPIFY_ALIAS, code)
+
+
+def test_import_coleman_does_not_load_scipy():
+    """scipy is needed only once an analysis runs; `import coleman` stays light."""
+    out = subprocess.run([sys.executable, "-c", "import coleman, sys; print('scipy' in sys.modules)"],
+                         capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
