@@ -109,25 +109,24 @@ class CharacteristicPolynomial:
             return (omega, r.A1, r.A2, r.A3, r.mu, r.lambda_x, r.lambda_y, r.lambda_beta, r.lambda_a)
         return (omega, r.A1, r.A2, r.A3, r.lambda_x, r.lambda_beta, r.lambda_a)
 
+    @property
+    def _generated_name(self) -> str:
+        if self.mirrored:
+            return "isotropic"
+        return "fixed_frame" if self.frame == "fixed" else f"rotating_{self.rotor.blades}"
+
+    def _generated(self, omega, suffix: str) -> np.ndarray:
+        omega = np.asarray(omega, dtype=float)
+        parts = getattr(gen, self._generated_name + suffix)(*self._args(omega))
+        return self._combine(parts) if len(parts) == 2 else parts[0]
+
     def coefficients(self, omega) -> np.ndarray:
         """Coefficients at rotor speed(s) ``omega``, shape ``omega.shape + (d + 1,)``."""
-        omega = np.asarray(omega, dtype=float)
-        if self.mirrored:
-            return gen.isotropic(*self._args(omega))[0]
-        if self.frame == "fixed":
-            return self._combine(gen.fixed_frame(*self._args(omega)))
-        fn = gen.rotating_1 if self.rotor.blades == 1 else gen.rotating_2
-        return fn(*self._args(omega))[0]
+        return self._generated(omega, "")
 
     def coefficients_domega(self, omega) -> np.ndarray:
         """``d/d omega`` of :meth:`coefficients`, same layout."""
-        omega = np.asarray(omega, dtype=float)
-        if self.mirrored:
-            return gen.isotropic_domega(*self._args(omega))[0]
-        if self.frame == "fixed":
-            return self._combine(gen.fixed_frame_domega(*self._args(omega)))
-        fn = gen.rotating_1_domega if self.rotor.blades == 1 else gen.rotating_2_domega
-        return fn(*self._args(omega))[0]
+        return self._generated(omega, "_domega")
 
     @property
     def deflation(self) -> int:

@@ -19,13 +19,9 @@ from functools import lru_cache
 import sympy as sp
 
 from . import symbols as S
+from .energies import _abs2
 
 __all__ = ["rotating_matrix", "rotating_polynomial", "shaft_critical_factors"]
-
-
-def _abs2(zexpr: sp.Expr) -> sp.Expr:
-    e = sp.expand(zexpr)
-    return sp.expand(e * e.subs(sp.I, -sp.I))
 
 
 @lru_cache(maxsize=None)
