@@ -117,7 +117,7 @@ def _stability(args) -> int:
 def _charts(args) -> int:
     from .charts import regenerate
 
-    regenerate(Path(args.out), formats=args.format, dpi=args.dpi, progress=not args.no_progress)
+    regenerate(Path(args.out), formats=args.format, dpi=args.dpi, progress=not args.no_progress, only=args.only)
     return 0
 
 
@@ -153,6 +153,7 @@ def build_parser() -> argparse.ArgumentParser:
     ch.add_argument("--out", default="charts/output", help="output folder (default charts/output)")
     ch.add_argument("--format", default="png,csv", help="comma-separated: png,svg,pdf,csv (default png,csv)")
     ch.add_argument("--dpi", type=int, default=150, help="image resolution (default 150)")
+    ch.add_argument("--only", help="comma-separated figure numbers, e.g. 4,5,6 (default: all, Figs. 2-11)")
     ch.add_argument("--no-progress", action="store_true", help="no progress bar")
     ch.set_defaults(func=_charts)
     return ap

@@ -106,3 +106,79 @@ def plot_stability(result, ax=None, frame: str = "fixed", annotate: bool = True)
     r = result.rotor
     ax.set_title(rf"$A_1={r.A1:g},\ A_2={r.A2:g},\ A_3={r.A3:g},\ s={r.s:g},\ n={r.blades}$", fontsize=10)
     return artists
+
+
+def plot_stability_chart(chart, ax=None, rotor_line: tuple[float, float] | None = None, mark_A3: float | None = None,
+                         label_line: str = "AB"):
+    """A stability chart like the report's Figs. 4-6.
+
+    Solid: boundaries of the self-excited regions; dashed: shaft-critical
+    curves; each contour labelled with its ``A3`` where it leaves the chart.
+    ``rotor_line = (A1, A2)`` overlays the rotor's line
+    ``nu^2 = A1 omega^2 + A2``; its intersections with the ``mark_A3`` contour
+    are marked.
+    """
+    import matplotlib.lines as mlines
+
+    ax = _axes(ax)
+    artists = []
+    styles = {"self-excited": dict(ls="-", lw=1.3), "shaft-critical": dict(ls=(0, (5, 3)), lw=1.0)}
+    for c in chart.curves:
+        for seg in c.segments:
+            _, X, Y = seg
+            artists += ax.plot(X, Y, color="k", **styles[c.kind])
+            inside = np.flatnonzero((X <= chart.x_max) & (Y <= chart.y_max))
+            if inside.size and c.kind == "self-excited":   # label where the curve leaves the chart
+                k = inside[np.argmax(X[inside] / chart.x_max + Y[inside] / chart.y_max)]
+                off = (-16, 3) if X[k] > 0.95 * chart.x_max else (2, -9)
+            elif inside.size:                               # shaft-critical: low down, where they fan out
+                k = inside[np.argmin(np.abs(Y[inside] - 0.12 * chart.y_max))]
+                off = (-14, 2)
+            if inside.size:
+                artists.append(ax.annotate(f"{c.A3:g}", (X[k], Y[k]), fontsize=7,
+                                           color="k" if c.kind == "self-excited" else "0.35",
+                                           xytext=off, textcoords="offset points"))
+    handles = [mlines.Line2D([], [], color="k", **styles["self-excited"], label="boundary of self-excited region"),
+               mlines.Line2D([], [], color="k", **styles["shaft-critical"], label="shaft-critical")]
+    if rotor_line is not None:
+        A1, A2 = rotor_line
+        x = np.array([0.0, chart.x_max])
+        artists += ax.plot(x, A1 * x + A2, color="tab:blue", lw=1.2)
+        handles.append(mlines.Line2D([], [], color="tab:blue",
+                                     label=rf"rotor {label_line}: $\nu^2={A1:g}\,\omega^2+{A2:g}$"))
+        if mark_A3 is not None:
+            for kind, xs in chart.line_intersections(A1, A2).get(mark_A3, {}).items():
+                for xi in xs:
+                    artists += ax.plot([xi], [A1 * xi + A2], "o", color="tab:red", ms=5)
+            handles.append(mlines.Line2D([], [], color="tab:red", marker="o", ls="",
+                                         label=rf"intersections with $A_3={mark_A3:g}$"))
+    ax.set_xlim(0, chart.x_max)
+    ax.set_ylim(0, chart.y_max)
+    ax.set_xlabel(r"$\omega^2$  (rotor speed squared, per $\omega_r^2$)")
+    ax.set_ylabel(r"$\nu^2 = \omega^2 A_1 + A_2$")
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, fontsize=8,
+              title=r"contours labelled by $A_3$", title_fontsize=8, frameon=False)
+    return artists
+
+
+def plot_real_imaginary(curves, ax=None):
+    """Coleman's real (solid) and imaginary (dashed) equations in ``(omega, w_f)`` (Figs. 7-9)."""
+    import matplotlib.lines as mlines
+
+    ax = _axes(ax)
+    artists = []
+    for segs, ls in ((curves.real, "-"), (curves.imaginary, (0, (5, 3)))):
+        for seg in segs:
+            artists += ax.plot(seg[1], seg[2], color="k", ls=ls, lw=1.2)
+    for o, w in curves.intersections:
+        artists += ax.plot([o], [w], "o", color="tab:red", ms=5)
+        artists.append(ax.annotate(rf"$\omega={o:.4f}$", (o, w), textcoords="offset points", xytext=(5, 5),
+                                   fontsize=8, color="tab:red"))
+    ax.set_xlim(0, curves.omega_max)
+    ax.set_xlabel(r"rotor speed $\omega/\omega_r$")
+    ax.set_ylabel(r"whirl speed $\omega_f/\omega_r$ (real)")
+    ax.legend(handles=[mlines.Line2D([], [], color="k", ls="-", label="real equation"),
+                       mlines.Line2D([], [], color="k", ls=(0, (5, 3)), label="imaginary equation"),
+                       mlines.Line2D([], [], color="tab:red", marker="o", ls="", label="limits of unstable range")],
+              loc="lower right", fontsize=8)
+    return artists

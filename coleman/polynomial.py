@@ -91,7 +91,8 @@ class CharacteristicPolynomial:
         """``True`` when only eq. 32 is solved and its mirror roots appended."""
         return self.rotor.blades >= 3 and self.rotor.isotropic
 
-    def _combine(self, parts: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+    def combine_s(self, parts: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+        """``D0 + s D1`` from the two parts, exactly at ``s = 0`` and ``s = inf`` (see module notes)."""
         s = self.rotor.s
         c0, c1 = parts
         deg = max(c0.shape[-1], c1.shape[-1]) - 1
@@ -118,7 +119,7 @@ class CharacteristicPolynomial:
     def _generated(self, omega, suffix: str) -> np.ndarray:
         omega = np.asarray(omega, dtype=float)
         parts = getattr(gen, self._generated_name + suffix)(*self._args(omega))
-        return self._combine(parts) if len(parts) == 2 else parts[0]
+        return self.combine_s(parts) if len(parts) == 2 else parts[0]
 
     def coefficients(self, omega) -> np.ndarray:
         """Coefficients at rotor speed(s) ``omega``, shape ``omega.shape + (d + 1,)``."""
@@ -188,7 +189,7 @@ class CharacteristicPolynomial:
             return np.real(fn(r.A1, r.A2, r.A3)[0])
         if r.isotropic:
             return np.real(gen.shaft_critical_isotropic(r.A1, r.A2, r.A3)[0])
-        return np.real(self._combine(gen.shaft_critical(r.A1, r.A2, r.A3, r.mu)))
+        return np.real(self.combine_s(gen.shaft_critical(r.A1, r.A2, r.A3, r.mu)))
 
     def point_e_polynomial(self) -> np.ndarray:
         """Undamped eq. 31 at ``w_f = 0`` as a polynomial in ``omega`` (point E, Fig. 2)."""
@@ -197,4 +198,4 @@ class CharacteristicPolynomial:
             raise ValueError("point E is defined for n >= 3 in the fixed frame")
         if self.mirrored:
             return np.real(gen.point_e_isotropic(r.A1, r.A2, r.A3)[0])
-        return np.real(self._combine(gen.point_e(r.A1, r.A2, r.A3, r.mu)))
+        return np.real(self.combine_s(gen.point_e(r.A1, r.A2, r.A3, r.mu)))

@@ -503,3 +503,286 @@ def shaft_critical_2(A1, A2, A3):
     _x1 = A1**2
     _x2 = A2**2
     return (_np.stack([_zero + (A1*(A1 + _x0)), _zero + (0), _zero + (2*A1*A2 - 2*A1*A3 + 2*A2*A3 - 2*_x1), _zero + (0), _zero + (-4*A1*A2 - A2*_x0 + _x1 + _x2), _zero + (0), _zero + (2*A2*(A1 - A2)), _zero + (0), _zero + (_x2)], axis=-1),)
+
+
+def isotropic_omega(w, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
+    """Coefficients of :func:`isotropic` as polynomials in ``omega`` for given ``w`` (Coleman's real and imaginary equations, Figs. 7-9).
+
+    Degrees: 3.
+    """
+    _zero = _np.zeros(_np.broadcast(w, A1, A2, A3, lambda_x, lambda_beta, lambda_a).shape, dtype=complex)
+    _x0 = 1j*lambda_a
+    _x1 = lambda_a*lambda_beta
+    _x2 = lambda_x*w
+    _x3 = w**2
+    _x4 = 2*w
+    _x5 = 1j*lambda_beta
+    _x6 = w**3
+    _x7 = 1j*lambda_x
+    _x8 = w**4
+    return (_np.stack([_zero + (_x0*(1 - A1)), _zero + (-A1*_x3 + 1j*A1*lambda_a*w + 1j*A1*lambda_x*w + A1 - 3*_x0*w - _x1 - 1j*_x2 + _x3 - 1), _zero + (-A2*_x0 + 3*_x0*_x3 + _x1*_x4 + _x2*lambda_beta + _x3*_x5 + 2*_x3*_x7 + _x4 - _x5 - 2*_x6), _zero + (-A2*_x3 + 1j*A2*lambda_a*w + 1j*A2*lambda_x*w + A2 - A3*_x8 - _x0*_x6 - _x1*_x3 - _x3*lambda_beta*lambda_x - _x3 - _x5*_x6 - _x6*_x7 + _x8 + 1j*lambda_beta*w)], axis=-1),)
+
+
+def fixed_frame_omega(w, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a):
+    """Coefficients of :func:`fixed_frame` as polynomials in ``omega`` for given ``w`` (Coleman's real and imaginary equations, Figs. 7-9).
+
+    Degrees: 6, 4.
+    """
+    _zero = _np.zeros(_np.broadcast(w, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a).shape, dtype=complex)
+    _x0 = lambda_a**2
+    _x1 = 2*A1
+    _x2 = A1**2
+    _x3 = -_x1 + _x2 + 1
+    _x4 = w**2
+    _x5 = _x4*mu
+    _x6 = w**4
+    _x7 = lambda_beta**2
+    _x8 = 2*A2
+    _x9 = _x0*_x8
+    _x10 = 3*_x0
+    _x11 = w**3
+    _x12 = 1j*lambda_a
+    _x13 = _x11*_x12
+    _x14 = lambda_a*lambda_x
+    _x15 = _x14*_x4
+    _x16 = _x2*_x5
+    _x17 = _x2*_x4
+    _x18 = _x13*mu
+    _x19 = _x11*mu
+    _x20 = 1j*lambda_x
+    _x21 = _x19*_x20
+    _x22 = 1j*lambda_y
+    _x23 = _x19*_x22
+    _x24 = _x5*lambda_y
+    _x25 = _x24*lambda_a
+    _x26 = _x24*lambda_x
+    _x27 = _x12*w
+    _x28 = _x1*_x27
+    _x29 = _x16*lambda_y
+    _x30 = mu*w
+    _x31 = _x22*_x30
+    _x32 = _x6*mu
+    _x33 = _x1*_x32
+    _x34 = _x1*_x13
+    _x35 = -_x1*_x23 + _x33 - _x34
+    _x36 = A3*_x6
+    _x37 = A2**2
+    _x38 = _x0*_x37
+    _x39 = w**6
+    _x40 = _x39*mu
+    _x41 = 2*_x40
+    _x42 = 2*_x32
+    _x43 = A3*_x39
+    _x44 = A1*_x43
+    _x45 = _x32*_x7
+    _x46 = A1*_x36
+    _x47 = _x43*mu
+    _x48 = _x5*_x7
+    _x49 = 2*_x13
+    _x50 = _x32*_x8
+    _x51 = 2*_x4
+    _x52 = lambda_a*lambda_beta
+    _x53 = _x51*_x52
+    _x54 = _x0*_x7
+    _x55 = w**5
+    _x56 = _x12*_x55
+    _x57 = _x1*_x6
+    _x58 = _x5*_x8
+    _x59 = 2*_x6
+    _x60 = A3*_x55
+    _x61 = _x20*_x60
+    _x62 = _x13*_x7
+    _x63 = _x4*_x7
+    _x64 = 1j*lambda_beta
+    _x65 = _x0*_x64
+    _x66 = _x11*_x65
+    _x67 = _x27*_x8
+    _x68 = 2*_x64
+    _x69 = A2*_x1
+    _x70 = _x1*_x4
+    _x71 = A2*_x70
+    _x72 = _x52*_x70
+    _x73 = 2*lambda_beta
+    _x74 = _x55*mu
+    _x75 = 2*_x74
+    _x76 = 2*_x52
+    _x77 = _x42*lambda_y
+    _x78 = lambda_beta*lambda_x
+    _x79 = _x77*lambda_beta
+    _x80 = _x12*_x60
+    _x81 = _x22*mu
+    _x82 = _x60*_x81
+    _x83 = _x19*_x7
+    _x84 = _x48*lambda_y
+    _x85 = _x1*_x64
+    _x86 = lambda_beta*lambda_y
+    _x87 = _x1*_x74
+    _x88 = _x33*lambda_y
+    _x89 = _x73*lambda_y
+    _x90 = _x13*_x8 - _x43
+    _x91 = w**7
+    _x92 = _x91*mu
+    _x93 = _x12*_x37
+    _x94 = _x12*_x6
+    _x95 = A2*_x60
+    _x96 = _x52*_x8
+    _x97 = A2*A3
+    _x98 = _x19*_x8
+    _x99 = _x30*_x37
+    _x100 = _x22*_x32
+    _x101 = _x4*_x8
+    _x102 = _x101*_x12
+    _x103 = _x11*_x8
+    _x104 = _x74*lambda_y
+    _x105 = _x11*_x7
+    _x106 = _x12*_x8
+    _x107 = A2*_x36
+    _x108 = _x98*lambda_y
+    _x109 = _x99*lambda_y
+    _x110 = _x37*_x4
+    _x111 = _x83*lambda_y
+    _x112 = _x37*_x5
+    _x113 = _x24*lambda_beta
+    _x114 = _x20*w
+    _x115 = 2*_x11
+    _x116 = _x1*_x11
+    _x117 = _x115*_x64 + _x63
+    return (_np.stack([_zero + (_x0*_x3), _zero + (0), _zero + (2*A1*A2*_x0 + 2*1j*A1*_x0*lambda_beta*w + 2*1j*A1*_x11*lambda_a*mu + 2*1j*A1*_x11*lambda_x*mu + 2*A1*_x4*lambda_a*lambda_x + 2*A1*_x4*lambda_a*lambda_y*mu + 2*A1*_x4*lambda_x*lambda_y*mu + 2*A1*_x4*mu - _x0*_x17 + _x0*_x7 + 2*1j*_x0*lambda_beta*w - _x1*_x31 - _x10*_x4 - _x13*_x2 - _x13 - _x14*_x17 - _x15 - _x16 - _x18*_x2 - _x18 - _x2*_x21 - _x2*_x23 + _x2*_x6*mu + 1j*_x2*lambda_a*w + 1j*_x2*lambda_y*mu*w - _x21 - _x23 - _x25 - _x26 - _x28 - _x29*lambda_a - _x29*lambda_x - _x35 - _x5 + _x6*mu - _x9 + 1j*lambda_a*w + 1j*lambda_y*mu*w), _zero + (0), _zero + (-A1*_x61 - A1*_x82 + _x0*_x57 - _x0*_x71 - _x1*_x18*_x86 - _x1*_x21*_x86 - _x1*_x40 - _x1*_x5*_x86 + _x1*_x56 - _x1*_x66 - _x1*_x80 + _x10*_x6 + _x12*_x75 + _x12*_x87 - _x13*_x69 + _x14*_x57 + _x14*_x59 - _x14*_x63 - _x15*_x69 + _x15*_x8 - _x18*_x69 - _x18*_x7 + _x18*_x8 - _x18*_x89 - _x19*_x68 - _x19*_x85 + _x20*_x75 - _x20*_x83 + _x20*_x87 - _x21*_x69 + _x21*_x8 - _x21*_x89 + _x22*_x75 - _x22*_x83 + _x22*_x87 - _x23*_x69 + _x23*_x8 - 2*_x23 - _x24*_x73 - _x25*_x69 + _x25*_x8 - _x26*_x69 + _x26*_x8 + _x27*_x69 + _x27*_x7 + _x31*_x69 + _x31*_x7 - _x31*_x8 + _x32*_x69 + _x33*_x52 + _x33*_x78 + _x33*_x86 - _x34*_x78 + _x35 + _x36*_x76 + _x36 + _x38 - _x41 + _x42*_x52 + _x42*_x78 + _x42 + _x44*mu + _x44 + _x45 - _x46 - _x47 - _x48 - _x49*_x78 - _x49 - _x5*_x69 - _x50 - _x51*_x54 + _x52*_x57 + _x52*_x59 - _x53 + 2*_x56 + _x58 + _x61 - _x62 + _x64*_x9*w - 4*_x66 - _x67 + _x68*_x74 - _x72 + _x74*_x85 + _x77*lambda_a + _x77*lambda_x + _x79 + 6*_x80 + _x82 - _x84*lambda_a - _x84*lambda_x + _x88*lambda_a + _x88*lambda_x + _x90), _zero + (0), _zero + (w*(A3**2*_x91 - A3*_x91 - A3*_x92 - _x0*_x55 - _x100*_x97 + _x100 - _x102*_x78 - _x102 + _x103*_x14 - _x104*_x73 - _x104*lambda_a - _x104*lambda_x + _x105*_x14 - _x106*_x113 - _x106*_x36 - _x107*_x20 + _x108*lambda_a + _x108*lambda_x - _x109*lambda_a - _x109*lambda_x + _x11*_x54 + _x11*_x76 + _x11*_x9 + _x11*_x96 - _x11*_x97 - _x110*_x12 + _x111*lambda_a + _x111*lambda_x - _x112*_x20 - _x112*_x22 - _x113*_x20*_x8 - _x12*_x39 - _x12*_x40 + 2*_x12*_x43 + _x12*_x45 + _x12*_x50 + _x12*_x59*_x78 + _x12*_x6*_x7 - _x12*_x63 + _x12*_x79 - _x14*_x37*w - _x14*_x55 + _x19*_x37 + _x19*_x89 - _x20*_x40 + _x20*_x43 + _x20*_x45 + _x20*_x50 + _x20*_x79 - _x22*_x40 + _x22*_x45 + _x22*_x47 - _x22*_x48 + _x22*_x50 - _x22*_x58 - _x30*_x8*_x86 - _x36*_x64 + _x37*_x81 - _x38*w - _x4*_x64*_x9 - _x41*_x64 + _x42*_x64 + _x43*_x64 + _x47*_x64 - _x5*_x93 + _x50*_x64 + _x52*_x98 - _x55*_x76 - _x58*_x64 + _x59*_x65 + _x60*_x76 + _x60*_x78 + _x60*_x86*mu + _x60 - _x7*_x74 - _x74*_x76 - _x74*_x8 - _x74 - _x75*_x78 + _x78*_x98 + _x8*_x94 + _x83 + _x86*_x98 + _x92 + _x93 + _x94 + _x95*mu + _x95 - _x96*w + _x98 - _x99))], axis=-1), _np.stack([_zero + (-_x1*_x114 + _x114*_x2 + _x114 - _x17 + _x2*_x27 + _x27 - _x28 + _x3 - _x4 + _x70), _zero + (0), _zero + (2*1j*A1*A2*lambda_a*w + 2*1j*A1*A2*lambda_x*w + 2*A1*A2 + 2*A1*_x6 + 2*1j*A1*lambda_beta*w + A3*_x6 + _x101 - _x114*_x8 - _x115*_x20 - _x116*_x20 - _x116*_x64 - _x117 - _x34 - _x46 - _x49 - _x51*_x78 - _x51 - _x53 + 2*_x6 - _x67 + 1j*_x7*lambda_a*w + 1j*_x7*lambda_x*w + _x7 - _x70*_x78 - _x70 - _x71 - _x72 - _x8 + 2*1j*lambda_beta*w), _zero + (0), _zero + (2*A2*_x6 + 2*1j*A2*lambda_beta*w - _x101*_x52 - _x101*_x78 - _x101 - _x103*_x20 - _x103*_x64 - _x105*_x20 - _x107 - _x110 - _x117 + 1j*_x37*lambda_a*w + 1j*_x37*lambda_x*w + _x37 - _x39 + 1j*_x55*lambda_a + 2*1j*_x55*lambda_beta + 1j*_x55*lambda_x + _x6*_x7 + 2*_x6*lambda_a*lambda_beta + 2*_x6*lambda_beta*lambda_x + _x6 - _x60*_x64 - _x62 - _x90)], axis=-1))
+
+
+def chart_iso_resultant(w, A3):
+    """Stability chart (iso): double-root resultant as a polynomial in ``omega`` for given ``w``.
+
+    Degrees: 1.
+    """
+    _zero = _np.zeros(_np.broadcast(w, A3).shape, dtype=complex)
+    _x0 = w**4
+    _x1 = 2*w**2
+    _x2 = _x0 - _x1 + 1
+    return (_np.stack([_zero + (_x2), _zero + (w*(A3*_x0 - A3*_x1 - _x2))], axis=-1),)
+
+
+def chart_iso_nu2(w, omega, A3):
+    """Stability chart (iso): ``P`` and ``dP/dw`` as polynomials in ``nu^2``.
+
+    Degrees: 2, 2.
+    """
+    _zero = _np.zeros(_np.broadcast(w, omega, A3).shape, dtype=complex)
+    _x0 = w**2
+    _x1 = omega**2
+    _x2 = w**4
+    _x3 = w**3
+    _x4 = 2*_x3
+    return (_np.stack([_zero + (0), _zero + (1 - _x0), _zero + (-A3*_x2 + _x0*_x1 - _x0 - _x1 + _x2 - _x4*omega + 2*omega*w)], axis=-1), _np.stack([_zero + (0), _zero + (-2*w), _zero + (-2*A3*_x4 - 6*_x0*omega + 2*_x1*w + 4*_x3 + 2*omega - 2*w)], axis=-1))
+
+
+def chart_iso_shaft(omega, A3):
+    """Stability chart (iso): ``P`` at ``w = omega`` as a polynomial in ``nu^2`` (shaft-critical).
+
+    Degrees: 2.
+    """
+    _zero = _np.zeros(_np.broadcast(omega, A3).shape, dtype=complex)
+    return (_np.stack([_zero + (0), _zero + (1 - omega**2), _zero + (-A3*omega**4)], axis=-1),)
+
+
+def chart_inf_resultant(w, A3):
+    """Stability chart (inf): double-root resultant as a polynomial in ``omega`` for given ``w``.
+
+    Degrees: 4.
+    """
+    _zero = _np.zeros(_np.broadcast(w, A3).shape, dtype=complex)
+    _x0 = w**8
+    _x1 = w**2
+    _x2 = 4*_x1
+    _x3 = w**4
+    _x4 = w**6
+    _x5 = A3**2
+    return (_np.stack([_zero + (16*_x0 - 16*_x2 + 96*_x3 - 64*_x4 + 16), _zero + (0), _zero + (_x2*(4*A3*_x0 - 8*A3*_x1 + 20*A3*_x3 - 16*A3*_x4 - 4*_x0 + 16*_x1 - 2*_x3*_x5 - 24*_x3 + _x4*_x5 + 16*_x4 - 4)), _zero + (0), _zero + (_x0*_x5*(-2*A3*_x1 + A3*_x3 + 2*_x1 - _x3 - 1))], axis=-1),)
+
+
+def chart_inf_nu2(w, omega, A3):
+    """Stability chart (inf): ``P`` and ``dP/dw`` as polynomials in ``nu^2``.
+
+    Degrees: 2, 2.
+    """
+    _zero = _np.zeros(_np.broadcast(w, omega, A3).shape, dtype=complex)
+    _x0 = w**2
+    _x1 = omega**2
+    _x2 = 2*_x1
+    _x3 = 2*_x0
+    _x4 = w**4
+    _x5 = A3*_x4
+    _x6 = _x1*_x3
+    _x7 = -_x6
+    _x8 = omega**4
+    _x9 = w**6
+    _x10 = 2*w
+    return (_np.stack([_zero + (1 - _x0), _zero + (-_x2 - _x3 + 2*_x4 - _x5 - _x7), _zero + (A3*_x9 - _x0*_x8 + _x1*_x5 + _x2*_x4 + _x4 + _x7 + _x8 - _x9)], axis=-1), _np.stack([_zero + (-_x10), _zero + (4*w*(-A3*_x0 + _x1 + _x3 - 1)), _zero + (_x10*(A3*_x6 + 4*_x0*_x1 - _x2 + _x3 - 3*_x4 + 3*_x5 - _x8))], axis=-1))
+
+
+def chart_inf_shaft(omega, A3):
+    """Stability chart (inf): ``P`` at ``w = omega`` as a polynomial in ``nu^2`` (shaft-critical).
+
+    Degrees: 2.
+    """
+    _zero = _np.zeros(_np.broadcast(omega, A3).shape, dtype=complex)
+    _x0 = omega**2
+    return (_np.stack([_zero + (1 - _x0), _zero + (_x0*(-A3*_x0 + 4*_x0 - 4)), _zero + (2*A3*omega**6)], axis=-1),)
+
+
+def chart_zero_resultant(w, A3):
+    """Stability chart (zero): double-root resultant as a polynomial in ``omega`` for given ``w``.
+
+    Degrees: 4.
+    """
+    _zero = _np.zeros(_np.broadcast(w, A3).shape, dtype=complex)
+    _x0 = w**8
+    _x1 = w**2
+    _x2 = w**4
+    _x3 = w**6
+    _x4 = 16*_x3
+    _x5 = 4*_x0
+    _x6 = A3*_x2
+    _x7 = A3**2
+    _x8 = _x2*_x7
+    _x9 = 4*_x1
+    _x10 = 2*_x1
+    return (_np.stack([_zero + (-16*_x0 + 64*_x1 - 96*_x2 + 64*_x3 - 16), _zero + (0), _zero + (_x9*(-8*A3*_x0 + 24*A3*_x1 + 32*A3*_x3 - 4*A3 - 7*_x1*_x7 - 16*_x1 + 24*_x2 - _x4*_x7 - _x4 + _x5*_x7 + _x5 - 44*_x6 + 20*_x8 + 4)), _zero + (0), _zero + (_x8*(A3*_x9 - A3 - _x10*_x7 - _x10 + _x2 - 2*_x6 + _x8 + 1))], axis=-1),)
+
+
+def chart_zero_nu2(w, omega, A3):
+    """Stability chart (zero): ``P`` and ``dP/dw`` as polynomials in ``nu^2``.
+
+    Degrees: 2, 2.
+    """
+    _zero = _np.zeros(_np.broadcast(w, omega, A3).shape, dtype=complex)
+    _x0 = w**2
+    _x1 = omega**2
+    _x2 = 2*_x1
+    _x3 = 2*_x0
+    _x4 = w**4
+    _x5 = 2*_x4
+    _x6 = A3*_x0
+    _x7 = _x1*_x3
+    _x8 = w**6
+    _x9 = omega**4
+    _x10 = A3*_x4
+    _x11 = A3**2
+    _x12 = _x1*_x6
+    _x13 = A3*_x1
+    _x14 = 2*w
+    _x15 = 4*_x0
+    _x16 = 3*_x4
+    return (_np.stack([_zero + (_x0 - 1), _zero + (A3*_x5 + _x2 + _x3 - _x5 - _x6 - _x7), _zero + (-2*A3*_x8 + _x0*_x9 - _x1*_x5 + _x10 + _x11*_x8 + _x12 - _x13*_x5 - _x4 + _x7 + _x8 - _x9)], axis=-1), _np.stack([_zero + (_x14), _zero + (_x14*(4*A3*_x0 - A3 - _x15 - _x2 + 2)), _zero + (_x14*(A3*_x3 - _x1*_x15 - 6*_x10 + _x11*_x16 - 4*_x12 + _x13 + _x16 + _x2 - _x3 + _x9))], axis=-1))
+
+
+def chart_zero_shaft(omega, A3):
+    """Stability chart (zero): ``P`` at ``w = omega`` as a polynomial in ``nu^2`` (shaft-critical).
+
+    Degrees: 2.
+    """
+    _zero = _np.zeros(_np.broadcast(omega, A3).shape, dtype=complex)
+    _x0 = omega**2
+    _x1 = -4*_x0
+    _x2 = A3*_x0
+    return (_np.stack([_zero + (_x0 - 1), _zero + (_x0*(-A3 + _x1 + 2*_x2 + 4)), _zero + (A3*omega**4*(_x1 + _x2 + 2))], axis=-1),)

@@ -16,6 +16,7 @@ import sympy as sp
 
 from . import symbols as S
 from .determinant import characteristic_polynomial, isotropic_factor
+from .charts import CHART_CASES, boundary_resultant, chart_polynomial
 from .rotating import rotating_polynomial
 
 TARGET = Path(__file__).resolve().parent.parent / "_generated" / "polynomials.py"
@@ -24,6 +25,8 @@ FIXED_ARGS = (S.omega, S.A1, S.A2, S.A3, S.mu, S.lambda_x, S.lambda_y, S.lambda_
 ROT_ARGS = (S.omega, S.A1, S.A2, S.A3, S.lambda_x, S.lambda_beta, S.lambda_a)
 STATIC_ARGS = (S.A1, S.A2, S.A3, S.mu)
 STATIC_ROT_ARGS = (S.A1, S.A2, S.A3)
+OMEGA_ARGS = (S.w, S.A1, S.A2, S.A3, S.mu, S.lambda_x, S.lambda_y, S.lambda_beta, S.lambda_a)
+OMEGA_ISO_ARGS = (S.w, S.A1, S.A2, S.A3, S.lambda_x, S.lambda_beta, S.lambda_a)
 UNDAMPED = {S.lambda_x: 0, S.lambda_y: 0, S.lambda_beta: 0, S.lambda_a: 0}
 
 
@@ -81,6 +84,23 @@ def specs() -> list[Spec]:
             Spec(f"shaft_critical_{nb}",
                  f"Undamped {nb}-blade determinant at ``w_a = 0`` as a polynomial in ``omega`` (eq. 38).",
                  (sp.expand(rp.subs(UNDAMPED).subs(S.w, 0)),), S.omega, STATIC_ROT_ARGS),
+        ]
+    for nm, parts, args in (("isotropic_omega", (iso,), OMEGA_ISO_ARGS), ("fixed_frame_omega", (f0, f1), OMEGA_ARGS)):
+        out.append(Spec(nm, f"Coefficients of :func:`{nm[:-6]}` as polynomials in ``omega`` for given ``w`` "
+                        "(Coleman's real and imaginary equations, Figs. 7-9).", parts, S.omega, args))
+    for case in CHART_CASES:
+        P = chart_polynomial(case)
+        Pw = sp.diff(P, S.w)
+        out += [
+            Spec(f"chart_{case}_resultant",
+                 f"Stability chart ({case}): double-root resultant as a polynomial in ``omega`` for given ``w``.",
+                 (boundary_resultant(case),), S.omega, (S.w, S.A3)),
+            Spec(f"chart_{case}_nu2",
+                 f"Stability chart ({case}): ``P`` and ``dP/dw`` as polynomials in ``nu^2``.",
+                 (P, Pw), S.nu2, (S.w, S.omega, S.A3), (2, 2)),
+            Spec(f"chart_{case}_shaft",
+                 f"Stability chart ({case}): ``P`` at ``w = omega`` as a polynomial in ``nu^2`` (shaft-critical).",
+                 (sp.expand(P.subs(S.w, S.omega)),), S.nu2, (S.omega, S.A3), (2,)),
         ]
     return out
 

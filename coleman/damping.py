@@ -1,0 +1,90 @@
+"""Damping that removes the self-excited range (report p. 31, Fig. 10).
+
+* Exact: the least damping at which the largest growth rate, taken over all
+  rotor speeds, just reaches zero (Brent's method on that maximum).
+* The report's approximate criterion: the real equation must pass through
+  ``w_f = 1`` at the speed where the uncoupled lag line ``w_f = omega - nu``
+  meets the pylon line ``w_f = 1``.
+
+Damping enters as one scale ``lam`` applied to a fixed pattern of damping
+ratios (for example ``lambda_x = lambda_beta = lam``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .critical import growth_rate, maximise_growth
+from .polynomial import CharacteristicPolynomial
+from .rotor import Rotor
+
+__all__ = ["max_growth_over_speed", "exact_required_damping", "approximate_required_damping"]
+
+
+def _scaled(rotor: Rotor, pattern: dict, lam: float) -> Rotor:
+    return rotor.replace(**{k: v * lam for k, v in pattern.items()})
+
+
+def max_growth_over_speed(rotor: Rotor, omega_max: float = 4.0, points: int = 801) -> float:
+    """Largest growth rate over ``0 < omega <= omega_max`` (grid, then Brent on the peak)."""
+    poly = CharacteristicPolynomial(rotor)
+    om = np.linspace(omega_max / points, omega_max, points)
+    g = growth_rate(poly, om)
+    k = int(np.argmax(g))
+    lo, hi = om[max(k - 1, 0)], om[min(k + 1, points - 1)]
+    return max(float(g[k]), maximise_growth(poly, lo, hi, float(om[k]))[1])
+
+
+def exact_required_damping(rotor: Rotor, pattern: dict | None = None, *, omega_max: float = 4.0,
+                           lam_max: float = 2.0) -> float:
+    """Least damping scale for which no speed up to ``omega_max`` is unstable.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        Undamped parameters (its damping ratios are replaced).
+    pattern : dict
+        Damping ratios at scale 1, default ``{"lambda_x": 1, "lambda_beta": 1}``.
+    lam_max : float
+        Upper end of the search; ``nan`` if even that does not stabilise.
+    """
+    from scipy.optimize import brentq
+
+    pattern = pattern or {"lambda_x": 1.0, "lambda_beta": 1.0}
+    G = lambda lam: max_growth_over_speed(_scaled(rotor, pattern, lam), omega_max)  # noqa: E731
+    if G(lam_max) > 0:
+        return math.nan
+    lo = 1e-6
+    if G(lo) <= 0:
+        return 0.0
+    return brentq(G, lo, lam_max, xtol=1e-10)
+
+
+def approximate_required_damping(rotor: Rotor, pattern: dict | None = None, *, lam_max: float = 2.0) -> float:
+    """The report's approximate criterion (p. 31) for the damping scale.
+
+    The speed is where ``omega - sqrt(A2 + A1 omega^2) = 1``; the damping is the
+    least scale at which the real part of the characteristic equation
+    vanishes at ``w_f = 1`` there.  ``nan`` when no such scale exists below
+    ``lam_max``.
+    """
+    from scipy.optimize import brentq
+
+    pattern = pattern or {"lambda_x": 1.0, "lambda_beta": 1.0}
+    f = lambda om: om - math.sqrt(rotor.A2 + rotor.A1 * om**2) - 1.0  # noqa: E731
+    if rotor.A1 >= 1:
+        return math.nan
+    om_c = brentq(f, 1.0, 1e3)
+
+    def real_part(lam: float) -> float:
+        poly = CharacteristicPolynomial(_scaled(rotor, pattern, lam))
+        return float(poly.evaluate(1.0, om_c).real)
+
+    lams = np.linspace(0.0, lam_max, 401)
+    vals = np.array([real_part(x) for x in lams])
+    k = np.flatnonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) <= 0)
+    if not k.size:
+        return math.nan
+    return brentq(real_part, lams[k[0]], lams[k[0] + 1], xtol=1e-12) if vals[k[0]] != 0 else float(lams[k[0]])
