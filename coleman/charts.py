@@ -244,13 +244,15 @@ def fig11(out, formats, dpi):
     ax = fig.subplots()
     for a, (X, Y) in data.items():
         ax.plot(X, Y, "-k", lw=1.2)
-        ax.annotate(f"{a:g}", (X[-1], Y[-1]), fontsize=8, xytext=(-18, -2), textcoords="offset points")
+        k = int(np.argmin(np.abs(Y - 1.0)))
+        ax.annotate(rf"$A_3={a:g}$" if a == max(data) else f"{a:g}", (X[k], Y[k]), fontsize=8,
+                    xytext=(-30 if a == max(data) else -16, 0), textcoords="offset points")
     ax.axvline(1.0, color="k", ls=(0, (5, 3)), lw=1.0)
     ax.set_xlim(0, 1.05)
     ax.set_ylim(0, 2.5)
     ax.set_xlabel(r"$\omega^2$")
     ax.set_ylabel(r"$\nu^2 = \omega^2 A_1 + A_2$")
-    ax.text(0.55, 2.2, "shaft-critical range\nfrom the curve (labelled $A_3$)\nto $\\omega^2 = 1$ (dashed)",
+    ax.text(0.05, 2.0, "shaft-critical range\nfrom the curve (labelled $A_3$)\nto $\\omega^2 = 1$ (dashed)",
             fontsize=8)
     ax.set_title("Fig. 11  Two blades: beginning of the shaft-critical range, eq. 38\n"
                  r"$(1-\omega^2)\,\nu^2 = 2A_3\,\omega^4$", fontsize=9)

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-__all__ = ["link_points"]
+__all__ = ["link_points", "adaptive_points", "join_segments"]
 
 
 def link_points(t: np.ndarray, x: np.ndarray, y: np.ndarray, gap: float) -> list[np.ndarray]:
@@ -43,3 +43,74 @@ def link_points(t: np.ndarray, x: np.ndarray, y: np.ndarray, gap: float) -> list
         open_ = still_open
         i = j
     return [np.array(s).T for s in segs if len(s) >= 3]
+
+
+def _padded(ct: np.ndarray, cx: np.ndarray, cy: np.ndarray, tt: np.ndarray, k: int) -> np.ndarray:
+    """Points grouped by parameter: ``(len(tt), k, 2)``, NaN where a value has fewer points."""
+    order = np.lexsort((cx, ct))
+    ct, cx, cy = ct[order], cx[order], cy[order]
+    grp = np.searchsorted(tt, ct)
+    rank = np.arange(ct.size) - np.searchsorted(ct, ct, side="left")
+    out = np.full((tt.size, max(k, int(rank.max()) + 1 if rank.size else 1), 2), np.nan)
+    out[grp, rank, 0] = cx
+    out[grp, rank, 1] = cy
+    return out
+
+
+def adaptive_points(candidates, t0: np.ndarray, step: float, passes: int = 30, floor: float = 1e-8):
+    """Exact curve points on a parameter grid refined until neighbours are within ``step``.
+
+    ``candidates(t)`` returns ``(t, x, y)`` arrays of every exact point at the
+    parameters ``t``.  Between neighbouring parameter values every point must
+    have a partner within ``step`` in the other set; otherwise the interval
+    is bisected (vectorised over all intervals).  Near a fold, where two
+    roots merge and leave the real axis, this bisects down to the fold
+    (to a relative ``floor`` in the parameter).
+    """
+    t = np.unique(t0)
+    P = _padded(*candidates(t), t, 1)
+    for _ in range(passes):
+        A, B = P[:-1], P[1:]
+        d = np.hypot(A[:, :, None, 0] - B[:, None, :, 0], A[:, :, None, 1] - B[:, None, :, 1])
+        d = np.where(np.isnan(d), np.inf, d)          # padding has no partner
+        a_to_b = np.where(np.isnan(A[:, :, 0]), -np.inf, d.min(axis=2))
+        b_to_a = np.where(np.isnan(B[:, :, 0]), -np.inf, d.min(axis=1))
+        mismatch = np.maximum(a_to_b.max(axis=1), b_to_a.max(axis=1))
+        split = (mismatch > step) & (np.diff(t) > floor * np.maximum(1.0, np.abs(t[:-1])))
+        if not split.any():
+            break
+        mids = 0.5 * (t[:-1][split] + t[1:][split])
+        Q = _padded(*candidates(mids), mids, P.shape[1])
+        if Q.shape[1] > P.shape[1]:
+            P = np.concatenate([P, np.full((P.shape[0], Q.shape[1] - P.shape[1], 2), np.nan)], axis=1)
+        t = np.concatenate([t, mids])
+        P = np.concatenate([P, Q])
+        order = np.argsort(t, kind="stable")
+        t, P = t[order], P[order]
+    ok = ~np.isnan(P[:, :, 0])
+    tt = np.broadcast_to(t[:, None], ok.shape)[ok]
+    return tt, P[:, :, 0][ok], P[:, :, 1][ok]
+
+
+def join_segments(segs: list[np.ndarray], gap: float) -> list[np.ndarray]:
+    """Join segments whose ends meet (the two halves of a fold)."""
+    segs = list(segs)
+    merged = True
+    while merged:
+        merged = False
+        for i in range(len(segs)):
+            for j in range(i + 1, len(segs)):
+                a, b = segs[i], segs[j]
+                for ra, rb in ((False, False), (False, True), (True, False), (True, True)):
+                    A = a[:, ::-1] if ra else a
+                    B = b[:, ::-1] if rb else b
+                    if np.hypot(*(A[1:, -1] - B[1:, 0])) < gap:
+                        segs[i] = np.concatenate([A, B], axis=1)
+                        del segs[j]
+                        merged = True
+                        break
+                if merged:
+                    break
+            if merged:
+                break
+    return segs

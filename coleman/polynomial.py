@@ -49,17 +49,20 @@ def batched_roots(c: np.ndarray) -> np.ndarray:
     """Roots of many polynomials of equal degree at once (companion eigenvalues).
 
     ``c`` has shape ``(N, d + 1)`` with nonzero leading coefficients; returns
-    ``(N, d)``.
+    ``(N, d)`` complex.
     """
-    c = np.asarray(c, dtype=complex)
+    c = np.asarray(c)
+    if np.iscomplexobj(c) and not np.any(c.imag):
+        c = c.real  # undamped: real companion matrices, about 3x faster in LAPACK
+    c = c.astype(complex if np.iscomplexobj(c) else float)
     d = c.shape[-1] - 1
     if d == 0:
         return np.zeros(c.shape[:-1] + (0,), dtype=complex)
-    comp = np.zeros(c.shape[:-1] + (d, d), dtype=complex)
+    comp = np.zeros(c.shape[:-1] + (d, d), dtype=c.dtype)
     comp[..., 0, :] = -c[..., 1:] / c[..., :1]
     idx = np.arange(d - 1)
     comp[..., idx + 1, idx] = 1.0
-    return np.linalg.eigvals(comp)
+    return np.linalg.eigvals(comp).astype(complex)
 
 
 def _pad(c: np.ndarray, degree: int) -> np.ndarray:

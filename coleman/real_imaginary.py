@@ -16,7 +16,7 @@ import numpy as np
 
 from ._generated import polynomials as gen
 from .analysis import stability
-from .curves import link_points
+from .curves import adaptive_points, join_segments, link_points
 from .errors import ParameterError
 from .polynomial import CharacteristicPolynomial, batched_roots
 from .rotor import Rotor
@@ -79,7 +79,7 @@ def _real_roots(c: np.ndarray, w: np.ndarray, omega_max: float):
 
 
 def real_imaginary_curves(rotor: Rotor, omega_max: float = 3.0, w_max: float = 2.0,
-                          samples: int = 20000) -> RealImaginaryCurves:
+                          samples: int = 800) -> RealImaginaryCurves:
     """Real and imaginary equations of eq. 31/32 for a damped rotor (Figs. 7-9).
 
     Parameters
@@ -94,13 +94,15 @@ def real_imaginary_curves(rotor: Rotor, omega_max: float = 3.0, w_max: float = 2
     if rotor.blades < 3:
         raise ParameterError("blades", rotor.blades, "the real/imaginary construction uses eq. 31 (n >= 3)")
     poly = CharacteristicPolynomial(rotor)
-    w = np.linspace(-w_max, w_max, samples)
-    c = _omega_polynomials(poly, w)
-    gap = 0.05 * max(omega_max, w_max)
+    step = 0.01 * max(omega_max, w_max)
     curves = []
-    for part in (c.real, c.imag):
-        ww, om = _real_roots(part, w, omega_max)
-        curves.append(link_points(ww, om, ww, gap))
+    for part in (np.real, np.imag):
+        def points(w, part=part):
+            ww, om = _real_roots(part(_omega_polynomials(poly, w)), w, 1.2 * omega_max)
+            return ww, om, ww
+
+        t, om, ww = adaptive_points(points, np.linspace(-w_max, w_max, samples), step)
+        curves.append(join_segments(link_points(t, om, ww, 2 * step), 2 * step))
     res = stability(rotor, omega_max)
     inter = [(b.omega, b.frequency) for r in res.unstable_ranges for b in (r.start, r.end) if b is not None]
     return RealImaginaryCurves(rotor, curves[0], curves[1], inter, float(omega_max))

@@ -28,7 +28,7 @@ import numpy as np
 
 from ._generated import polynomials as gen
 from .errors import ParameterError
-from .curves import link_points as _link
+from .curves import adaptive_points, join_segments, link_points
 from .polynomial import batched_roots
 
 __all__ = ["ChartCurve", "StabilityChart", "stability_chart", "two_blade_chart", "REPORT_A3"]
@@ -119,75 +119,6 @@ class ChartCurve:
         return sorted(out)
 
 
-def _adaptive(candidates, t0: np.ndarray, step: float, passes: int = 24):
-    """Exact curve points on a parameter grid refined until neighbours are within ``step``.
-
-    Between neighbouring parameter values every point must have a partner
-    within ``step`` in the other set; otherwise the interval is bisected.
-    Near a fold (where two roots merge and leave the real axis) this bisects
-    down to the fold itself.  Only intervals that changed are re-examined.
-    """
-    pts: dict[float, np.ndarray] = {}
-
-    def add(tt: np.ndarray) -> None:
-        ct, cx, cy = candidates(tt)
-        order = np.argsort(ct, kind="stable")
-        ct, xy = ct[order], np.stack([cx[order], cy[order]], axis=-1)
-        keys, start = np.unique(ct, return_index=True)
-        groups = np.split(xy, start[1:]) if len(keys) else []
-        empty = np.zeros((0, 2))
-        pts.update({float(v): empty for v in tt})
-        pts.update({float(k): g for k, g in zip(keys, groups)})
-
-    def bad(u: float, v: float) -> bool:
-        A, B = pts[u], pts[v]
-        if not (A.shape[0] or B.shape[0]) or v - u <= 1e-12 * max(1.0, abs(u)):
-            return False
-        if not (A.shape[0] and B.shape[0]):
-            return True
-        d = np.hypot(A[:, None, 0] - B[None, :, 0], A[:, None, 1] - B[None, :, 1])
-        return max(d.min(axis=1).max(), d.min(axis=0).max()) > step
-
-    t = np.unique(t0)
-    add(t)
-    todo = [(float(u), float(v)) for u, v in zip(t[:-1], t[1:])]
-    for _ in range(passes):
-        split = [(u, v) for u, v in todo if bad(u, v)]
-        if not split:
-            break
-        mids = np.array([0.5 * (u + v) for u, v in split])
-        add(mids)
-        todo = [iv for (u, v), m in zip(split, mids) for iv in ((u, float(m)), (float(m), v))]
-    keys = sorted(pts)
-    tt = np.concatenate([np.full(len(pts[k]), k) for k in keys])
-    xy = np.concatenate([pts[k] for k in keys])
-    return tt, xy[:, 0], xy[:, 1]
-
-
-def _join(segs: list[np.ndarray], gap: float) -> list[np.ndarray]:
-    """Join segments whose ends meet (the two halves of a fold)."""
-    segs = list(segs)
-    merged = True
-    while merged:
-        merged = False
-        for i in range(len(segs)):
-            for j in range(i + 1, len(segs)):
-                a, b = segs[i], segs[j]
-                for ra, rb in ((False, False), (False, True), (True, False), (True, True)):
-                    A = a[:, ::-1] if ra else a
-                    B = b[:, ::-1] if rb else b
-                    if np.hypot(*(A[1:, -1] - B[1:, 0])) < gap:
-                        segs[i] = np.concatenate([A, B], axis=1)
-                        del segs[j]
-                        merged = True
-                        break
-                if merged:
-                    break
-            if merged:
-                break
-    return segs
-
-
 def _shaft_points(case: str, A3: float, om: np.ndarray) -> np.ndarray:
     c = getattr(gen, f"chart_{case}_shaft")(om, A3)[0].real
     a, b, cc = c[:, 0], c[:, 1], c[:, 2]
@@ -246,7 +177,7 @@ class StabilityChart:
 
 
 def stability_chart(s: float, A3_values=REPORT_A3, *, x_max: float = 5.0, y_max: float = 5.0,
-                    samples: int = 1500) -> StabilityChart:
+                    samples: int = 600) -> StabilityChart:
     """Compute the stability chart for ``s = 1``, ``inf`` or ``0`` (report Figs. 4, 5, 6).
 
     Parameters
@@ -292,8 +223,8 @@ def stability_chart(s: float, A3_values=REPORT_A3, *, x_max: float = 5.0, y_max:
                 keep = (x_ <= 1.5 * x_max) & (y_ <= 1.5 * y_max)   # a little beyond the chart's edge
                 return t_[keep], x_[keep], y_[keep]
 
-            t, x, y = _adaptive(boxed, params, step)
-            segs = _join(_link(t, x, y, 2 * step), 2 * step)
+            t, x, y = adaptive_points(boxed, params, step)
+            segs = join_segments(link_points(t, x, y, 2 * step), 2 * step)
             curves.append(ChartCurve(float(a3), kind, segs, case))
     return StabilityChart(float(s), curves, float(x_max), float(y_max))
 

@@ -18,8 +18,12 @@ import coleman.fileio as fileio  # noqa: E402
 from coleman.charts import regenerate  # noqa: E402
 from coleman.fileio import atomic_write  # noqa: E402
 
+STEMS = ("fig02_whirl_speeds", "fig03_complex_frequency", "fig04_chart_s1", "fig05_chart_s_inf", "fig06_chart_s0",
+         "fig07_real_imaginary_s1", "fig08_real_imaginary_s_inf", "fig09_real_imaginary_s1_light",
+         "fig10_required_damping", "fig11_two_blade_chart")
+DATA = tuple(f"{s}.csv" for s in STEMS) + tuple(f"{s}_line_AB.json" for s in STEMS[2:5])
+PNGS = tuple(f"{s}.png" for s in STEMS)
 CSVS = ("fig02_whirl_speeds.csv", "fig03_complex_frequency.csv")
-PNGS = ("fig02_whirl_speeds.png", "fig03_complex_frequency.png")
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 # worked example (README): shaft-critical speed and the ends of the unstable range, per w_r
 OMEGA_SHAFT_CRITICAL = 0.882592
@@ -38,18 +42,18 @@ def _read_csv(path: Path) -> tuple[list[str], list[list[float]]]:
 
 @pytest.fixture(scope="module")
 def charts(tmp_path_factory):
-    """Two API runs into separate folders: (folder, written paths) each."""
+    """Two API runs into separate folders (images once, data twice): (folder, written paths) each."""
     runs = []
-    for name in ("first", "second"):
+    for name, fmt in (("first", "png,csv"), ("second", "csv")):
         out = tmp_path_factory.mktemp(name) / "charts"  # created by regenerate
-        runs.append((out, regenerate(out, formats="png,csv", dpi=60, progress=False)))
+        runs.append((out, regenerate(out, formats=fmt, dpi=60, progress=False)))
     return runs
 
 
-def test_regenerate_writes_fig02_fig03_png_and_csv(charts):
+def test_regenerate_writes_every_figure_image_and_data(charts):
     out, written = charts[0]
-    assert sorted(p.name for p in out.iterdir()) == sorted(CSVS + PNGS)
-    assert sorted(Path(p) for p in written) == sorted(out / n for n in CSVS + PNGS)
+    assert sorted(p.name for p in out.iterdir()) == sorted(DATA + PNGS)
+    assert sorted(Path(p) for p in written) == sorted(out / n for n in DATA + PNGS)
     for name in PNGS:
         assert (out / name).read_bytes().startswith(PNG_SIGNATURE), name
     for name in CSVS:
@@ -58,9 +62,9 @@ def test_regenerate_writes_fig02_fig03_png_and_csv(charts):
         assert all(len(r) == len(header) for r in rows), name
 
 
-def test_regenerate_csv_is_deterministic(charts):
+def test_regenerate_data_is_deterministic(charts):
     (a, _), (b, _) = charts
-    for name in CSVS:
+    for name in DATA:
         assert (a / name).read_bytes() == (b / name).read_bytes(), name
 
 
@@ -73,7 +77,8 @@ def test_regenerate_script_matches_api(charts, tmp_path):
     out = tmp_path / "script"
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])]))
     proc = subprocess.run([sys.executable, "charts/regenerate.py", "--out", str(out), "--format", "csv",
-                           "--no-progress"], capture_output=True, text=True, cwd=ROOT, env=env, timeout=300)
+                           "--only", "2,3", "--no-progress"], capture_output=True, text=True, cwd=ROOT, env=env,
+                          timeout=300)
     assert proc.returncode == 0, proc.stderr
     assert sorted(p.name for p in out.iterdir()) == sorted(CSVS)  # csv only: no images
     api, _ = charts[0]

@@ -455,3 +455,11 @@ def test_points_zero_is_rejected_not_defaulted(capsys):
 
     assert main(["stability", "--A1", "0.07", "--A2", "0.22", "--A3", "0.1", "--points", "0"]) == 2
     assert "points" in capsys.readouterr().err
+
+
+def test_charts_only_rejects_unknown_figure(tmp_path, capsys):
+    from coleman.cli import main
+
+    assert main(["charts", "--out", str(tmp_path / "o"), "--only", "4,99", "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "only" in err[0] and "99" in err[0]
