@@ -20,7 +20,7 @@ from .results import SELF_EXCITED, SHAFT_CRITICAL, StabilityResult, UnstableRang
 from .rotor import Rotor
 from .tracking import track_roots
 
-__all__ = ["stability", "whirl_speeds", "MAX_POINTS"]
+__all__ = ["stability", "whirl_speeds", "critical_speeds", "unstable_ranges_on_grid", "MAX_POINTS"]
 
 MAX_POINTS = 100_000
 """Largest speed grid a caller may request (bounds the work of one call)."""
@@ -66,6 +66,57 @@ def whirl_speeds(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0
     return WhirlSpeeds(om, _to_fixed(poly, roots, om), rotor, growth_tolerance(rotor.damped))
 
 
+def unstable_ranges_on_grid(poly: CharacteristicPolynomial, om: np.ndarray, g: np.ndarray) -> list[UnstableRange]:
+    """Unstable ranges from growth rates ``g`` on the speed grid ``om``, each end refined exactly.
+
+    See :func:`coleman.critical.refine_boundary` for the refinement and
+    :func:`coleman.critical.growth_tolerance` for the verdict.
+    """
+    rotor = poly.rotor
+    unstable = g > growth_tolerance(rotor.damped)
+    ranges = []
+    i = 0
+    N = len(om)
+    while i < N:
+        if not unstable[i]:
+            i += 1
+            continue
+        j = i
+        while j + 1 < N and unstable[j + 1]:
+            j += 1
+        start = refine_boundary(poly, om[i - 1], om[i]) if i > 0 else None
+        end = refine_boundary(poly, om[j + 1], om[j]) if j + 1 < N else None
+        lo = start.omega if start else om[i]
+        hi = end.omega if end else om[j]
+        seed = om[i + int(np.argmax(g[i:j + 1]))]
+        om_w, gmax, root = maximise_growth(poly, lo, hi, seed)
+        w_f = root if poly.frame == "fixed" else root + om_w
+        if poly.frame == "rotating":
+            start = replace(start, frequency=start.frequency + start.omega) if start else None
+            end = replace(end, frequency=end.frequency + end.omega) if end else None
+        w_a = w_f - om_w
+        kind = SHAFT_CRITICAL if rotor.blades <= 2 and abs(w_a.real) <= 1e-6 * (1 + abs(w_a)) else SELF_EXCITED
+        ranges.append(UnstableRange(kind, start, end, float(gmax), float(om_w), float(w_f.real), float(w_a.real)))
+        i = j + 1
+    return ranges
+
+
+def critical_speeds(rotor: Rotor, omega_max: float, *, omega_min: float = 0.0,
+                    points: int = 401) -> tuple[list[float], list[UnstableRange]]:
+    """Shaft-critical speeds and unstable ranges without tracking the branches (fast path).
+
+    The same root-finding as :func:`stability`, bracketed on a uniform speed
+    grid of ``points`` (vectorised growth rates) instead of the adaptive
+    tracking grid.  Used by the design queries, which call it many times.
+    """
+    _check_range(omega_min, omega_max, points)
+    poly = CharacteristicPolynomial(rotor)
+    sc = [w for w in shaft_critical_speeds(poly, omega_max) if w >= omega_min]
+    om = np.union1d(np.linspace(omega_min, omega_max, points), [w for w in sc if w > omega_min])
+    g = np.max(-poly.roots(om).imag, axis=1)
+    return sc, unstable_ranges_on_grid(poly, om, g)
+
+
 def stability(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, points: int = 401) -> StabilityResult:
     """Shaft-critical speeds, point E and unstable ranges of a rotor.
 
@@ -104,32 +155,7 @@ def stability(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, p
     pe = [w for w in point_e_speeds(poly, omega_max) if w >= omega_min]
     om, roots = track_roots(poly, omega_min, omega_max, points=points, extra=sc + pe,
                             max_points=max(20_000, 4 * points))
-    g = np.max(-roots.imag, axis=1)
-    unstable = g > growth_tolerance(rotor.damped)
-    ranges = []
-    i = 0
-    N = len(om)
-    while i < N:
-        if not unstable[i]:
-            i += 1
-            continue
-        j = i
-        while j + 1 < N and unstable[j + 1]:
-            j += 1
-        start = refine_boundary(poly, om[i - 1], om[i]) if i > 0 else None
-        end = refine_boundary(poly, om[j + 1], om[j]) if j + 1 < N else None
-        lo = start.omega if start else om[i]
-        hi = end.omega if end else om[j]
-        seed = om[i + int(np.argmax(g[i:j + 1]))]
-        om_w, gmax, root = maximise_growth(poly, lo, hi, seed)
-        w_f = root if poly.frame == "fixed" else root + om_w
-        if poly.frame == "rotating":
-            start = replace(start, frequency=start.frequency + start.omega) if start else None
-            end = replace(end, frequency=end.frequency + end.omega) if end else None
-        w_a = w_f - om_w
-        kind = SHAFT_CRITICAL if rotor.blades <= 2 and abs(w_a.real) <= 1e-6 * (1 + abs(w_a)) else SELF_EXCITED
-        ranges.append(UnstableRange(kind, start, end, float(gmax), float(om_w), float(w_f.real), float(w_a.real)))
-        i = j + 1
+    ranges = unstable_ranges_on_grid(poly, om, np.max(-roots.imag, axis=1))
     extra = sc + pe + [b.omega for r in ranges for b in (r.start, r.end) if b is not None]
     whirl = whirl_speeds(rotor, omega_max, omega_min=omega_min, points=points, extra=extra)
     return StabilityResult(rotor, (float(omega_min), float(omega_max)), sc, pe, ranges, whirl)

@@ -156,6 +156,10 @@ def build_parser() -> argparse.ArgumentParser:
     ch.add_argument("--only", help="comma-separated figure numbers, e.g. 4,5,6 (default: all, Figs. 2-11)")
     ch.add_argument("--no-progress", action="store_true", help="no progress bar")
     ch.set_defaults(func=_charts)
+
+    from .cli_design import add_design_parser
+
+    add_design_parser(sub)
     return ap
 
 
@@ -165,6 +169,9 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.func(args)
     except ColemanError as e:
+        print(f"coleman {args.command}: error: {e}", file=sys.stderr)
+        return 2
+    except ValueError as e:  # numeric input rejected by a library call, e.g. a singular fit
         print(f"coleman {args.command}: error: {e}", file=sys.stderr)
         return 2
     except OSError as e:

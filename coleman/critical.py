@@ -62,10 +62,12 @@ def growth_rate(poly: CharacteristicPolynomial, omega) -> np.ndarray:
 def worst_root(poly: CharacteristicPolynomial, omega: float) -> complex:
     """The root with the largest growth rate at ``omega`` (polynomial's frame).
 
-    Of roots with equal growth (a mirrored pair ``w, -conj(w)``) the one with the
-    larger real part is returned.
+    Only roots of the polynomial :meth:`CharacteristicPolynomial.evaluate`
+    uses are candidates (on an isotropic pylon its mirror roots have the same
+    growth rates).  Of roots with equal growth the one with the larger real
+    part is returned.
     """
-    r = poly.roots(np.array([omega]))[0]
+    r = poly.own_roots(np.array([omega]))[0]
     g = -r.imag
     close = np.flatnonzero(g >= g.max() - 1e-9 * (1 + np.abs(r).max()))
     return complex(r[close[np.argmax(r[close].real)]])
@@ -243,7 +245,7 @@ def refine_boundary(poly: CharacteristicPolynomial, om_stable: float, om_unstabl
         om_g = brentq(lambda om: g(om) - shift, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
         # the crossing root: the one nearest the unstable side's worst root (neutral modes that
         # no damper reaches may tie with it on growth at om_g)
-        r_g = poly.roots(np.array([om_g]))[0]
+        r_g = poly.own_roots(np.array([om_g]))[0]
         w_c = complex(r_g[np.argmin(np.abs(r_g - worst_root(poly, om_unstable)))])
         sol = _coleman(poly, w_c.real, om_g)
         if sol is not None and inside(sol[1]) and abs(sol[1] - om_g) <= 1e-7 * max(1.0, om_g):

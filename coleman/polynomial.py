@@ -132,6 +132,29 @@ class CharacteristicPolynomial:
         """``d/d omega`` of :meth:`coefficients`, same layout."""
         return self._generated(omega, "_domega")
 
+    def coefficients_dparams(self, omega) -> dict[str, np.ndarray]:
+        """``d/d p`` of :meth:`coefficients` for every parameter ``p`` (``n >= 3``; same layout).
+
+        On an isotropic pylon ``lambda_x`` stands for the common pylon damping
+        (``lambda_y = lambda_x``) and ``s``, ``mu`` are not varied.  ``s`` is
+        absent at the exact limits ``s = 0`` and ``s = inf``.
+        """
+        if self.frame != "fixed":
+            raise ValueError("parameter derivatives are generated for n >= 3 blades")
+        omega = np.asarray(omega, dtype=float)
+        if self.mirrored:
+            parts = gen.isotropic_dparams(*self._args(omega))
+            return dict(zip(("A1", "A2", "A3", "lambda_x", "lambda_beta", "lambda_a"), parts))
+        parts = gen.fixed_frame_dparams(*self._args(omega))
+        names = ("A1", "A2", "A3", "mu", "lambda_x", "lambda_y", "lambda_beta", "lambda_a")
+        out = {n: self.combine_s((parts[2 * k], parts[2 * k + 1])) for k, n in enumerate(names)}
+        s = self.rotor.s
+        if 0.0 < s < math.inf:
+            d0, d1 = gen.fixed_frame(*self._args(omega))
+            deg = d0.shape[-1] - 1
+            out["s"] = -_pad(d0, deg) / s**2 if s > 1.0 else _pad(d1, deg)
+        return out
+
     @property
     def deflation(self) -> int:
         """Number of roots at exactly ``0`` removed (neutral rigid-body modes)."""
@@ -149,14 +172,18 @@ class CharacteristicPolynomial:
             c = c[..., : c.shape[-1] - k]
         return c / c[..., :1]
 
+    def own_roots(self, omega) -> np.ndarray:
+        """Roots of the polynomial that :meth:`evaluate` uses (eq. 32 alone on an isotropic pylon)."""
+        omega = np.atleast_1d(np.asarray(omega, dtype=float))
+        return batched_roots(self.reduced_coefficients(omega))
+
     def roots(self, omega) -> np.ndarray:
         """Whirl speeds at each ``omega`` in this polynomial's own frame, ``(N, d)``.
 
         All roots of eq. 31 (or of the rotating-frame determinant), including
         the mirror roots of eq. 32 on an isotropic pylon.
         """
-        omega = np.atleast_1d(np.asarray(omega, dtype=float))
-        r = batched_roots(self.reduced_coefficients(omega))
+        r = self.own_roots(omega)
         return np.concatenate([r, -np.conj(r)], axis=-1) if self.mirrored else r
 
     @property

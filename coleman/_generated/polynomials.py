@@ -505,6 +505,173 @@ def shaft_critical_2(A1, A2, A3):
     return (_np.stack([_zero + (A1*(A1 + _x0)), _zero + (0), _zero + (2*A1*A2 - 2*A1*A3 + 2*A2*A3 - 2*_x1), _zero + (0), _zero + (-4*A1*A2 - A2*_x0 + _x1 + _x2), _zero + (0), _zero + (2*A2*(A1 - A2)), _zero + (0), _zero + (_x2)], axis=-1),)
 
 
+def isotropic_dparams(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
+    """``d/d p`` of :func:`isotropic` for p in A1, A2, A3, lambda_x, lambda_beta, lambda_a.
+
+    Degrees: 4, 4, 4, 4, 4, 4.
+    """
+    _zero = _np.zeros(_np.broadcast(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a).shape, dtype=complex)
+    _x0 = omega**2
+    _x1 = lambda_a + lambda_x
+    _x2 = 1j*_x1
+    _x3 = -1j*lambda_a*omega + 1
+    _x4 = -1j
+    _x5 = lambda_beta*omega
+    _x6 = 1j*_x0
+    _x7 = A1*_x6 + 1j*A2
+    _x8 = _x5 - _x6 + _x7
+    _x9 = lambda_a*omega
+    return (_np.stack([_zero + (0), _zero + (0), _zero + (-_x0), _zero + (_x0*_x2), _zero + (_x0*_x3)], axis=-1), _np.stack([_zero + (0), _zero + (0), _zero + (-1), _zero + (_x2), _zero + (_x3)], axis=-1), _np.stack([_zero + (-1), _zero + (0), _zero + (0), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (_x4), _zero + (-lambda_beta + 2*1j*omega), _zero + (_x8), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (_x4), _zero + (-_x1 + 1j*omega), _zero + (2*_x9 + lambda_x*omega + 1j), _zero + (-omega*(_x9 + 1j))], axis=-1), _np.stack([_zero + (0), _zero + (_x4), _zero + (-lambda_beta + 3*1j*omega), _zero + (2*_x5 - 3*_x6 + _x7), _zero + (-_x8*omega)], axis=-1))
+
+
+def fixed_frame_dparams(omega, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a):
+    """``d/d p`` of :func:`fixed_frame` (D0 then D1 for each p) for p in A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a.
+
+    Degrees: 8, 6, 8, 6, 8, 6, 8, 6, 8, 6, 8, 6, 8, 6, 8, 6.
+    """
+    _zero = _np.zeros(_np.broadcast(omega, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a).shape, dtype=complex)
+    _x0 = omega**2
+    _x1 = 2*mu
+    _x2 = A3*mu
+    _x3 = A3 - _x1 + _x2
+    _x4 = 2*lambda_a
+    _x5 = _x1*lambda_beta
+    _x6 = _x1*lambda_y
+    _x7 = -A3*_x4 - A3*lambda_x + _x1*lambda_a + _x1*lambda_x - _x2*lambda_y + _x4 + _x5 + _x6
+    _x8 = 1j*_x7
+    _x9 = _x0*_x1
+    _x10 = A2*_x1
+    _x11 = A1*_x0
+    _x12 = _x5*lambda_y
+    _x13 = _x1*_x11 + _x10 + _x12
+    _x14 = _x4*lambda_beta
+    _x15 = lambda_a**2
+    _x16 = 2*_x15
+    _x17 = lambda_a*lambda_beta
+    _x18 = lambda_a*lambda_y
+    _x19 = lambda_beta*lambda_x
+    _x20 = lambda_x*lambda_y
+    _x21 = -A3 + _x1*_x17 + _x1*_x18 + _x1*_x19 + _x1*_x20 + _x1 + _x14 + _x16 + _x4*lambda_x
+    _x22 = _x13 + _x21 - _x9
+    _x23 = _x0*lambda_a
+    _x24 = A2*lambda_a
+    _x25 = A1*_x23
+    _x26 = _x24 + _x25
+    _x27 = -_x23 + _x26
+    _x28 = lambda_y*mu
+    _x29 = A2*_x28
+    _x30 = _x0*_x28
+    _x31 = _x11*_x28
+    _x32 = _x29 - _x30 + _x31
+    _x33 = _x27 + _x32
+    _x34 = _x15*lambda_beta
+    _x35 = A2*mu
+    _x36 = _x23*mu
+    _x37 = _x0*mu
+    _x38 = _x37*lambda_x
+    _x39 = lambda_beta*mu
+    _x40 = _x28 + _x39
+    _x41 = A1*_x36 + A1*_x38 + _x17*lambda_x + _x18*_x39 + _x20*_x39 + _x24*mu + _x34 + _x35*lambda_x + _x40 + lambda_a
+    _x42 = _x0*lambda_a*mu + _x0*lambda_x*mu - _x33 - _x41
+    _x43 = 2*_x0
+    _x44 = 1j*_x43
+    _x45 = A1*_x37 + _x35
+    _x46 = -_x37 + _x45
+    _x47 = A2*lambda_x
+    _x48 = _x11*lambda_x
+    _x49 = _x39*lambda_y
+    _x50 = A2*_x15 + _x11*_x15 + _x17 + _x49
+    _x51 = _x24*_x28 + _x24*lambda_x + _x25*_x28 + _x25*lambda_x + _x28*_x47 + _x28*_x48 + _x50
+    _x52 = _x0*lambda_a*lambda_x + _x0*lambda_a*lambda_y*mu + _x0*lambda_x*lambda_y*mu - _x46 - _x51
+    _x53 = _x0*_x34 + _x33
+    _x54 = A2 + _x11
+    _x55 = -_x0 + _x54
+    _x56 = omega**4
+    _x57 = _x16*_x56
+    _x58 = 2 - A3
+    _x59 = lambda_a + lambda_x
+    _x60 = _x59 + lambda_beta
+    _x61 = _x17 + _x19 + 1
+    _x62 = -_x55 - _x61
+    _x63 = _x0*lambda_x
+    _x64 = _x47 + _x48 + lambda_beta
+    _x65 = -_x63 + _x64
+    _x66 = _x27 + _x65
+    _x67 = 2*1j
+    _x68 = _x0*_x16
+    _x69 = 2*A3 - mu - 1
+    _x70 = _x4 + lambda_x
+    _x71 = A2*_x4
+    _x72 = _x11*_x4
+    _x73 = _x71 + _x72
+    _x74 = _x0*lambda_beta
+    _x75 = _x4*_x74
+    _x76 = A3 - 1
+    _x77 = -A3*lambda_beta
+    _x78 = 2*lambda_beta
+    _x79 = _x59 + _x77 + _x78
+    _x80 = _x78*lambda_y
+    _x81 = A3*_x0
+    _x82 = -A2*A3 - A3*_x11 + _x14 + _x81
+    _x83 = 2*_x19
+    _x84 = 2*A2
+    _x85 = lambda_beta**2
+    _x86 = 2*_x11
+    _x87 = _x43 + _x84 + _x85 + _x86
+    _x88 = _x83 + _x87 + 1
+    _x89 = _x82 + _x88
+    _x90 = A3*lambda_y
+    _x91 = _x14*lambda_y
+    _x92 = _x0*_x4
+    _x93 = _x73 + _x85*lambda_a + _x92
+    _x94 = 2*_x47
+    _x95 = 2*_x63
+    _x96 = _x0*_x78
+    _x97 = A2*_x78 + _x11*_x78 + _x96
+    _x98 = 2*_x48 + _x78 + _x85*lambda_x + _x94 + _x95 + _x97
+    _x99 = _x93 + _x98
+    _x100 = _x85*lambda_y
+    _x101 = _x84*lambda_y
+    _x102 = _x43*lambda_y
+    _x103 = _x86*lambda_y
+    _x104 = _x100 + _x101 + _x102 + _x103
+    _x105 = _x71*lambda_y
+    _x106 = A2*_x14 + _x11*_x14 + _x75
+    _x107 = A2**2
+    _x108 = A1*_x56
+    _x109 = A1**2*_x56
+    _x110 = _x0*_x85
+    _x111 = -_x0*_x84 + _x107 - 2*_x108 + _x109 + _x11*_x84 + _x110 + _x56
+    _x112 = _x111 + _x19*_x43 + _x19*_x84 + _x19*_x86 + _x87
+    _x113 = _x106 + _x112
+    _x114 = A2*_x80 + _x0*_x80 + _x11*_x80
+    _x115 = _x56*lambda_a
+    _x116 = _x23*_x85
+    _x117 = -2*A1*_x56*lambda_a - 2*A2*_x0*lambda_a + _x107*lambda_a + _x109*lambda_a + _x11*_x71 + _x115 + _x116
+    _x118 = -2*A1*_x56*lambda_x - 2*A2*_x0*lambda_x + _x107*lambda_x + _x109*lambda_x + _x47*_x86 + _x56*lambda_x + _x63*_x85 + _x97
+    _x119 = _x117 + _x118
+    _x120 = 1j*_x111
+    _x121 = _x28 + _x5
+    _x122 = _x13 + _x9
+    _x123 = _x122 + _x85*mu
+    _x124 = A2*_x6
+    _x125 = A2*_x5 + _x0*_x6 + _x1*_x74 + _x11*_x5 + _x11*_x6 + _x124 + _x28*_x85
+    _x126 = -2*A1*_x56*mu - 2*A2*_x0*mu + A2*_x12 + _x10*_x11 + _x107*mu + _x109*mu + _x11*_x12 + _x37*_x85 + _x56*mu + _x6*_x74
+    _x127 = -2*A1*_x56*lambda_y*mu - 2*A2*_x0*lambda_y*mu + _x107*_x28 + _x109*_x28 + _x11*_x124 + _x110*_x28 + _x28*_x56
+    _x128 = -1j*_x87
+    _x129 = _x0 + _x54
+    _x130 = -_x129*_x78
+    _x131 = 1j*mu
+    _x132 = _x23 + _x26
+    _x133 = _x0*_x39 + _x132 + _x29 + _x30 + _x31
+    _x134 = _x23*lambda_beta
+    _x135 = 2*A3
+    _x136 = 4*_x17
+    _x137 = 4*_x24
+    _x138 = 4*_x25
+    return (_np.stack([_zero + (0), _zero + (0), _zero + (_x0*_x3), _zero + (_x0*_x8), _zero + (_x0*_x22), _zero + (_x42*_x44), _zero + (_x43*_x52), _zero + (_x44*_x53), _zero + (_x55*_x57)], axis=-1), _np.stack([_zero + (0), _zero + (0), _zero + (_x0*_x58), _zero + (-_x44*_x60), _zero + (_x43*_x62), _zero + (_x44*_x66), _zero + (_x43*_x55)], axis=-1), _np.stack([_zero + (0), _zero + (0), _zero + (_x3), _zero + (_x8), _zero + (_x22), _zero + (_x42*_x67), _zero + (2*_x52), _zero + (_x53*_x67), _zero + (_x55*_x68)], axis=-1), _np.stack([_zero + (0), _zero + (0), _zero + (_x58), _zero + (-_x60*_x67), _zero + (2*_x62), _zero + (_x66*_x67), _zero + (2*_x55)], axis=-1), _np.stack([_zero + (_x69), _zero + (1j*(_x40 + _x70 + lambda_beta)), _zero + (_x14 + _x19 + _x46 + _x49 + _x55 + 1), _zero + (1j*(6*_x0*lambda_a - _x32 - _x65 - _x73)), _zero + (-_x55 + _x75), _zero + (0), _zero + (0), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (1), _zero + (-1j*lambda_beta), _zero + (-_x55), _zero + (0), _zero + (0), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (-_x76), _zero + (1j*(A3*lambda_y - _x79 - lambda_y)), _zero + (A3*lambda_beta*lambda_y - _x18 - _x20 - _x80 - _x89), _zero + (1j*(-A2*_x90 + _x0*_x90 + _x104 - _x11*_x90 + _x83*lambda_y + _x91 + _x99 + lambda_y)), _zero + (_x105 + _x113 + _x114 + _x18*_x85 + _x20*_x85 + _x20*_x86 + _x72*lambda_y + _x80 + _x92*lambda_y + _x94*lambda_y + _x95*lambda_y), _zero + (1j*(2*A1*_x56*lambda_y + 2*A2*_x0*lambda_y - A2*_x91 - _x0*_x100 - _x101*_x11 - _x101*_x19 - _x102*_x19 - _x103*_x19 - _x104 - _x107*lambda_y - _x109*lambda_y - _x11*_x91 - _x119 - _x56*lambda_y - _x75*lambda_y)), _zero + (2*A1*_x56*lambda_a*lambda_y + 2*A1*_x56*lambda_x*lambda_y + 2*A2*_x0*lambda_a*lambda_y + 2*A2*_x0*lambda_x*lambda_y - _x100*_x23 - _x100*_x63 - _x103*_x47 - _x105*_x11 - _x107*_x18 - _x107*_x20 - _x109*_x18 - _x109*_x20 - _x111 - _x114 - _x18*_x56 - _x20*_x56), _zero + (_x120*lambda_y), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (0), _zero + (0), _zero + (0), _zero + (0), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (1j*(A3 - mu)), _zero + (-_x121 - _x77 - lambda_a), _zero + (1j*(_x123 + _x82)), _zero + (_x125 + _x93), _zero + (1j*(-_x106 - _x126)), _zero + (-_x117 - _x127), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (1j), _zero + (_x78), _zero + (_x128), _zero + (_x130), _zero + (_x120), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (_x131*_x76), _zero + (-_x79*mu), _zero + (_x131*_x89), _zero + (_x99*mu), _zero + (-_x113*_x131), _zero + (-_x119*mu), _zero + (_x120*mu), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (0), _zero + (0), _zero + (0), _zero + (0), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (1j*_x3), _zero + (-_x7), _zero + (1j*(_x122 + _x21)), _zero + (2*A3*_x23 + 2*_x133 + 2*_x36 + 2*_x38 + 2*_x41), _zero + (-_x67*(_x0*_x49 + _x134 + _x23*_x28 + _x23*_x39 + _x23*lambda_x + _x28*_x63 + _x37 + _x39*_x63 + _x45 + _x51 + _x68)), _zero + (-2*_x133 - 2*_x16*_x74 - 2*_x19*_x23 - 2*_x23*_x49 - 2*_x49*_x63), _zero + (_x44*(_x0*_x15 + _x50)), _zero + (_x57*lambda_beta)], axis=-1), _np.stack([_zero + (0), _zero + (1j*_x58), _zero + (2*_x60), _zero + (-_x67*(_x129 + _x61)), _zero + (-2*_x132 - 2*_x63 - 2*_x64 - 2*_x74), _zero + (_x67*(_x0*_x19 + _x129 + _x134)), _zero + (_x96)], axis=-1), _np.stack([_zero + (0), _zero + (1j*_x69), _zero + (2*A3*lambda_beta - _x121 - _x70 - _x78), _zero + (1j*(-A2*_x135 - _x11*_x135 + _x123 + _x136 + 6*_x81 + _x88)), _zero + (_x125 + _x135*_x74 + _x137 + _x138 + 6*_x23 + _x4*_x85 + _x98), _zero + (1j*(-_x112 - _x126 - 8*_x134 - _x137*lambda_beta - _x138*lambda_beta)), _zero + (-A2*_x138 - _x107*_x4 - _x109*_x4 - 6*_x115 - 4*_x116 - _x118 - _x127), _zero + (1j*(4*A2*_x134 + _x108*_x136 + _x111 + _x136*_x56)), _zero + (_x111*_x92)], axis=-1), _np.stack([_zero + (0), _zero + (1j), _zero + (_x78), _zero + (_x128), _zero + (_x130), _zero + (_x120), _zero + (0)], axis=-1))
+
+
 def isotropic_omega(w, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
     """Coefficients of :func:`isotropic` as polynomials in ``omega`` for given ``w`` (Coleman's real and imaginary equations, Figs. 7-9).
 

@@ -85,6 +85,16 @@ def specs() -> list[Spec]:
                  f"Undamped {nb}-blade determinant at ``w_a = 0`` as a polynomial in ``omega`` (eq. 38).",
                  (sp.expand(rp.subs(UNDAMPED).subs(S.w, 0)),), S.omega, STATIC_ROT_ARGS),
         ]
+    # parameter derivatives for sensitivities (implicit differentiation)
+    iso_p = tuple(p for p in ROT_ARGS if p is not S.omega)
+    fix_p = tuple(p for p in FIXED_ARGS if p is not S.omega)
+    out.append(Spec("isotropic_dparams", "``d/d p`` of :func:`isotropic` for p in "
+                    + ", ".join(str(p) for p in iso_p) + ".",
+                    tuple(sp.diff(iso, p) for p in iso_p), S.w, ROT_ARGS, (sp.degree(iso, S.w),) * len(iso_p)))
+    out.append(Spec("fixed_frame_dparams", "``d/d p`` of :func:`fixed_frame` (D0 then D1 for each p) for p in "
+                    + ", ".join(str(p) for p in fix_p) + ".",
+                    tuple(sp.diff(f, p) for p in fix_p for f in (f0, f1)), S.w, FIXED_ARGS,
+                    (sp.degree(f0, S.w), sp.degree(f1, S.w)) * len(fix_p)))
     for nm, parts, args in (("isotropic_omega", (iso,), OMEGA_ISO_ARGS), ("fixed_frame_omega", (f0, f1), OMEGA_ARGS)):
         out.append(Spec(nm, f"Coefficients of :func:`{nm[:-6]}` as polynomials in ``omega`` for given ``w`` "
                         "(Coleman's real and imaginary equations, Figs. 7-9).", parts, S.omega, args))
