@@ -277,7 +277,7 @@ def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: 
     f = lambda om: -_growth_scalar(poly, om)  # noqa: E731
     best_om, best = seed, -f(seed)
     if b > a:
-        res = minimize_scalar(f, bounds=(a, b), method="bounded", options={"xatol": 1e-12 * max(1.0, b)})
+        res = minimize_scalar(f, bounds=(a, b), method="bounded", options={"xatol": 1e-10 * max(1.0, b)})
         if -res.fun > best:
             best_om, best = float(res.x), float(-res.fun)
     return best_om, best, worst_root(poly, best_om)

@@ -27,10 +27,14 @@ def _scaled(rotor: Rotor, pattern: dict, lam: float) -> Rotor:
     return rotor.replace(**{k: v * lam for k, v in pattern.items()})
 
 
-def max_growth_over_speed(rotor: Rotor, omega_max: float = 4.0, points: int = 801) -> float:
-    """Largest growth rate over ``0 < omega <= omega_max`` (grid, then Brent on the peak)."""
+def max_growth_over_speed(rotor: Rotor, omega_max: float = 4.0, points: int = 401, *,
+                          omega_min: float | None = None) -> float:
+    """Largest growth rate over ``omega_min <= omega <= omega_max`` (grid, then Brent on the peak).
+
+    ``omega_min`` defaults to ``omega_max / points``, just above zero.
+    """
     poly = CharacteristicPolynomial(rotor)
-    om = np.linspace(omega_max / points, omega_max, points)
+    om = np.linspace(omega_max / points if omega_min is None else omega_min, omega_max, points)
     g = growth_rate(poly, om)
     k = int(np.argmax(g))
     lo, hi = om[max(k - 1, 0)], om[min(k + 1, points - 1)]

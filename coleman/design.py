@@ -25,9 +25,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .analysis import critical_speeds
-from .critical import growth_rate, maximise_growth
 from .errors import ParameterError
-from .polynomial import CharacteristicPolynomial
 from .rotor import Rotor
 
 __all__ = [
@@ -262,15 +260,6 @@ def feasible_region(rotor, first: str, first_values, second: str, second_bounds,
     return FeasibleRegion((first, second), vals, rows)
 
 
-def _max_growth(rotor: Rotor, lo: float, hi: float, points: int = 401) -> float:
-    poly = CharacteristicPolynomial(rotor)
-    om = np.linspace(lo, hi, points)
-    g = growth_rate(poly, om)
-    k = int(np.argmax(g))
-    a, b = om[max(k - 1, 0)], om[min(k + 1, points - 1)]
-    return max(float(g[k]), maximise_growth(poly, a, b, float(om[k]))[1])
-
-
 _FREE = {"lag": ("lambda_beta",), "pylon": ("lambda_x", "lambda_y")}
 
 
@@ -355,7 +344,7 @@ def min_damping(rotor, free: str = "lag", operating_range=(0.0, 3.0), *, limit: 
     """
     from scipy.optimize import brentq
 
-    from .damping import approximate_required_damping
+    from .damping import approximate_required_damping, max_growth_over_speed
 
     if free not in _FREE:
         raise ParameterError("free", free, "must be 'lag' or 'pylon'")
@@ -366,7 +355,8 @@ def min_damping(rotor, free: str = "lag", operating_range=(0.0, 3.0), *, limit: 
     else:
         lo, hi = _check_range(operating_range)
     ratio = rotor.lambda_y / rotor.lambda_x if rotor.lambda_x > 0 else (1.0 if rotor.isotropic else 0.0)
-    G = lambda lam: _max_growth(_with_damping(rotor, free, lam, ratio), max(lo, 1e-6), hi)  # noqa: E731
+    G = lambda lam: max_growth_over_speed(_with_damping(rotor, free, lam, ratio), hi,  # noqa: E731
+                                          omega_min=max(lo, 1e-6))
     # Not monotone: a very stiff lag damper acts like rotating-shaft damping and can
     # destabilise again (eqs. 1-10), so the first stabilising crossing is bracketed on a scan.
     lams = np.linspace(0.0, limit, 201)
@@ -378,7 +368,7 @@ def min_damping(rotor, free: str = "lag", operating_range=(0.0, 3.0), *, limit: 
         for a, b in zip(lams[:-1], lams[1:]):
             gb = G(b)
             if gb <= 0:
-                value = brentq(G, a, b, xtol=1e-13)
+                value = brentq(G, a, b, xtol=1e-12, rtol=1e-10)
                 break
     base = _with_damping(rotor, free, 0.0, ratio)
     pattern = {"lambda_beta": 1.0} if free == "lag" else {"lambda_x": 1.0, "lambda_y": ratio}

@@ -5,11 +5,7 @@ nondimensional parameters (numpy-broadcastable) and returns a tuple of
 complex arrays of coefficients, highest power first, along the last axis.
 """
 
-import math
-
 import numpy as _np
-
-sqrt = _np.sqrt
 
 def fixed_frame(omega, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a):
     """Eq. 31, ``D = D0 + s D1``, coefficients in ``w_f`` (highest first).

@@ -147,11 +147,7 @@ def render() -> str:
         "complex arrays of coefficients, highest power first, along the last axis.",
         '"""',
         "",
-        "import math",
-        "",
         "import numpy as _np",
-        "",
-        "sqrt = _np.sqrt",
         "",
     ]
     body = "\n\n".join(_render(sp_) for sp_ in specs())
