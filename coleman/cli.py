@@ -158,8 +158,10 @@ def build_parser() -> argparse.ArgumentParser:
     ch.set_defaults(func=_charts)
 
     from .cli_design import add_design_parser
+    from .cli_identify import add_identify_parser
 
     add_design_parser(sub)
+    add_identify_parser(sub)
     return ap
 
 

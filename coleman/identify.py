@@ -355,14 +355,14 @@ def added_mass_fit(added_mass: Sequence[float] | np.ndarray, frequency: Sequence
             wts = ref ** -power
             wts = wts / wts.mean()
             new, xtwx_inv, res = _wls(dm, y, wts)
-            done = np.allclose(new, beta, rtol=1e-13, atol=0.0)
+            done = np.allclose(new, beta, rtol=1e-11, atol=0.0)
             beta = new
             fitted = y - res
             if done or np.any(fitted <= 0):
                 break
             ref = fitted
     a, b = (float(v) for v in beta)
-    if not b > 0:
+    if not b * np.ptp(dm) > 1e-12 * abs(a):  # a flat line comes out +-1e-20 after rounding
         raise ParameterError("slope", b, "fitted slope of 1/w^2 against added mass must be > 0 "
                              "(mass added must lower the frequency)")
     if not a > 0:
@@ -570,9 +570,25 @@ def _basis(tau: np.ndarray, sigma: float, w: float) -> np.ndarray:
 
 
 def _linear(tau, x, sigma, w):
-    coef, *_ = np.linalg.lstsq(_basis(tau, sigma, w), x, rcond=None)
-    r = x - _basis(tau, sigma, w) @ coef
+    """Best ``(p, q, c)`` for given ``(sigma, w)``, and the residual sum of squares."""
+    B = _basis(tau, sigma, w)
+    coef, *_ = np.linalg.lstsq(B, x, rcond=None)
+    r = x - B @ coef
     return coef, float(r @ r)
+
+
+def _grid_best(tau, x, sigmas, ws):
+    """The ``(sigma, w)`` pair of the grid with the smallest residual, linear parameters solved exactly."""
+    s, w = np.broadcast_arrays(np.asarray(sigmas, float), np.asarray(ws, float))
+    e = np.exp(-s[:, None] * tau)
+    B = np.stack([e * np.cos(w[:, None] * tau), e * np.sin(w[:, None] * tau), np.ones_like(e)], axis=-1)
+    G = np.einsum("gni,gnj->gij", B, B)
+    G += 1e-12 * np.trace(G, axis1=1, axis2=2)[:, None, None] * np.eye(3)
+    rhs = np.einsum("gni,n->gi", B, x)
+    coef = np.linalg.solve(G, rhs[..., None])[..., 0]
+    rss = x @ x - np.einsum("gi,gi->g", coef, rhs)
+    k = int(np.argmin(rss))
+    return float(s[k]), float(w[k])
 
 
 def _fft_frequency(tau: np.ndarray, x: np.ndarray) -> float:
@@ -624,7 +640,7 @@ def _extrema(tau, x, sigma, w, amp, phase, noise):
     return out
 
 
-def _log_decrement(ext):
+def _log_decrement(ext, offset: float):
     """Decay rate and half period from the extrema.
 
     The peak-to-peak amplitudes ``h_k = |x_k - x_{k+1}|`` of successive
@@ -656,12 +672,16 @@ def _log_decrement(ext):
     r = yw - Xw @ beta
     inv = np.linalg.inv(Xw.T @ Xw)
     s_se = math.sqrt(float(r @ r) / dof * inv[1, 1]) if dof > 0 else math.nan
-    # half period from the extremum times: t_k = t_0 + k T/2
+    # half period from the extremum times, t_k = t_0 + k T/2; a vertex's time error goes as
+    # noise / amplitude, so the line is weighted by the amplitude squared
+    amp = np.abs(ve - offset)
+    sw = amp / amp.max()
     A = np.column_stack([np.ones_like(ks), ks])
-    g, *_ = np.linalg.lstsq(A, te, rcond=None)
-    rt = te - A @ g
+    g, *_ = np.linalg.lstsq(A * sw[:, None], te * sw, rcond=None)
+    rt = (te - A @ g) * sw
     dof_t = ks.size - 2
-    h_se = math.sqrt(float(rt @ rt) / dof_t * np.linalg.inv(A.T @ A)[1, 1]) if dof_t > 0 else math.nan
+    h_se = math.sqrt(float(rt @ rt) / dof_t * np.linalg.inv((A * sw[:, None]).T @ (A * sw[:, None]))[1, 1]) \
+        if dof_t > 0 else math.nan
     return -float(beta[1]), s_se, float(g[1]), h_se, dof, np.column_stack([te, ve])
 
 
@@ -765,10 +785,8 @@ def decay_fit(t: Sequence[float] | np.ndarray, x: Sequence[float] | np.ndarray, 
                              f"of its main frequency; need at least {_MIN_CYCLES:g}")
 
     # starting decay rate: the best of a coarse grid (linear parameters solved exactly)
-    grid = w0 * np.concatenate([[0.0], np.geomspace(1e-4, 1.0, 41)])
-    s0 = min(grid, key=lambda s: _linear(tau, xv, s, w0)[1])
-    ws = w0 * np.linspace(0.97, 1.03, 25)
-    w0 = min(ws, key=lambda w: _linear(tau, xv, s0, w)[1])
+    s0, _ = _grid_best(tau, xv, w0 * np.concatenate([[0.0], np.geomspace(1e-4, 1.0, 41)]), w0)
+    _, w0 = _grid_best(tau, xv, s0, w0 * np.linspace(0.97, 1.03, 25))
     (p0, q0, c0), _ = _linear(tau, xv, s0, w0)
 
     def resid(th):
@@ -800,7 +818,7 @@ def decay_fit(t: Sequence[float] | np.ndarray, x: Sequence[float] | np.ndarray, 
         raise ParameterError("t", f"{span:g} s", f"record spans {span * wd / (2 * math.pi):.2g} cycles of the "
                              f"fitted frequency; need at least {_MIN_CYCLES:g}")
 
-    ld = _log_decrement(_extrema(tau, xv, max(sig, 0.0), wd, amp, phase, noise)) if sig > 0 else None
+    ld = _log_decrement(_extrema(tau, xv, max(sig, 0.0), wd, amp, phase, noise), c) if sig > 0 else None
     if ld is None:
         log_dec = log_dec_se = math.nan
         peaks = np.zeros((0, 2))
@@ -818,7 +836,7 @@ def decay_fit(t: Sequence[float] | np.ndarray, x: Sequence[float] | np.ndarray, 
         wd = math.pi / half
         cov = np.diag([s_p_se**2, (math.pi * half_se / half**2) ** 2])
         dof = dof_p
-        (p, q, c), _ = (float(v) for v in _linear(tau, xv, sig, wd)[0]), None
+        p, q, c = (float(v) for v in _linear(tau, xv, sig, wd)[0])
         amp, phase = math.hypot(p, q), math.atan2(-q, p)
         res = xv - _basis(tau, sig, wd) @ np.array([p, q, c])
 
