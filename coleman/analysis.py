@@ -71,6 +71,20 @@ def unstable_ranges_on_grid(poly: CharacteristicPolynomial, om: np.ndarray, g: n
 
     See :func:`coleman.critical.refine_boundary` for the refinement and
     :func:`coleman.critical.growth_tolerance` for the verdict.
+
+    Parameters
+    ----------
+    poly : CharacteristicPolynomial
+        The rotor's polynomial (eq. 31, or eqs. 33/38 for ``n <= 2``).
+    om : ndarray, shape (N,)
+        Increasing rotor speeds (units of ``w_r``).
+    g : ndarray, shape (N,)
+        Largest growth rate ``max(-Im w)`` at each speed of ``om``.
+
+    Returns
+    -------
+    list of UnstableRange
+        In order of speed; frequencies in the fixed frame.
     """
     rotor = poly.rotor
     unstable = g > growth_tolerance(rotor.damped)
@@ -108,6 +122,22 @@ def critical_speeds(rotor: Rotor, omega_max: float, *, omega_min: float = 0.0,
     The same root-finding as :func:`stability`, bracketed on a uniform speed
     grid of ``points`` (vectorised growth rates) instead of the adaptive
     tracking grid.  Used by the design queries, which call it many times.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        Nondimensional rotor.
+    omega_max, omega_min : float
+        Speed range in units of ``w_r``.
+    points : int
+        Uniform speed grid for bracketing, in ``[10, MAX_POINTS]``.
+
+    Returns
+    -------
+    shaft_critical : list of float
+        Shaft-critical speeds in ``[omega_min, omega_max]`` (eqs. 38, 39).
+    ranges : list of UnstableRange
+        As in :attr:`StabilityResult.unstable_ranges`.
     """
     _check_range(omega_min, omega_max, points)
     poly = CharacteristicPolynomial(rotor)

@@ -54,7 +54,20 @@ _RTOL = 1e-13
 
 
 def growth_rate(poly: CharacteristicPolynomial, omega) -> np.ndarray:
-    """Largest growth rate ``max(-Im w)`` at each speed (same in either frame)."""
+    """Largest growth rate ``max(-Im w)`` at each speed (same in either frame).
+
+    Parameters
+    ----------
+    poly : CharacteristicPolynomial
+        The rotor's polynomial.
+    omega : float or array_like
+        Rotor speed(s) in units of ``w_r``.
+
+    Returns
+    -------
+    ndarray
+        One growth rate (per ``w_r``) per speed, shape of ``np.atleast_1d(omega)``.
+    """
     r = poly.roots(omega)
     return np.max(-r.imag, axis=-1)
 
@@ -93,6 +106,18 @@ def real_roots_in(coeffs: np.ndarray, lo: float, hi: float) -> list[float]:
     ``m`` (such as point E on an isotropic pylon, where the determinant is a
     square); it is polished as a simple root of the ``(m-1)``-th derivative.
     Roots with ``|Im| > 1e-7 (1 + |x|)`` are discarded.
+
+    Parameters
+    ----------
+    coeffs : array_like of float
+        Polynomial coefficients, highest power first.
+    lo, hi : float
+        The interval ``(lo, hi]`` searched.
+
+    Returns
+    -------
+    list of float
+        The roots in increasing order.
     """
     c = np.trim_zeros(np.asarray(coeffs, dtype=float), "f")
     if c.size <= 1:
@@ -120,7 +145,21 @@ def real_roots_in(coeffs: np.ndarray, lo: float, hi: float) -> list[float]:
 
 
 def shaft_critical_speeds(poly: CharacteristicPolynomial, omega_max: float) -> list[float]:
-    """Shaft-critical speeds in ``(0, omega_max]`` (eqs. 38, 39)."""
+    """Shaft-critical speeds in ``(0, omega_max]`` (eqs. 38, 39).
+
+    Parameters
+    ----------
+    poly : CharacteristicPolynomial
+        The rotor's polynomial; see
+        :meth:`CharacteristicPolynomial.shaft_critical_polynomial`.
+    omega_max : float
+        Highest speed searched (units of ``w_r``).
+
+    Returns
+    -------
+    list of float
+        Increasing speeds.
+    """
     return real_roots_in(poly.shaft_critical_polynomial(), 0.0, omega_max)
 
 
@@ -129,6 +168,18 @@ def point_e_speeds(poly: CharacteristicPolynomial, omega_max: float) -> list[flo
 
     Empty for ``n < 3`` and for ``s = 0``, where ``w_f = 0`` is a root at
     every speed (the unsprung pylon's neutral drift).
+
+    Parameters
+    ----------
+    poly : CharacteristicPolynomial
+        The rotor's polynomial; see :meth:`CharacteristicPolynomial.point_e_polynomial`.
+    omega_max : float
+        Highest speed searched (units of ``w_r``).
+
+    Returns
+    -------
+    list of float
+        Increasing speeds.
     """
     if poly.rotor.blades < 3 or poly.rotor.s == 0.0:
         return []
@@ -268,6 +319,25 @@ def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: 
     """Largest growth rate over ``[lo, hi]`` starting from the grid maximum ``seed``.
 
     Returns ``(omega, growth, root)``.
+
+    Parameters
+    ----------
+    poly : CharacteristicPolynomial
+        The rotor's polynomial.
+    lo, hi : float
+        Speed interval searched (units of ``w_r``).
+    seed : float
+        Grid speed with the largest growth rate; the bounded search covers
+        ``seed +- 0.05 (hi - lo)`` within ``[lo, hi]``.
+
+    Returns
+    -------
+    omega : float
+        Speed of the largest growth rate.
+    growth : float
+        That growth rate, per ``w_r``.
+    root : complex
+        The worst root there, in the polynomial's own frame (:func:`worst_root`).
     """
     from scipy.optimize import minimize_scalar
 

@@ -10,7 +10,20 @@ __all__ = ["link_points", "adaptive_points", "join_segments"]
 
 
 def link_points(t: np.ndarray, x: np.ndarray, y: np.ndarray, gap: float) -> list[np.ndarray]:
-    """Join points sorted by parameter ``t`` into continuous segments ``[t, x, y]``."""
+    """Join points sorted by parameter ``t`` into continuous segments ``[t, x, y]``.
+
+    Parameters
+    ----------
+    t, x, y : ndarray
+        Curve parameter and chart coordinates of every point, same length.
+    gap : float
+        Largest distance in ``(x, y)`` between consecutive points of a segment.
+
+    Returns
+    -------
+    list of ndarray, each ``(3, m)``
+        Rows ``t``, ``x``, ``y``; segments of fewer than 3 points are dropped.
+    """
     order = np.lexsort((x, t))
     t, x, y = t[order], x[order], y[order]
     segs: list[list[tuple[float, float, float]]] = []
@@ -66,6 +79,24 @@ def adaptive_points(candidates, t0: np.ndarray, step: float, passes: int = 30, f
     is bisected (vectorised over all intervals).  Near a fold, where two
     roots merge and leave the real axis, this bisects down to the fold
     (to a relative ``floor`` in the parameter).
+
+    Parameters
+    ----------
+    candidates : callable
+        ``candidates(t) -> (t, x, y)`` as above.
+    t0 : ndarray
+        Initial parameter values.
+    step : float
+        Largest allowed distance in ``(x, y)`` between partners.
+    passes : int
+        Most bisection passes.
+    floor : float
+        Smallest relative parameter interval that is still bisected.
+
+    Returns
+    -------
+    t, x, y : ndarray
+        Every point found, ordered by parameter.
     """
     t = np.unique(t0)
     P = _padded(*candidates(t), t, 1)
@@ -93,7 +124,20 @@ def adaptive_points(candidates, t0: np.ndarray, step: float, passes: int = 30, f
 
 
 def join_segments(segs: list[np.ndarray], gap: float) -> list[np.ndarray]:
-    """Join segments whose ends meet (the two halves of a fold)."""
+    """Join segments whose ends meet (the two halves of a fold).
+
+    Parameters
+    ----------
+    segs : list of ndarray, each ``(3, m)``
+        Segments from :func:`link_points`.
+    gap : float
+        Largest distance in ``(x, y)`` between two ends that are joined.
+
+    Returns
+    -------
+    list of ndarray
+        The joined segments (a joined piece may be reversed).
+    """
     segs = list(segs)
     merged = True
     while merged:

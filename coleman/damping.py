@@ -32,6 +32,22 @@ def max_growth_over_speed(rotor: Rotor, omega_max: float = 4.0, points: int = 40
     """Largest growth rate over ``omega_min <= omega <= omega_max`` (grid, then Brent on the peak).
 
     ``omega_min`` defaults to ``omega_max / points``, just above zero.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        Nondimensional rotor, damping included.
+    omega_max : float
+        Highest speed (units of ``w_r``).
+    points : int
+        Uniform speed grid that brackets the peak.
+    omega_min : float or None
+        Lowest speed.
+
+    Returns
+    -------
+    float
+        Largest ``-Im w`` per ``w_r``; positive when some speed is unstable.
     """
     poly = CharacteristicPolynomial(rotor)
     om = np.linspace(omega_max / points if omega_min is None else omega_min, omega_max, points)
@@ -73,6 +89,20 @@ def approximate_required_damping(rotor: Rotor, pattern: dict | None = None, *, l
     least scale at which the real part of the characteristic equation
     vanishes at ``w_f = 1`` there.  ``nan`` when no such scale exists below
     ``lam_max``.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        Undamped parameters (the ratios named in ``pattern`` are replaced).
+    pattern : dict
+        Damping ratios at scale 1, default ``{"lambda_x": 1, "lambda_beta": 1}``.
+    lam_max : float
+        Upper end of the search (400-step scan, then Brent's method).
+
+    Returns
+    -------
+    float
+        The damping scale; ``nan`` also for ``A1 >= 1`` (no coalescence speed).
     """
     from scipy.optimize import brentq
 

@@ -79,11 +79,22 @@ def margin(rotor: Rotor, operating_range, *, physical: bool = False, shaft_criti
     operating_range : (lo, hi)
         In units of ``w_r``, or in rad/s when ``physical`` (then ``rotor.w_r``
         converts).  Negative when an instability reaches into the range.
+    physical : bool
+        ``operating_range`` (and the margin) in rad/s.
     shaft_critical : bool
         Count shaft-critical speeds.  For ``n >= 3`` blades eq. 39 has a root
         below ``omega = 1`` for every ``nu^2 > 0``, so a range from 0 past it
         can only exclude it if ``False`` (spin-up passes through this
         resonance; it is not self-excited for ``n >= 3``).
+    points : int
+        Speed grid of :func:`coleman.analysis.critical_speeds`, which scans up
+        to ``1.5 hi``.
+
+    Returns
+    -------
+    float
+        In the units of ``operating_range``; ``0.5 hi`` when nothing is found
+        up to ``1.5 hi``.
     """
     lo, hi = _check_range(operating_range)
     k = rotor.w_r if physical else 1.0
@@ -114,6 +125,7 @@ class Interval:
     margin: float
 
     def to_dict(self) -> dict:
+        """JSON-ready fields: ``lo``, ``hi``, ``lo_is_edge``, ``hi_is_edge``, ``best``, ``margin``."""
         return dict(lo=self.lo, hi=self.hi, lo_is_edge=self.lo_edge, hi_is_edge=self.hi_edge,
                     best=self.best, margin=self.margin)
 
@@ -131,6 +143,7 @@ class KeepOutResult:
     shaft_critical: bool = True
 
     def to_dict(self) -> dict:
+        """JSON-ready summary: the query and its ``feasible`` intervals (the scan itself is left out)."""
         return dict(parameter=self.parameter, bounds=list(self.bounds), operating_range=list(self.operating_range),
                     shaft_critical_counted=self.shaft_critical, feasible=[i.to_dict() for i in self.intervals])
 
@@ -225,6 +238,7 @@ class FeasibleRegion:
     rows: list[KeepOutResult]
 
     def to_dict(self) -> dict:
+        """JSON-ready rows: each ``value`` of the first parameter with its ``feasible`` intervals."""
         return dict(parameters=list(self.parameters),
                     rows=[dict(value=float(v), feasible=[i.to_dict() for i in r.intervals])
                           for v, r in zip(self.first, self.rows)])
@@ -251,6 +265,29 @@ def feasible_region(rotor, first: str, first_values, second: str, second_bounds,
     """Map the feasible region in two parameters, e.g. ``(A1, A2)`` or ``(stiffness_x, lag_spring)``.
 
     Each row (one value of ``first``) is an exact :func:`keep_out` in ``second``.
+
+    Parameters
+    ----------
+    rotor : Rotor or PhysicalRotor
+        The other parameters (see :func:`keep_out`).
+    first : str
+        Parameter held fixed along each row.
+    first_values : sequence of float
+        Values of ``first``, one row each.
+    second : str
+        Free parameter of each row's :func:`keep_out`.
+    second_bounds : (lo, hi)
+        Search interval of ``second``.
+    operating_range : (lo, hi)
+        Rotor speeds to keep clear (units of ``w_r``, or rad/s if physical).
+    samples : int
+        Scan per row that brackets the edges.
+    shaft_critical : bool
+        Keep shaft-critical speeds out too (see :func:`margin`).
+
+    Returns
+    -------
+    FeasibleRegion
     """
     make, _ = _maker(rotor, first)
     vals = np.asarray(first_values, dtype=float)
@@ -277,6 +314,17 @@ def deutsch_damping(rotor: Rotor, free: str) -> float:
     unstable if ``lambda_x lambda_beta >= A3 / nu_c``.  Returns the value of
     the ``free`` damping ratio it requires, or ``nan`` when it does not apply
     (anisotropic pylon, no coalescence for ``A1 >= 1``, or the other damper zero).
+
+    Parameters
+    ----------
+    rotor : Rotor
+        ``n >= 3`` blades; holds the other damper's value.
+    free : {"lag", "pylon"}
+        The damper to size: ``lambda_beta`` (lag) or ``lambda_x`` (pylon).
+
+    Returns
+    -------
+    float
     """
     from scipy.optimize import brentq
 
@@ -315,6 +363,7 @@ class MinimumDamping:
     physical: dict | None = None
 
     def to_dict(self) -> dict:
+        """JSON-ready fields, with ``None`` for a missing (``nan``) damping value."""
         nan = lambda x: None if x is None or not math.isfinite(x) else x  # noqa: E731
         return dict(free=self.free, value=nan(self.value), report_criterion=nan(self.approximate),
                     deutsch_criterion=nan(self.deutsch), operating_range=list(self.operating_range),
@@ -389,6 +438,21 @@ def damping_tradeoff(rotor: Rotor, pylon_values, operating_range=(0.0, 3.0)) -> 
     """Least lag damping for each pylon damping (``lambda_x = lambda_y``), with Deutsch's curve.
 
     Returns ``{"lambda_x": [...], "lambda_beta": [...], "deutsch": [...]}``.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The other parameters; its pylon damping is replaced by each value.
+    pylon_values : sequence of float
+        Pylon damping ratios ``lambda_x = lambda_y``.
+    operating_range : (lo, hi)
+        Rotor speeds to keep stable (units of ``w_r``).
+
+    Returns
+    -------
+    dict
+        Lists keyed ``lambda_x``, ``lambda_beta`` (:func:`min_damping`),
+        ``deutsch`` (:func:`deutsch_damping`) and ``report_criterion`` (Fig. 10).
     """
     xs = [float(v) for v in pylon_values]
     lag = [min_damping(rotor.replace(lambda_x=v, lambda_y=v), "lag", operating_range) for v in xs]
@@ -397,5 +461,17 @@ def damping_tradeoff(rotor: Rotor, pylon_values, operating_range=(0.0, 3.0)) -> 
 
 
 def self_excitation_possible(A1: float, A2: float = 0.0) -> bool:
-    """Whether the coupling lag mode can meet the pylon frequency (module notes): ``A1 < 1``."""
+    """Whether the coupling lag mode can meet the pylon frequency (module notes): ``A1 < 1``.
+
+    Parameters
+    ----------
+    A1 : float
+        Centrifugal lag stiffening.
+    A2 : float
+        Lag spring; ``A2 < 0`` also allows the modes to meet.
+
+    Returns
+    -------
+    bool
+    """
     return A1 < 1.0 or A2 < 0.0

@@ -196,6 +196,22 @@ class CharacteristicPolynomial:
 
         ``P`` is eq. 32 on an isotropic pylon: a root of its mirror is found
         as the mirror of a root of ``P``.
+
+        Parameters
+        ----------
+        w : complex or array_like
+            Whirl speed in this polynomial's own frame (:attr:`frame`).
+        omega : float or array_like
+            Rotor speed(s) in units of ``w_r``.
+        dw : int
+            Order of the derivative in ``w`` (0 gives ``P``).
+        domega : bool
+            Also differentiate once in ``omega``.
+
+        Returns
+        -------
+        ndarray of complex
+            Broadcast over ``w`` and ``omega``.
         """
         c = self.coefficients_domega(omega) if domega else self.coefficients(omega)
         for _ in range(dw):

@@ -45,6 +45,10 @@ class RealImaginaryCurves:
     omega_max: float
 
     def to_csv(self) -> str:
+        """Every curve point as CSV: ``equation, segment, omega, w_f``.
+
+        ``equation`` is ``real``, ``imaginary`` or ``intersection`` (the range limits).
+        """
         lines = ["equation,segment,omega,w_f"]
         for name, segs in (("real", self.real), ("imaginary", self.imaginary)):
             for k, seg in enumerate(segs):
@@ -53,6 +57,18 @@ class RealImaginaryCurves:
         return "\n".join(lines) + "\n"
 
     def plot(self, ax=None):
+        """Draw both equations and their intersections (Figs. 7-9); see :func:`coleman.plotting.plot_real_imaginary`.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Axes to draw on; a new figure when ``None``.
+
+        Returns
+        -------
+        list
+            The matplotlib artists drawn.
+        """
         from .plotting import plot_real_imaginary
 
         return plot_real_imaginary(self, ax=ax)

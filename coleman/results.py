@@ -65,6 +65,7 @@ class WhirlSpeeds:
         return cls
 
     def to_dict(self) -> dict:
+        """The branches as JSON-ready lists: ``omega``, ``real`` and ``imag`` (``(N, d)``), ``frame = "fixed"``."""
         return {
             "omega": self.omega.tolist(),
             "real": self.roots.real.tolist(),
@@ -73,7 +74,23 @@ class WhirlSpeeds:
         }
 
     def plot(self, ax=None, frame: str = "fixed", **kwargs):
-        """Real whirl speeds against rotor speed; see :func:`coleman.plotting.plot_whirl`."""
+        """Real whirl speeds against rotor speed; see :func:`coleman.plotting.plot_whirl`.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Axes to draw on; a new figure when ``None``.
+        frame : {"fixed", "rotating"}
+            Draw ``w_f`` or ``w_a = w_f - omega`` (eq. 33).
+        **kwargs
+            Passed to :func:`~coleman.plotting.plot_whirl` (``show_complex``,
+            ``color``, ``ls``, ``label``).
+
+        Returns
+        -------
+        list
+            The matplotlib artists drawn.
+        """
         from .plotting import plot_whirl
 
         return plot_whirl(self, ax=ax, frame=frame, **kwargs)
@@ -117,6 +134,20 @@ class UnstableRange:
         return self.max_growth < MARGINAL_GROWTH
 
     def to_dict(self, w_r: float | None) -> dict:
+        """The range as JSON-ready data (see :func:`speed_record` for each speed).
+
+        Parameters
+        ----------
+        w_r : float or None
+            Reference frequency in rad/s; when given, speeds are also reported
+            in rad/s, Hz and rpm and the growth rate per second.
+
+        Returns
+        -------
+        dict
+            ``kind``, ``start``, ``end``, ``max_growth``, ``marginal`` and ``worst_mode``.
+        """
+
         def end(b: Boundary | None):
             if b is None:
                 return None
@@ -173,6 +204,17 @@ class StabilityResult:
         return not self.unstable_ranges
 
     def to_dict(self, include_whirl: bool = False) -> dict:
+        """The result as JSON-ready data: parameters, speed range, critical speeds and unstable ranges.
+
+        Parameters
+        ----------
+        include_whirl : bool
+            Add the whirl-speed branches (:meth:`WhirlSpeeds.to_dict`) as ``"whirl"``.
+
+        Returns
+        -------
+        dict
+        """
         w_r = self.rotor.w_r
         d = {
             "parameters": self.rotor.to_dict(),
@@ -187,6 +229,19 @@ class StabilityResult:
         return d
 
     def to_json(self, include_whirl: bool = False, **kwargs) -> str:
+        """:meth:`to_dict` as a JSON string (non-finite numbers raise ``ValueError``).
+
+        Parameters
+        ----------
+        include_whirl : bool
+            Include the whirl-speed branches.
+        **kwargs
+            Passed to :func:`json.dumps` (for example ``indent``).
+
+        Returns
+        -------
+        str
+        """
         return json.dumps(self.to_dict(include_whirl), allow_nan=False, **kwargs)
 
     def plot(self, ax=None, **kwargs):

@@ -43,6 +43,7 @@ class CriticalSensitivity:
     margin: float | None
 
     def to_dict(self) -> dict:
+        """JSON-ready fields: ``kind``, ``omega``, ``derivatives``, ``margin``."""
         return dict(kind=self.kind, omega=self.omega, derivatives=self.derivatives, margin=self.margin)
 
 

@@ -152,7 +152,18 @@ class StabilityChart:
     y_max: float
 
     def line_intersections(self, A1: float, A2: float) -> dict:
-        """Intersections of the rotor line with every contour, ``{A3: {kind: [omega^2, ...]}}``."""
+        """Intersections of the rotor line with every contour, ``{A3: {kind: [omega^2, ...]}}``.
+
+        Parameters
+        ----------
+        A1, A2 : float
+            The rotor line ``nu^2 = A1 omega^2 + A2`` (line AB).
+
+        Returns
+        -------
+        dict
+            For each ``A3`` and curve kind, the crossings' ``omega^2`` in increasing order.
+        """
         out: dict = {}
         for c in self.curves:
             out.setdefault(c.A3, {}).setdefault(c.kind, []).extend(c.intersections(A1, A2))
@@ -170,7 +181,24 @@ class StabilityChart:
         return buf.getvalue()
 
     def plot(self, ax=None, rotor_line: tuple[float, float] | None = None, mark_A3: float | None = None, **kw):
-        """Draw the chart; see :func:`coleman.plotting.plot_stability_chart`."""
+        """Draw the chart; see :func:`coleman.plotting.plot_stability_chart`.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Axes to draw on; a new figure when ``None``.
+        rotor_line : (A1, A2), optional
+            Overlay the rotor's line ``nu^2 = A1 omega^2 + A2``.
+        mark_A3 : float, optional
+            Mark the rotor line's intersections with this ``A3`` contour.
+        **kw
+            Passed to :func:`~coleman.plotting.plot_stability_chart` (``label_line``).
+
+        Returns
+        -------
+        list
+            The matplotlib artists drawn.
+        """
         from .plotting import plot_stability_chart
 
         return plot_stability_chart(self, ax=ax, rotor_line=rotor_line, mark_A3=mark_A3, **kw)
@@ -235,6 +263,22 @@ def two_blade_chart(A3_values=REPORT_A3, *, x_max: float = 1.0, y_max: float = 5
     The range begins on ``(1 - omega^2) nu^2 = 2 A3 omega^4`` and ends at
     ``omega = 1``.  Returns ``{A3: (omega^2, nu^2 at the start)}`` sampled in
     ``omega^2`` (exact: the start is explicit in ``nu^2``).
+
+    Parameters
+    ----------
+    A3_values : sequence of float
+        Contours to compute.
+    x_max : float
+        Samples cover ``0 <= omega^2 < x_max`` (the range ends at ``omega^2 = 1``).
+    y_max : float
+        Points with ``nu^2 > y_max`` are dropped.
+    samples : int
+        Number of ``omega^2`` values.
+
+    Returns
+    -------
+    dict
+        ``{A3: (omega_squared, nu_squared)}``, two ndarrays per contour.
     """
     X = np.linspace(0.0, x_max, samples, endpoint=False)
     out = {}
