@@ -20,7 +20,7 @@ from .critical import growth_rate, maximise_growth
 from .polynomial import CharacteristicPolynomial
 from .rotor import Rotor
 
-__all__ = ["max_growth_over_speed", "exact_required_damping", "approximate_required_damping"]
+__all__ = ["max_growth_over_speed", "least_stabilising", "exact_required_damping", "approximate_required_damping"]
 
 
 def _scaled(rotor: Rotor, pattern: dict, lam: float) -> Rotor:
@@ -57,9 +57,37 @@ def max_growth_over_speed(rotor: Rotor, omega_max: float = 4.0, points: int = 40
     return max(float(g[k]), maximise_growth(poly, lo, hi, float(om[k]))[1])
 
 
+def least_stabilising(G, limit: float, steps: int = 200) -> float:
+    """Least ``lam`` in ``[0, limit]`` with ``G(lam) <= 0`` (first crossing, then Brent).
+
+    ``G`` (the largest growth rate at damping scale ``lam``) need not be
+    monotone: a very stiff lag damper acts like rotating-shaft damping and can
+    destabilise again (eqs. 1-10), so the first stabilising crossing is
+    bracketed on a scan of ``steps`` intervals.  ``nan`` when there is none.
+
+    Parameters
+    ----------
+    G : callable
+        ``G(lam) -> float``, continuous.
+    limit : float
+        Largest scale searched.
+    steps : int
+        Intervals of the bracketing scan.
+    """
+    from scipy.optimize import brentq
+
+    if G(0.0) <= 0:
+        return 0.0
+    lams = np.linspace(0.0, limit, steps + 1)
+    for a, b in zip(lams[:-1], lams[1:]):
+        if G(b) <= 0:
+            return float(brentq(G, a, b, xtol=1e-12, rtol=1e-10))
+    return math.nan
+
+
 def exact_required_damping(rotor: Rotor, pattern: dict | None = None, *, omega_max: float = 4.0,
                            lam_max: float = 2.0) -> float:
-    """Least damping scale for which no speed up to ``omega_max`` is unstable.
+    """Least damping scale for which no speed up to ``omega_max`` is unstable (Fig. 10, exact).
 
     Parameters
     ----------
@@ -67,19 +95,13 @@ def exact_required_damping(rotor: Rotor, pattern: dict | None = None, *, omega_m
         Undamped parameters (its damping ratios are replaced).
     pattern : dict
         Damping ratios at scale 1, default ``{"lambda_x": 1, "lambda_beta": 1}``.
+    omega_max : float
+        Speeds considered, ``0 < omega <= omega_max`` (units of ``w_r``).
     lam_max : float
-        Upper end of the search; ``nan`` if even that does not stabilise.
+        Upper end of the search; ``nan`` if no scale up to it stabilises.
     """
-    from scipy.optimize import brentq
-
     pattern = pattern or {"lambda_x": 1.0, "lambda_beta": 1.0}
-    G = lambda lam: max_growth_over_speed(_scaled(rotor, pattern, lam), omega_max)  # noqa: E731
-    if G(lam_max) > 0:
-        return math.nan
-    lo = 1e-6
-    if G(lo) <= 0:
-        return 0.0
-    return brentq(G, lo, lam_max, xtol=1e-10)
+    return least_stabilising(lambda lam: max_growth_over_speed(_scaled(rotor, pattern, lam), omega_max), lam_max)
 
 
 def approximate_required_damping(rotor: Rotor, pattern: dict | None = None, *, lam_max: float = 2.0) -> float:

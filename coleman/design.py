@@ -391,9 +391,7 @@ def min_damping(rotor, free: str = "lag", operating_range=(0.0, 3.0), *, limit: 
     zero is found by Brent's method, so at 0.99 times the result an unstable
     range remains and at 1.01 times none does.
     """
-    from scipy.optimize import brentq
-
-    from .damping import approximate_required_damping, max_growth_over_speed
+    from .damping import approximate_required_damping, least_stabilising, max_growth_over_speed
 
     if free not in _FREE:
         raise ParameterError("free", free, "must be 'lag' or 'pylon'")
@@ -406,19 +404,7 @@ def min_damping(rotor, free: str = "lag", operating_range=(0.0, 3.0), *, limit: 
     ratio = rotor.lambda_y / rotor.lambda_x if rotor.lambda_x > 0 else (1.0 if rotor.isotropic else 0.0)
     G = lambda lam: max_growth_over_speed(_with_damping(rotor, free, lam, ratio), hi,  # noqa: E731
                                           omega_min=max(lo, 1e-6))
-    # Not monotone: a very stiff lag damper acts like rotating-shaft damping and can
-    # destabilise again (eqs. 1-10), so the first stabilising crossing is bracketed on a scan.
-    lams = np.linspace(0.0, limit, 201)
-    value = math.nan
-    prev = G(0.0)
-    if prev <= 0:
-        value = 0.0
-    else:
-        for a, b in zip(lams[:-1], lams[1:]):
-            gb = G(b)
-            if gb <= 0:
-                value = brentq(G, a, b, xtol=1e-12, rtol=1e-10)
-                break
+    value = least_stabilising(G, limit)
     base = _with_damping(rotor, free, 0.0, ratio)
     pattern = {"lambda_beta": 1.0} if free == "lag" else {"lambda_x": 1.0, "lambda_y": ratio}
     approx = approximate_required_damping(base, pattern, lam_max=limit)
