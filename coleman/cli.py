@@ -150,7 +150,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     ch = sub.add_parser("charts", help="regenerate the report's figures",
                         description="Regenerate the report's figures as images plus the data behind them.")
-    ch.add_argument("--out", default="charts/output", help="output folder (default charts/output)")
+    ch.add_argument("--out", default="charts/output",
+                    help="output folder, created if needed; existing figure files in it are overwritten, "
+                    "each write atomic (default charts/output)")
     ch.add_argument("--format", default="png,csv", help="comma-separated: png,svg,pdf,csv (default png,csv)")
     ch.add_argument("--dpi", type=int, default=150, help="image resolution (default 150)")
     ch.add_argument("--only", help="comma-separated figure numbers, e.g. 4,5,6 (default: all, Figs. 2-11)")
@@ -176,8 +178,12 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as e:  # numeric input rejected by a library call, e.g. a singular fit
         print(f"coleman {args.command}: error: {e}", file=sys.stderr)
         return 2
+    except (ArithmeticError, RecursionError) as e:  # overflow or nesting too deep: one line, not a traceback
+        print(f"coleman {args.command}: error: {type(e).__name__}: {e}", file=sys.stderr)
+        return 2
     except OSError as e:
-        print(f"coleman {args.command}: error: {e.strerror or e}: {e.filename or ''}".rstrip(": "), file=sys.stderr)
+        name = e.filename2 or e.filename or ""  # os.replace(tmp, target): name the target
+        print(f"coleman {args.command}: error: {e.strerror or e}: {name}".rstrip(": "), file=sys.stderr)
         return 2
 
 
