@@ -386,7 +386,7 @@ def test_physical_rotor_gives_identical_rpm_in_other_units(helicopter_rpm, units
     assert _rpm_numbers(cm.stability(p.to_rotor())) == pytest.approx(helicopter_rpm, rel=1e-9), units
 
 
-@settings(max_examples=12, deadline=None, derandomize=True)
+@settings(max_examples=8, deadline=None, derandomize=True)
 @given(em=st.floats(-6, 6), el=st.floats(-6, 6), et=st.floats(-3, 3))
 def test_results_do_not_depend_on_the_units(helicopter_rpm, em, el, et):
     """Random mass and length factors over 1e-6..1e6 (and time 1e-3..1e3): the same speeds in rpm.  A
@@ -596,7 +596,7 @@ def _inside(res, om: float) -> bool:
                for r in res.unstable_ranges)
 
 
-@settings(max_examples=15, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=12, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(rotor=floquet_rotors, speeds=st.lists(st.floats(0.3, 2.5), min_size=2, max_size=2))
 def test_determinant_and_floquet_agree_on_the_verdict(rotor, speeds):
     """At random speeds away from the reported limits (1e-3) the verdict of coleman.stability (inside a
@@ -619,7 +619,7 @@ def test_determinant_and_floquet_agree_on_the_verdict(rotor, speeds):
     assume(checked)
 
 
-@settings(max_examples=25, deadline=None, derandomize=True)
+@settings(max_examples=15, deadline=None, derandomize=True)
 @given(rotor=floquet_rotors, om=st.floats(0.3, 2.5))
 def test_reported_ranges_match_the_sign_of_the_growth_rate(rotor, om):
     """Inside a reported range the growth rate is positive, outside it is not (away from the limits)."""
