@@ -20,20 +20,33 @@ from .results import SELF_EXCITED, SHAFT_CRITICAL, StabilityResult, UnstableRang
 from .rotor import Rotor
 from .tracking import track_roots
 
-__all__ = ["stability", "whirl_speeds", "critical_speeds", "unstable_ranges_on_grid", "MAX_POINTS"]
+__all__ = ["stability", "whirl_speeds", "critical_speeds", "unstable_ranges_on_grid", "check_speed_range",
+           "MAX_POINTS"]
 
 MAX_POINTS = 100_000
 """Largest speed grid a caller may request (bounds the work of one call)."""
 
 
-def _check_range(omega_min: float, omega_max: float, points: int) -> None:
+def check_speed_range(omega_min: float, omega_max: float, points: int, *, min_points: int = 10,
+                      max_points: int = MAX_POINTS) -> None:
+    """Validate a speed range and grid size, raising a :class:`ParameterError` that names the argument.
+
+    Parameters
+    ----------
+    omega_min, omega_max : float
+        Speeds in units of ``w_r``, finite, ``0 <= omega_min < omega_max``.
+    points : int
+        Grid size, ``min_points <= points <= max_points``.
+    min_points, max_points : int
+        Bounds on ``points`` (the work one call may ask for).
+    """
     for name, v in (("omega_min", omega_min), ("omega_max", omega_max)):
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
             raise ParameterError(name, v, "must be a finite number >= 0")
     if omega_max <= omega_min:
         raise ParameterError("omega_max", omega_max, f"must be > omega_min = {omega_min:g}")
-    if isinstance(points, bool) or not isinstance(points, int) or not 10 <= points <= MAX_POINTS:
-        raise ParameterError("points", points, f"must be an integer in [10, {MAX_POINTS}]")
+    if isinstance(points, bool) or not isinstance(points, int) or not min_points <= points <= max_points:
+        raise ParameterError("points", points, f"must be an integer in [{min_points}, {max_points}]")
 
 
 def _to_fixed(poly: CharacteristicPolynomial, roots: np.ndarray, omega: np.ndarray) -> np.ndarray:
@@ -59,7 +72,7 @@ def whirl_speeds(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0
     WhirlSpeeds
         Branches in the fixed frame; ``.in_frame("rotating")`` gives eq. 33's ``w_a``.
     """
-    _check_range(omega_min, omega_max, points)
+    check_speed_range(omega_min, omega_max, points)
     poly = CharacteristicPolynomial(rotor)
     om, roots = track_roots(poly, omega_min, omega_max, points=points, extra=extra,
                             max_points=max(20_000, 4 * points))
@@ -139,7 +152,7 @@ def critical_speeds(rotor: Rotor, omega_max: float, *, omega_min: float = 0.0,
     ranges : list of UnstableRange
         As in :attr:`StabilityResult.unstable_ranges`.
     """
-    _check_range(omega_min, omega_max, points)
+    check_speed_range(omega_min, omega_max, points)
     poly = CharacteristicPolynomial(rotor)
     sc = [w for w in shaft_critical_speeds(poly, omega_max) if w >= omega_min]
     om = np.union1d(np.linspace(omega_min, omega_max, points), [w for w in sc if w > omega_min])
@@ -179,7 +192,7 @@ def stability(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, p
     >>> [round(w**2, 3) for w in res.shaft_critical]
     [0.779]
     """
-    _check_range(omega_min, omega_max, points)
+    check_speed_range(omega_min, omega_max, points)
     poly = CharacteristicPolynomial(rotor)
     sc = [w for w in shaft_critical_speeds(poly, omega_max) if w >= omega_min]
     pe = [w for w in point_e_speeds(poly, omega_max) if w >= omega_min]

@@ -37,7 +37,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .analysis import stability
+from .analysis import check_speed_range, stability
 from .critical import Boundary, growth_tolerance, point_e_speeds, shaft_critical_speeds, worst_root
 from .errors import ParameterError
 from .models import CPM, WORKED_EXAMPLE_REPORT_RPM, worked_example
@@ -164,13 +164,7 @@ def cached_chart(s: float, A3_values=None, *, x_max: float = 5.0, y_max: float =
 
 
 def _check_speeds(omega_min: float, omega_max: float, points: int) -> None:
-    for name, v in (("omega_min", omega_min), ("omega_max", omega_max)):
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
-            raise ParameterError(name, v, "must be a finite number >= 0")
-    if omega_max <= omega_min:
-        raise ParameterError("omega_max", omega_max, f"must be > omega_min = {omega_min:g}")
-    if isinstance(points, bool) or not isinstance(points, int) or not 20 <= points <= 5000:
-        raise ParameterError("points", points, "must be an integer in [20, 5000]")
+    check_speed_range(omega_min, omega_max, points, min_points=20, max_points=5000)
 
 
 def _runs(flag: np.ndarray) -> list[tuple[int, int]]:
