@@ -51,6 +51,7 @@ from __future__ import annotations
 import difflib
 import os
 import re
+import stat
 import tomllib
 from dataclasses import dataclass, fields
 from pathlib import Path
@@ -200,14 +201,38 @@ def loads_rotor(text: str, *, source: str = "<string>") -> RotorConfig:
         m = re.search(r"line (\d+)", str(err))
         where = f" line {m.group(1)}:" if m else ""
         raise ConfigError(f"{source}:{where} invalid TOML: {err}") from None
+    except RecursionError:
+        # tomllib parses nested arrays / inline tables recursively; no rotor
+        # file needs more than one level, so a deep nest is refused as such.
+        raise ConfigError(f"{source}: invalid TOML: arrays or inline tables nested too deeply") from None
     return _from_document(doc, source)
+
+
+def _read_regular_file(p: Path) -> bytes:
+    # O_NONBLOCK: opening a FIFO for reading must not wait for a writer; the
+    # fstat then refuses anything but a regular file (FIFO, device, socket,
+    # directory), so neither a pipe nor /dev/zero can hang or exhaust memory.
+    fd = os.open(p, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0))
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            kind = "a directory" if stat.S_ISDIR(st.st_mode) else "not a regular file"
+            raise ConfigError(f"{p}: cannot read rotor file: {kind}")
+        if hasattr(os, "set_blocking"):
+            os.set_blocking(fd, True)
+        with os.fdopen(fd, "rb") as fh:
+            fd = -1
+            return fh.read()
+    finally:
+        if fd >= 0:
+            os.close(fd)
 
 
 def load_rotor(path: str | os.PathLike) -> RotorConfig:
     """Read and validate a rotor file (layout in the module docstring)."""
     p = Path(path)
     try:
-        data = p.read_bytes()
+        data = _read_regular_file(p)
     except OSError as err:
         raise ConfigError(f"{p}: cannot read rotor file: {err.strerror or err}") from None
     try:

@@ -235,11 +235,6 @@ def test_deeply_nested_table_headers(tmp_path, depth):
     assert_error(load_text(tmp_path, text), ConfigError, r"unknown key 'a'.*top level")
 
 
-@pytest.mark.xfail(strict=True, raises=RecursionError, reason=(
-    "BUG: coleman/config.py loads_rotor catches only tomllib.TOMLDecodeError; tomllib parses nested inline "
-    "arrays/tables recursively, so a 2 kB line `x = [[[...1...]]]` (depth 1000) raises RecursionError, "
-    "and `coleman stability FILE` prints a traceback.  Expected: ConfigError (invalid TOML / too deeply "
-    "nested)."))
 @pytest.mark.parametrize("opener, closer", [("[", "]"), ("{a = ", "}")], ids=["arrays", "inline-tables"])
 def test_deeply_nested_values_are_a_config_error(tmp_path, opener, closer):
     text = toml() + "x = " + opener * 1000 + "1" + closer * 1000 + "\n"
@@ -266,10 +261,6 @@ def test_error_message_for_a_huge_value_is_short(tmp_path):
     assert len(str(err)) < 1000, len(str(err))
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "BUG: load_rotor (config.py, Path.read_bytes) opens any path; a FIFO (named pipe) blocks forever in "
-    "open() waiting for a writer, so `coleman stability PIPE` hangs (and /dev/zero would be read until "
-    "memory runs out -- not tried here).  Expected: ConfigError 'not a regular file' (or a size limit)."))
 @pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs os.mkfifo")
 def test_rotor_file_that_is_a_fifo_does_not_hang(tmp_path):
     fifo = tmp_path / "rotor.toml"
