@@ -58,6 +58,20 @@ def _fmt(v, spec: str = ".6g") -> str:
     return format(v, spec)
 
 
+def _percent(confidence: float) -> str:
+    return f"{100.0 * confidence:.10g}%"
+
+
+def _confidence(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"confidence = {text!r}: not a number") from None
+    if not 0.0 < v < 1.0:
+        raise argparse.ArgumentTypeError(f"confidence = {text!r}: must satisfy 0 < confidence < 1 (e.g. 0.95)")
+    return v
+
+
 def _interval(ci) -> str:
     return f"{_fmt(ci[0])} .. {_fmt(ci[1])}"
 
@@ -68,9 +82,9 @@ def format_added_mass(fit) -> str:
         "Added-mass test (Coleman, NACA ARR 3G29, p. 9): 1/w^2 = (M_x + dM)/K_x",
         f"  points: {fit.n_points}, weighting: {fit.weighting}, frequencies read in {fit.frequency_unit}",
         f"  stiffness K_x = {_fmt(fit.stiffness)} N/m   std. error {_fmt(fit.stiffness_stderr, '.3g')}   "
-        f"95% interval {_interval(fit.stiffness_ci95)}",
+        f"{_percent(fit.confidence)} interval {_interval(fit.stiffness_ci)}",
         f"  mass      M_x = {_fmt(fit.mass)} kg    std. error {_fmt(fit.mass_stderr, '.3g')}   "
-        f"95% interval {_interval(fit.mass_ci95)}",
+        f"{_percent(fit.confidence)} interval {_interval(fit.mass_ci)}",
         f"  line: 1/w^2 = {_fmt(fit.intercept)} + {_fmt(fit.slope)} dM  [s^2/rad^2]",
         f"  rms residual of 1/w^2: {_fmt(fit.rms_residual, '.3g')} s^2/rad^2",
     ]
@@ -89,7 +103,7 @@ def format_decay(fit) -> str:
         f"  method: {fit.method}, samples: {len(fit.t)}, cycles: {fit.cycles:.3g}, "
         f"peaks used: {len(fit.peaks)}",
         f"  decay rate        sigma = {_fmt(fit.sigma)} 1/s   std. error {_fmt(fit.sigma_stderr, '.3g')}   "
-        f"95% interval {_interval(fit.sigma_ci95)}",
+        f"{_percent(fit.confidence)} interval {_interval(fit.sigma_ci)}",
         f"  damped frequency  w_d   = {_fmt(fit.damped_frequency)} rad/s   "
         f"std. error {_fmt(fit.damped_frequency_stderr, '.3g')}",
         f"  natural frequency w_n   = {_fmt(fit.natural_frequency)} rad/s   "
@@ -103,7 +117,7 @@ def format_decay(fit) -> str:
             else ("B_beta", f"2 I sigma, I = {_fmt(fit.inertia)} kg m^2")
         lines.append(f"  damping {sym} = {what}: {_fmt(fit.damping_coefficient)} {fit.damping_unit}   "
                      f"std. error {_fmt(fit.damping_coefficient_stderr, '.3g')}   "
-                     f"95% interval {_interval(fit.damping_coefficient_ci95)}")
+                     f"{_percent(fit.confidence)} interval {_interval(fit.damping_coefficient_ci)}")
     lines.append(f"  amplitude {_fmt(fit.amplitude)}, phase {_fmt(fit.phase, '.4f')} rad, offset {_fmt(fit.offset)}, "
                  f"rms residual {_fmt(fit.rms_residual, '.3g')}")
     return "\n".join(lines)
@@ -140,7 +154,7 @@ def _added_mass(args) -> int:
 
     cols = read_columns(args.file, ADDED_MASS_COLUMNS)
     fit = _with_file(args.file, added_mass_fit, cols["added_mass"], cols["frequency"], frequency_unit=args.unit,
-                     weighting=args.weighting)
+                     weighting=args.weighting, confidence=args.confidence)
     return _emit(fit, args, format_added_mass(fit))
 
 
@@ -149,7 +163,7 @@ def _decay(args) -> int:
 
     cols = read_columns(args.file, DECAY_COLUMNS)
     fit = _with_file(args.file, decay_fit, cols["time"], cols["displacement"], mass=args.mass,
-                     inertia=args.inertia, method=args.method)
+                     inertia=args.inertia, method=args.method, confidence=args.confidence)
     return _emit(fit, args, format_decay(fit))
 
 
@@ -192,6 +206,8 @@ def add_identify_parser(subparsers) -> argparse.ArgumentParser:
     am.add_argument("--weighting", choices=("relative", "absolute", "none"), default="relative",
                     help="assumed frequency error: constant relative (default), constant absolute, "
                     "or none (ordinary least squares on 1/w^2)")
+    am.add_argument("--confidence", type=_confidence, default=0.95, metavar="LEVEL",
+                    help="confidence level of the reported intervals, 0 < LEVEL < 1 (default 0.95)")
     am.add_argument("--json", action="store_true", help="print one JSON object")
     am.add_argument("--plot", metavar="OUT.png", help="also write the plot (.png, .svg or .pdf)")
     am.set_defaults(func=_added_mass)
@@ -209,6 +225,8 @@ def add_identify_parser(subparsers) -> argparse.ArgumentParser:
     de.add_argument("--method", choices=("envelope", "log-decrement"), default="envelope",
                     help="envelope: least-squares fit of the whole record (default); "
                     "log-decrement: straight line through the logarithms of the peaks")
+    de.add_argument("--confidence", type=_confidence, default=0.95, metavar="LEVEL",
+                    help="confidence level of the intervals of sigma and B, 0 < LEVEL < 1 (default 0.95)")
     de.add_argument("--json", action="store_true", help="print one JSON object")
     de.add_argument("--plot", metavar="OUT.png", help="also write the plot (.png, .svg or .pdf)")
     de.set_defaults(func=_decay)

@@ -5,7 +5,10 @@ The statistical tests use fixed seeds (``numpy.random.default_rng(12345)``) and
 synthetic data with known parameters; they check that the *reported*
 uncertainty is honest, i.e. that its 95% intervals contain the true value in
 about 95% of noisy trials, neither much less (overconfident) nor much more
-(inflated).
+(inflated).  Issue 4's acceptance item ("within the uncertainty it reports, in
+at least 95% of 200 noisy trials") is tested literally with the 99% intervals
+the fits report with ``confidence=0.99``: an honest 95% interval falls below
+95% in 200 trials about half the time, so it cannot be the interval asked for.
 """
 
 from __future__ import annotations
@@ -76,9 +79,9 @@ def test_added_mass_unit_conversions():
     assert hz.frequency_unit == "Hz" and hz.stiffness == pytest.approx(K_X, rel=1e-10)
 
 
-def _added_mass_trials(rng, n, weighting="relative"):
-    return [added_mass_fit(ADDED, W_TRUE * (1 + REL_NOISE * rng.standard_normal(ADDED.size)), weighting=weighting)
-            for _ in range(n)]
+def _added_mass_trials(rng, n, weighting="relative", confidence=0.95):
+    return [added_mass_fit(ADDED, W_TRUE * (1 + REL_NOISE * rng.standard_normal(ADDED.size)), weighting=weighting,
+                           confidence=confidence) for _ in range(n)]
 
 
 def test_added_mass_coverage_200_trials():
@@ -88,11 +91,12 @@ def test_added_mass_coverage_200_trials():
     calibrated 95% interval reaches 190 of 200 only about 56% of the time, so
     the check is against the binomial range, not ``>= 0.95``;
     :func:`test_added_mass_coverage_is_calibrated` pins the coverage down with
-    more trials.
+    more trials, and :func:`test_added_mass_acceptance_99_intervals_200_trials`
+    is issue 4's acceptance test.
     """
     fits = _added_mass_trials(np.random.default_rng(SEED), TRIALS)
-    cov_k = np.mean([_inside(f.stiffness_ci95, K_X) for f in fits])
-    cov_m = np.mean([_inside(f.mass_ci95, M_X) for f in fits])
+    cov_k = np.mean([_inside(f.stiffness_ci, K_X) for f in fits])
+    cov_m = np.mean([_inside(f.mass_ci, M_X) for f in fits])
     lo, hi = _binomial_range(TRIALS)
     assert lo <= cov_k <= hi, f"K_x coverage {cov_k} outside {lo} .. {hi}"
     assert lo <= cov_m <= hi, f"M_x coverage {cov_m} outside {lo} .. {hi}"
@@ -104,8 +108,8 @@ def test_added_mass_coverage_is_calibrated(weighting):
     """2000 trials: coverage 0.95 +- 0.02 (4 binomial sd), and the standard errors match the scatter."""
     rng = np.random.default_rng(SEED + 1)
     fits = _added_mass_trials(rng, 2000, weighting)
-    cov_k = np.mean([_inside(f.stiffness_ci95, K_X) for f in fits])
-    cov_m = np.mean([_inside(f.mass_ci95, M_X) for f in fits])
+    cov_k = np.mean([_inside(f.stiffness_ci, K_X) for f in fits])
+    cov_m = np.mean([_inside(f.mass_ci, M_X) for f in fits])
     assert abs(cov_k - 0.95) < 0.02 and abs(cov_m - 0.95) < 0.02, (weighting, cov_k, cov_m)
     k = np.array([f.stiffness for f in fits])
     m = np.array([f.mass for f in fits])
@@ -118,6 +122,46 @@ def test_added_mass_coverage_is_calibrated(weighting):
     assert abs(np.mean(k) - K_X) < 4 * np.std(k) / math.sqrt(len(k))
 
 
+def test_added_mass_acceptance_99_intervals_200_trials():
+    """Issue 4 acceptance: seed 12345, 200 noisy trials, the reported 99% intervals contain K_x and M_x
+    in at least 95% of them (198 of 200 with this seed)."""
+    fits = _added_mass_trials(np.random.default_rng(SEED), TRIALS, confidence=0.99)
+    assert all(f.confidence == 0.99 for f in fits)
+    cov_k = np.mean([_inside(f.stiffness_ci, K_X) for f in fits])
+    cov_m = np.mean([_inside(f.mass_ci, M_X) for f in fits])
+    assert cov_k >= 0.95 and cov_m >= 0.95, (cov_k, cov_m)
+    print(f"added-mass 99% interval coverage over {TRIALS} trials: K_x {cov_k:.3f}, M_x {cov_m:.3f}")
+
+
+def test_added_mass_99_intervals_are_calibrated():
+    """2000 trials: the 99% intervals cover 0.99 +- 0.009 (4 binomial sd), neither over- nor under-confident."""
+    fits = _added_mass_trials(np.random.default_rng(SEED + 2), 2000, confidence=0.99)
+    cov_k = np.mean([_inside(f.stiffness_ci, K_X) for f in fits])
+    cov_m = np.mean([_inside(f.mass_ci, M_X) for f in fits])
+    assert abs(cov_k - 0.99) < 0.009 and abs(cov_m - 0.99) < 0.009, (cov_k, cov_m)
+
+
+def test_added_mass_confidence_sets_only_the_intervals():
+    """Estimates and standard errors do not depend on ``confidence``; the slope's interval is
+    ``b +- t sd(b)`` with the Student t quantile from scipy.stats, mapped through ``1/b``."""
+    from scipy.stats import t as student_t
+
+    w = W_TRUE * (1 + REL_NOISE * np.random.default_rng(SEED).standard_normal(ADDED.size))
+    fits = {c: added_mass_fit(ADDED, w, confidence=c) for c in (0.5, 0.95, 0.99, 0.999)}
+    ref = fits[0.95]
+    for c, f in fits.items():
+        assert (f.stiffness, f.mass, f.stiffness_stderr, f.mass_stderr) == \
+            (ref.stiffness, ref.mass, ref.stiffness_stderr, ref.mass_stderr)
+        q = student_t.ppf(0.5 + c / 2, ADDED.size - 2)
+        sd_b = math.sqrt(f.covariance[1, 1])
+        assert f.stiffness_ci == pytest.approx((1 / (f.slope + q * sd_b), 1 / (f.slope - q * sd_b)), rel=1e-12)
+        assert f.to_dict()["confidence"] == c and f.to_dict()["mass_ci"] == list(f.mass_ci)
+    for lo, hi in zip((0.5, 0.95, 0.99), (0.95, 0.99, 0.999)):  # nested, growing intervals
+        a, b = fits[lo], fits[hi]
+        assert b.stiffness_ci[0] < a.stiffness_ci[0] < a.stiffness_ci[1] < b.stiffness_ci[1]
+        assert b.mass_ci[0] < a.mass_ci[0] < a.mass_ci[1] < b.mass_ci[1]
+
+
 def test_added_mass_mass_error_uses_the_correlation():
     fit = added_mass_fit(ADDED, W_TRUE * (1 + REL_NOISE * np.random.default_rng(SEED).standard_normal(ADDED.size)))
     (va, cab), (_, vb) = fit.covariance
@@ -127,17 +171,17 @@ def test_added_mass_mass_error_uses_the_correlation():
     assert fit.mass_stderr > 1.1 * without  # ... so a/b varies more: leaving cov(a, b) out understates it
     assert fit.mass_stderr == pytest.approx(math.sqrt(va / b**2 + a**2 * vb / b**4 - 2 * a * cab / b**3))
     assert fit.stiffness_stderr == pytest.approx(math.sqrt(vb) / b**2)
-    assert fit.stiffness_ci95[0] < fit.stiffness < fit.stiffness_ci95[1]
-    assert fit.mass_ci95[0] < fit.mass < fit.mass_ci95[1]
+    assert fit.stiffness_ci[0] < fit.stiffness < fit.stiffness_ci[1]
+    assert fit.mass_ci[0] < fit.mass < fit.mass_ci[1]
 
 
 def test_added_mass_two_points_have_no_error_estimate():
     fit = added_mass_fit([0.0, 1000.0], W_TRUE[[0, 2]])
     assert fit.stiffness == pytest.approx(K_X, rel=1e-12) and fit.mass == pytest.approx(M_X, rel=1e-12)
     assert math.isnan(fit.stiffness_stderr) and math.isnan(fit.mass_stderr)
-    assert all(math.isnan(v) for v in (*fit.stiffness_ci95, *fit.mass_ci95))
+    assert all(math.isnan(v) for v in (*fit.stiffness_ci, *fit.mass_ci))
     d = json.loads(json.dumps(fit.to_dict(), allow_nan=False))
-    assert d["stiffness_stderr"] is None and d["stiffness_ci95"] == [None, None]
+    assert d["stiffness_stderr"] is None and d["stiffness_ci"] == [None, None]
 
 
 def test_added_mass_to_dict_and_plot():
@@ -167,6 +211,8 @@ def test_added_mass_to_dict_and_plot():
     (dict(added_mass=[100.0, 200.0], frequency=[10.0, 5.0]), "mass.*M_x must be > 0"),
     (dict(added_mass=[0.0, 100.0], frequency=[10.0, 9.0], frequency_unit="kHz"), "frequency_unit"),
     (dict(added_mass=[0.0, 100.0], frequency=[10.0, 9.0], weighting="robust"), "weighting"),
+    *[(dict(added_mass=[0.0, 100.0, 200.0], frequency=[10.0, 9.6, 9.2], confidence=c), "confidence")
+      for c in (0, 1, 0.0, 1.0, -0.5, 95, math.nan, math.inf, True, "0.95", None)],
 ])
 def test_added_mass_errors(kwargs, match):
     with pytest.raises(ParameterError, match=match):
@@ -210,16 +256,18 @@ def test_decay_coverage_200_trials():
     the log decrement of the peaks agrees with the fit to a few per cent.
 
     With seed 12345 the coverage is 0.935 (187 of 200); see
-    :func:`test_added_mass_coverage_200_trials` for why the bound is binomial.
+    :func:`test_added_mass_coverage_200_trials` for why the bound is binomial,
+    and :func:`test_decay_acceptance_99_intervals_200_trials` for issue 4's
+    acceptance test.
     """
     rng = np.random.default_rng(SEED)
     fits = [decay_fit(T, _record(rng), mass=250.0) for _ in range(TRIALS)]
-    cov_s = np.mean([_inside(f.sigma_ci95, SIGMA) for f in fits])
+    cov_s = np.mean([_inside(f.sigma_ci, SIGMA) for f in fits])
     cov_w = np.mean([abs(f.damped_frequency - W_D) <= 1.962 * f.damped_frequency_stderr for f in fits])
     lo, hi = _binomial_range(TRIALS)
     assert lo <= cov_s <= hi, f"sigma coverage {cov_s} outside {lo} .. {hi}"
     assert lo <= cov_w <= hi, f"w_d coverage {cov_w} outside {lo} .. {hi}"
-    assert np.mean([_inside(f.damping_coefficient_ci95, 2 * 250.0 * SIGMA) for f in fits]) == cov_s
+    assert np.mean([_inside(f.damping_coefficient_ci, 2 * 250.0 * SIGMA) for f in fits]) == cov_s
     for f in fits:
         assert f.damping_coefficient == pytest.approx(2 * 250.0 * f.sigma, rel=1e-12)
     ld = np.array([f.log_decrement / (2 * math.pi * f.sigma / f.damped_frequency) - 1 for f in fits])
@@ -228,6 +276,36 @@ def test_decay_coverage_200_trials():
     assert np.sqrt(np.mean([f.sigma_stderr**2 for f in fits])) == pytest.approx(np.std(s), rel=0.15)
     print(f"decay coverage over {TRIALS} trials: sigma {cov_s:.3f}, w_d {cov_w:.3f}; "
           f"log decrement vs fit: max {np.max(np.abs(ld)):.3%}")
+
+
+def test_decay_acceptance_99_intervals_200_trials():
+    """Issue 4 acceptance: seed 12345, 200 noisy records, the reported 99% intervals contain the true
+    sigma and the true damping B = 2 m sigma in at least 95% of them (198 of 200 with this seed)."""
+    rng = np.random.default_rng(SEED)
+    fits = [decay_fit(T, _record(rng), mass=250.0, confidence=0.99) for _ in range(TRIALS)]
+    cov_s = np.mean([_inside(f.sigma_ci, SIGMA) for f in fits])
+    cov_b = np.mean([_inside(f.damping_coefficient_ci, 2 * 250.0 * SIGMA) for f in fits])
+    assert cov_s >= 0.95 and cov_b >= 0.95, (cov_s, cov_b)
+    assert all(f.confidence == 0.99 and f.to_dict()["confidence"] == 0.99 for f in fits)
+    print(f"decay 99% interval coverage over {TRIALS} trials: sigma {cov_s:.3f}, B {cov_b:.3f}")
+
+
+@pytest.mark.parametrize("method", ["envelope", "log-decrement"])
+def test_decay_confidence_sets_only_the_intervals(method):
+    from scipy.stats import t as student_t
+
+    x = _record(np.random.default_rng(SEED))
+    ref = decay_fit(T, x, inertia=3.0, method=method)
+    for c in (0.5, 0.9, 0.99):
+        f = decay_fit(T, x, inertia=3.0, method=method, confidence=c)
+        assert (f.sigma, f.sigma_stderr, f.dof) == (ref.sigma, ref.sigma_stderr, ref.dof)
+        half = student_t.ppf(0.5 + c / 2, f.dof) * f.sigma_stderr
+        assert f.sigma_ci == pytest.approx((f.sigma - half, f.sigma + half), rel=1e-12)
+        assert f.damping_coefficient_ci == pytest.approx((6.0 * (f.sigma - half), 6.0 * (f.sigma + half)), rel=1e-12)
+        assert f.to_dict()["sigma_ci"] == list(f.sigma_ci) and f.to_dict()["confidence"] == c
+    for c in (0, 1, -0.1, 1.01, math.nan, False, "high"):
+        with pytest.raises(ParameterError, match="confidence"):
+            decay_fit(T, x, method=method, confidence=c)
 
 
 def test_decay_log_decrement_method():
@@ -239,7 +317,7 @@ def test_decay_log_decrement_method():
     assert ld.sigma == pytest.approx(env.sigma, rel=0.03)
     assert abs(ld.damped_frequency - env.damped_frequency) < 3 * ld.damped_frequency_stderr
     assert ld.damped_frequency == pytest.approx(env.damped_frequency, rel=3e-3)
-    assert _inside(ld.sigma_ci95, SIGMA) and ld.sigma_stderr > env.sigma_stderr
+    assert _inside(ld.sigma_ci, SIGMA) and ld.sigma_stderr > env.sigma_stderr
     assert ld.damping_coefficient == pytest.approx(4.0 * ld.sigma)
     assert ld.log_decrement == pytest.approx(env.log_decrement)  # the same peaks either way
     assert ld.log_decrement == pytest.approx(2 * math.pi * ld.sigma / ld.damped_frequency, rel=1e-12)
@@ -385,6 +463,23 @@ def test_cli_decay_table_and_json(decay_csv, capsys):
     assert "method: log-decrement" in out and "B_beta = 2 I sigma" in out and "N m s/rad" in out
 
 
+def test_cli_confidence(added_csv, decay_csv, capsys):
+    p, _ = added_csv
+    ref = added_mass_fit(*read_columns(p, ("added_mass", "frequency")).values(), frequency_unit="Hz", confidence=0.99)
+    assert _main(["identify", "added-mass", str(p), "--unit", "Hz", "--confidence", "0.99", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["confidence"] == 0.99 and d["stiffness_ci"] == pytest.approx(list(ref.stiffness_ci), rel=1e-12)
+    assert d["mass_ci"] == pytest.approx(list(ref.mass_ci), rel=1e-12)
+    assert _main(["identify", "added-mass", str(p), "--confidence", "0.99"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("99% interval") == 2 and "95%" not in out
+    assert _main(["identify", "decay", str(decay_csv[0]), "--mass", "2", "--confidence", "0.999"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("99.9% interval") == 2 and "95%" not in out
+    assert _main(["identify", "decay", str(decay_csv[0]), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["confidence"] == 0.95
+
+
 def test_cli_plot_is_written_atomically(added_csv, decay_csv, tmp_path, monkeypatch, capsys):
     import coleman.fileio
 
@@ -436,6 +531,10 @@ def test_cli_bad_input_is_one_line_exit_2(tmp_path, capsys, argv, match):
     (["identify", "decay", "f.csv", "--mass", "1", "--inertia", "2"], "not allowed with"),
     (["identify", "decay", "f.csv", "--mass", "-1"], "mass = '-1': must be a finite number > 0"),
     (["identify", "added-mass", "f.csv", "--unit", "kHz"], "unit = 'kHz'"),
+    (["identify", "added-mass", "f.csv", "--confidence", "1"], "confidence = '1': must satisfy 0 < confidence < 1"),
+    (["identify", "decay", "f.csv", "--confidence", "95"], "confidence = '95': must satisfy"),
+    (["identify", "decay", "f.csv", "--confidence", "nan"], "confidence = 'nan': must satisfy"),
+    (["identify", "decay", "f.csv", "--confidence", "high"], "confidence = 'high': not a number"),
 ])
 def test_cli_usage_errors_exit_2(capsys, argv, match):
     with pytest.raises(SystemExit) as e:

@@ -1,0 +1,501 @@
+"""Decay rate, frequency and damping from a free-decay record (report p. 9).
+
+The report obtains damping "from the decay of free vibration in one degree of
+freedom": the amplitude goes as ``e^{-B t/(2m)}`` (``e^{-B_beta t/(2I)}`` for
+a blade about its hinge) (:func:`decay_fit`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from ..errors import ParameterError
+from ._common import _axes, _confidence, _jsonable, _positive_scalar, _t_quantile, _vector
+
+__all__ = ["DecayFit", "decay_fit"]
+
+_DECAY_METHODS = ("envelope", "log-decrement")
+_MIN_CYCLES = 3.0
+_MIN_SAMPLES = 10
+# Extrema used for the log decrement must stand this many noise rms above zero,
+# so that the logarithm of a noisy peak is not biased.
+_PEAK_SNR = 10.0
+
+
+@dataclass(frozen=True)
+class DecayFit:
+    """A free-decay record fitted by ``x = A e^{-sigma t} cos(w_d t + phi) + c`` (report p. 9).
+
+    Times are measured from the record's first sample ``t[0]``.
+
+    Attributes
+    ----------
+    method : {"envelope", "log-decrement"}
+        Which estimate the main attributes hold (see :func:`decay_fit`).
+    sigma : float
+        Decay rate [1/s]: the amplitude goes as ``e^{-sigma t}``.
+    sigma_stderr : float
+        Its standard error.
+    sigma_ci : tuple of float
+        Interval at level :attr:`confidence`,
+        ``sigma +- t_{(1 + confidence)/2, dof} sigma_stderr``.
+    damped_frequency, damped_frequency_stderr : float
+        ``w_d`` [rad/s] and its standard error.
+    natural_frequency, natural_frequency_stderr : float
+        ``w_n = sqrt(sigma^2 + w_d^2)`` [rad/s] and its standard error.
+    damping_ratio, damping_ratio_stderr : float
+        ``zeta = sigma / w_n`` and its standard error.
+    log_decrement : float
+        ``ln(x_k / x_{k+1})`` per cycle from the successive peaks (always
+        computed, as a cross-check of the fit); NaN when fewer than two
+        peak-to-peak amplitudes stand clear of the noise.
+    log_decrement_stderr : float
+        Its standard error (NaN with fewer than three).
+    amplitude, phase, offset : float
+        ``A``, ``phi`` [rad] and ``c`` of the fitted curve.
+    damping_coefficient, damping_coefficient_stderr : float or None
+        ``B = 2 m sigma`` [N s/m] when ``mass`` was given, or
+        ``B_beta = 2 I sigma`` [N m s/rad] when ``inertia`` was given;
+        ``None`` otherwise.
+    damping_coefficient_ci : tuple of float or None
+        ``2 m`` (or ``2 I``) times :attr:`sigma_ci`.
+    damping_unit : str or None
+        ``"N s/m"`` or ``"N m s/rad"``.
+    mass, inertia : float or None
+        As given.
+    covariance : ndarray, shape (2, 2)
+        Covariance of ``(sigma, w_d)``.
+    peaks : ndarray, shape (K, 2)
+        Times [s, from ``t[0]``] and values of the extrema used for the log
+        decrement.
+    t, x : ndarray
+        The record.
+    residuals : ndarray
+        Record minus fitted curve.
+    rms_residual : float
+        Root mean square of :attr:`residuals` (the noise estimate).
+    dof : int
+        Degrees of freedom behind the standard errors.
+    confidence : float
+        Level of :attr:`sigma_ci` and :attr:`damping_coefficient_ci`.
+    """
+
+    method: str
+    sigma: float
+    sigma_stderr: float
+    sigma_ci: tuple[float, float]
+    damped_frequency: float
+    damped_frequency_stderr: float
+    natural_frequency: float
+    natural_frequency_stderr: float
+    damping_ratio: float
+    damping_ratio_stderr: float
+    log_decrement: float
+    log_decrement_stderr: float
+    amplitude: float
+    phase: float
+    offset: float
+    damping_coefficient: float | None
+    damping_coefficient_stderr: float | None
+    damping_coefficient_ci: tuple[float, float] | None
+    damping_unit: str | None
+    mass: float | None
+    inertia: float | None
+    covariance: np.ndarray = field(repr=False)
+    peaks: np.ndarray = field(repr=False)
+    t: np.ndarray = field(repr=False)
+    x: np.ndarray = field(repr=False)
+    residuals: np.ndarray = field(repr=False)
+    rms_residual: float = math.nan
+    dof: int = 0
+    confidence: float = 0.95
+
+    @property
+    def cycles(self) -> float:
+        """Number of cycles of ``w_d`` the record spans."""
+        return float((self.t[-1] - self.t[0]) * self.damped_frequency / (2 * math.pi))
+
+    def model(self, t) -> np.ndarray:
+        """The fitted curve at times ``t`` (same clock as the record)."""
+        tau = np.asarray(t, dtype=float) - self.t[0]
+        return self.amplitude * np.exp(-self.sigma * tau) * np.cos(self.damped_frequency * tau + self.phase) \
+            + self.offset
+
+    def to_dict(self) -> dict:
+        """JSON-ready dict of the estimates (SI units; NaN becomes ``None``; the record is left out)."""
+        return _jsonable({
+            "method": self.method,
+            "sigma": self.sigma,
+            "sigma_stderr": self.sigma_stderr,
+            "sigma_ci": list(self.sigma_ci),
+            "confidence": self.confidence,
+            "damped_frequency": self.damped_frequency,
+            "damped_frequency_stderr": self.damped_frequency_stderr,
+            "natural_frequency": self.natural_frequency,
+            "natural_frequency_stderr": self.natural_frequency_stderr,
+            "damping_ratio": self.damping_ratio,
+            "damping_ratio_stderr": self.damping_ratio_stderr,
+            "log_decrement": self.log_decrement,
+            "log_decrement_stderr": self.log_decrement_stderr,
+            "amplitude": self.amplitude,
+            "phase": self.phase,
+            "offset": self.offset,
+            "damping_coefficient": self.damping_coefficient,
+            "damping_coefficient_stderr": self.damping_coefficient_stderr,
+            "damping_coefficient_ci": None if self.damping_coefficient_ci is None
+            else list(self.damping_coefficient_ci),
+            "damping_unit": self.damping_unit,
+            "mass": self.mass,
+            "inertia": self.inertia,
+            "covariance": self.covariance.tolist(),
+            "peaks": len(self.peaks),
+            "samples": len(self.t),
+            "cycles": self.cycles,
+            "rms_residual": self.rms_residual,
+            "dof": self.dof,
+            "units": {"sigma": "1/s", "damped_frequency": "rad/s", "natural_frequency": "rad/s",
+                      "phase": "rad", "damping_coefficient": self.damping_unit},
+        })
+
+    def plot(self, ax=None):
+        """The record, the fitted curve and its envelope ``c +- A e^{-sigma t}``.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+
+        Returns
+        -------
+        list
+            The artists drawn.
+        """
+        ax = _axes(ax)
+        fine = np.linspace(self.t[0], self.t[-1], max(2000, 40 * int(math.ceil(self.cycles))))
+        env = abs(self.amplitude) * np.exp(-self.sigma * (fine - self.t[0]))
+        arts = ax.plot(self.t, self.x, ".", ms=2, color="0.5", label="record")
+        arts += ax.plot(fine, self.model(fine), "-", lw=1, color="C0",
+                        label=f"fit: sigma = {self.sigma:.4g} 1/s, w_d = {self.damped_frequency:.4g} rad/s")
+        arts += ax.plot(fine, self.offset + env, "--", lw=1, color="C3", label="envelope")
+        arts += ax.plot(fine, self.offset - env, "--", lw=1, color="C3")
+        if len(self.peaks):
+            arts += ax.plot(self.peaks[:, 0] + self.t[0], self.peaks[:, 1], "x", color="C2", label="peaks")
+        ax.set_xlabel("time t [s]")
+        ax.set_ylabel("displacement x")
+        ax.set_title("Free decay: x ~ A exp(-sigma t) cos(w_d t + phi) + c")
+        ax.legend(loc="best")
+        return arts
+
+
+def _basis(tau: np.ndarray, sigma: float, w: float) -> np.ndarray:
+    e = np.exp(-sigma * tau)
+    return np.column_stack([e * np.cos(w * tau), e * np.sin(w * tau), np.ones_like(tau)])
+
+
+def _linear(tau, x, sigma, w):
+    """Best ``(p, q, c)`` for given ``(sigma, w)``, and the residual sum of squares."""
+    B = _basis(tau, sigma, w)
+    coef, *_ = np.linalg.lstsq(B, x, rcond=None)
+    r = x - B @ coef
+    return coef, float(r @ r)
+
+
+def _grid_best(tau, x, sigmas, ws):
+    """The ``(sigma, w)`` pair of the grid with the smallest residual, linear parameters solved exactly."""
+    s, w = np.broadcast_arrays(np.asarray(sigmas, float), np.asarray(ws, float))
+    e = np.exp(-s[:, None] * tau)
+    B = np.stack([e * np.cos(w[:, None] * tau), e * np.sin(w[:, None] * tau), np.ones_like(e)], axis=-1)
+    G = np.einsum("gni,gnj->gij", B, B)
+    G += 1e-12 * np.trace(G, axis1=1, axis2=2)[:, None, None] * np.eye(3)
+    rhs = np.einsum("gni,n->gi", B, x)
+    coef = np.linalg.solve(G, rhs[..., None])[..., 0]
+    rss = x @ x - np.einsum("gi,gi->g", coef, rhs)
+    k = int(np.argmin(rss))
+    return float(s[k]), float(w[k])
+
+
+def _fft_frequency(tau: np.ndarray, x: np.ndarray) -> float:
+    """Frequency [rad/s] of the largest spectral peak (uniform resampling, zero padding)."""
+    n = tau.size
+    grid = np.linspace(0.0, tau[-1], n)
+    y = np.interp(grid, tau, x)
+    y = y - y.mean()
+    dt = grid[1] - grid[0]
+    nfft = 8 * (1 << int(math.ceil(math.log2(n))))
+    spec = np.abs(np.fft.rfft(y, nfft))
+    k = int(np.argmax(spec[1:])) + 1
+    shift = 0.0
+    if 1 <= k < spec.size - 1 and spec[k - 1] > 0 and spec[k + 1] > 0:
+        la, lb, lc = np.log(spec[k - 1:k + 2])
+        den = la - 2 * lb + lc
+        if den < 0:
+            shift = 0.5 * (la - lc) / den
+    return 2 * math.pi * (k + shift) / (nfft * dt)
+
+
+def _extrema(tau, x, sigma, w, amp, phase, noise):
+    """Extremum times and values near the fitted curve's extrema, by local quadratic fits.
+
+    The windows are centred where the fitted curve has its extrema,
+    ``w tau + phi = k pi - atan(sigma/w)``, and span a quarter of a half period
+    either side; the peak value is the vertex of a least-squares parabola
+    through the samples in the window, so no single noisy sample is picked.
+    """
+    half = math.pi / w
+    lead = (math.atan2(sigma, w) + phase) / w
+    k0 = int(math.ceil((0.25 * half + lead) / half))
+    k1 = int(math.floor((tau[-1] - 0.25 * half + lead) / half))
+    out = []
+    for k in range(k0, k1 + 1):
+        tk = k * half - lead
+        if abs(amp) * math.exp(-sigma * tk) < _PEAK_SNR * noise:
+            break
+        sel = np.abs(tau - tk) <= 0.25 * half
+        if np.count_nonzero(sel) < 3:
+            continue
+        u = (tau[sel] - tk) / half
+        c2, c1, c0 = np.polyfit(u, x[sel], 2)
+        if c2 != 0 and abs(c1 / (2 * c2)) <= 0.25:
+            uv = -c1 / (2 * c2)
+            out.append((k, tk + uv * half, c0 - c1 * c1 / (4 * c2)))
+        else:
+            out.append((k, tk, c0))
+    return out
+
+
+def _log_decrement(ext, offset: float):
+    """Decay rate and half period from the extrema.
+
+    The peak-to-peak amplitudes ``h_k = |x_k - x_{k+1}|`` of successive
+    extrema do not depend on the offset and decay exactly as
+    ``e^{-sigma t_k}``; ``ln h_k`` is fitted by a straight line in the time of
+    the first extremum of each pair, by generalised least squares (successive
+    ``h_k`` share an extremum, so their errors are correlated).
+    Returns ``(sigma, sigma_se, half_period, half_period_se, dof)`` or ``None``.
+    """
+    ks = np.array([e[0] for e in ext], dtype=float)
+    te = np.array([e[1] for e in ext])
+    ve = np.array([e[2] for e in ext])
+    pair = np.flatnonzero(np.diff(ks) == 1)
+    if pair.size < 2:
+        return None
+    h = np.abs(ve[pair] - ve[pair + 1])
+    if np.any(h <= 0):
+        return None
+    tp = te[pair]
+    # cov(h) ~ 2 on the diagonal, 1 between pairs that share an extremum
+    shared = (pair[1:] - pair[:-1]) == 1
+    C = np.diag(np.full(pair.size, 2.0)) + np.diag(shared.astype(float), 1) + np.diag(shared.astype(float), -1)
+    V = C / np.outer(h, h)
+    L = np.linalg.cholesky(V)
+    X = np.column_stack([np.ones_like(tp), tp])
+    Xw, yw = np.linalg.solve(L, X), np.linalg.solve(L, np.log(h))
+    beta, *_ = np.linalg.lstsq(Xw, yw, rcond=None)
+    dof = pair.size - 2
+    r = yw - Xw @ beta
+    inv = np.linalg.inv(Xw.T @ Xw)
+    s_se = math.sqrt(float(r @ r) / dof * inv[1, 1]) if dof > 0 else math.nan
+    # half period from the extremum times, t_k = t_0 + k T/2; a vertex's time error goes as
+    # noise / amplitude, so the line is weighted by the amplitude squared
+    amp = np.abs(ve - offset)
+    sw = amp / amp.max()
+    A = np.column_stack([np.ones_like(ks), ks])
+    g, *_ = np.linalg.lstsq(A * sw[:, None], te * sw, rcond=None)
+    rt = (te - A @ g) * sw
+    dof_t = ks.size - 2
+    h_se = math.sqrt(float(rt @ rt) / dof_t * np.linalg.inv((A * sw[:, None]).T @ (A * sw[:, None]))[1, 1]) \
+        if dof_t > 0 else math.nan
+    return -float(beta[1]), s_se, float(g[1]), h_se, dof, np.column_stack([te, ve])
+
+
+def _derived(sigma, w, cov):
+    wn = math.hypot(sigma, w)
+    zeta = sigma / wn
+    g_wn = np.array([sigma / wn, w / wn])
+    g_z = np.array([w * w / wn**3, -sigma * w / wn**3])
+    se = lambda g: math.sqrt(max(float(g @ cov @ g), 0.0))  # noqa: E731
+    return wn, se(g_wn), zeta, se(g_z)
+
+
+def decay_fit(t: Sequence[float] | np.ndarray, x: Sequence[float] | np.ndarray, *, mass: float | None = None,
+              inertia: float | None = None, method: str = "envelope", confidence: float = 0.95) -> DecayFit:
+    """Decay rate, frequency and damping from a free-decay record (report p. 9).
+
+    The report (p. 9) obtains damping "from the decay of free vibration in one
+    degree of freedom": the amplitude goes as ``e^{-B t/(2m)}`` (or
+    ``e^{-B_beta t/(2I)}`` for a blade about its hinge).  The record is fitted by
+
+    ``x(t) = A e^{-sigma (t - t0)} cos(w_d (t - t0) + phi) + c``,
+
+    so ``sigma = B/(2m)`` (``B_beta/(2I)``), ``w_n^2 = sigma^2 + w_d^2`` and
+    ``zeta = sigma / w_n``.
+
+    Parameters
+    ----------
+    t : array_like, shape (N,)
+        Sample times [s], strictly increasing; need not be uniform.
+    x : array_like, shape (N,)
+        Displacement (any unit), at least ten samples and three cycles.
+    mass : float, optional
+        The oscillating mass ``m`` [kg]: gives ``B = 2 m sigma`` [N s/m].
+    inertia : float, optional
+        The blade's inertia about its hinge ``I`` [kg m^2]: gives
+        ``B_beta = 2 I sigma`` [N m s/rad].  At most one of ``mass`` and
+        ``inertia``.
+    method : {"envelope", "log-decrement"}
+        ``"envelope"`` (default): nonlinear least squares of the whole record
+        by the decaying sinusoid (:func:`scipy.optimize.least_squares`,
+        Levenberg-Marquardt), started from the FFT peak frequency and the best
+        decay rate on a coarse grid.  Standard errors are
+        ``s^2 (J^T J)^{-1}`` at the solution with ``s^2`` the residual variance
+        on ``N - 5`` degrees of freedom; they assume independent, equal errors
+        in the samples (white noise); correlated noise makes them too small.
+        ``"log-decrement"``: the classical method; ``sigma`` is minus the slope
+        of a straight-line fit of the logarithm of the peak-to-peak
+        amplitudes of successive extrema against time (offset-free), and
+        ``w_d = pi / (half period)`` from a straight line through the extremum
+        times; only extrema at least ten noise rms above zero are used.  Its
+        ``sigma`` and ``w_d`` are treated as uncorrelated.  Either way the
+        other method's log decrement is in :attr:`DecayFit.log_decrement`.
+    confidence : float
+        Confidence level of the intervals of ``sigma`` and of ``B`` (or
+        ``B_beta``), ``0 < confidence < 1`` (default 0.95): Student t on the
+        fit's degrees of freedom (:attr:`DecayFit.dof`).
+
+    Returns
+    -------
+    DecayFit
+        ``sigma``, ``damped_frequency``, ``natural_frequency``,
+        ``damping_ratio`` with standard errors, the interval of ``sigma`` at
+        level ``confidence``,
+        ``log_decrement``, and ``B`` or ``B_beta`` when a mass or inertia is
+        given.
+
+    Raises
+    ------
+    ParameterError
+        Arrays of different lengths or with non-finite values, times not
+        strictly increasing, fewer than ten samples or three cycles, a
+        constant record, both ``mass`` and ``inertia``, a non-positive mass or
+        inertia, an unknown ``method``, ``confidence`` not in ``(0, 1)``, too few peaks for the log decrement
+        (``method="log-decrement"``), or a record that does not decay
+        (fitted ``sigma <= 0``).
+
+    References
+    ----------
+    .. [1] R. P. Coleman, NACA ARR 3G29 (1943), p. 9, "measuring the physical
+       parameters".
+    """
+    tv = _vector("t", t)
+    xv = _vector("x", x)
+    if xv.size != tv.size:
+        raise ParameterError("x", f"{xv.size} values", f"must have as many values as t ({tv.size})")
+    if method not in _DECAY_METHODS:
+        raise ParameterError("method", method, f"must be one of {', '.join(_DECAY_METHODS)}")
+    level = _confidence(confidence)
+    if mass is not None and inertia is not None:
+        raise ParameterError("inertia", inertia, "give mass (for B) or inertia (for B_beta), not both")
+    m = None if mass is None else _positive_scalar("mass", mass)
+    inert = None if inertia is None else _positive_scalar("inertia", inertia)
+    if tv.size < _MIN_SAMPLES:
+        raise ParameterError("t", f"{tv.size} samples", f"need at least {_MIN_SAMPLES}")
+    steps = np.diff(tv)
+    if np.any(steps <= 0):
+        i = int(np.flatnonzero(steps <= 0)[0])
+        raise ParameterError("t", float(tv[i + 1]), f"times must be strictly increasing (index {i + 1})")
+    if np.ptp(xv) == 0:
+        raise ParameterError("x", float(xv[0]), "record is constant: nothing oscillates")
+
+    tau = tv - tv[0]
+    span = float(tau[-1])
+    w0 = _fft_frequency(tau, xv)
+    if span * w0 / (2 * math.pi) < _MIN_CYCLES:
+        raise ParameterError("t", f"{span:g} s", f"record spans about {span * w0 / (2 * math.pi):.2g} cycles "
+                             f"of its main frequency; need at least {_MIN_CYCLES:g}")
+
+    # starting decay rate: the best of a coarse grid (linear parameters solved exactly)
+    s0, _ = _grid_best(tau, xv, w0 * np.concatenate([[0.0], np.geomspace(1e-4, 1.0, 41)]), w0)
+    _, w0 = _grid_best(tau, xv, s0, w0 * np.linspace(0.97, 1.03, 25))
+    (p0, q0, c0), _ = _linear(tau, xv, s0, w0)
+
+    def resid(th):
+        s, w, p, q, c = th
+        e = np.exp(-s * tau)
+        return e * (p * np.cos(w * tau) + q * np.sin(w * tau)) + c - xv
+
+    def jac(th):
+        s, w, p, q, c = th
+        e, co, si = np.exp(-s * tau), np.cos(w * tau), np.sin(w * tau)
+        g = p * co + q * si
+        return np.column_stack([-tau * e * g, tau * e * (q * co - p * si), e * co, e * si, np.ones_like(tau)])
+
+    sol = least_squares(resid, [s0, w0, p0, q0, c0], jac=jac, method="lm", x_scale="jac",
+                        xtol=1e-12, ftol=1e-12, gtol=1e-12)
+    sig, wd, p, q, c = (float(v) for v in sol.x)
+    if wd < 0:  # the same curve with the sign of w flipped
+        wd, q = -wd, -q
+    res = -resid([sig, wd, p, q, c])
+    dof = tv.size - 5
+    s2 = float(res @ res) / dof
+    J = jac([sig, wd, p, q, c])
+    cov5 = s2 * np.linalg.pinv(J.T @ J)
+    cov = cov5[:2, :2]
+    amp, phase = math.hypot(p, q), math.atan2(-q, p)
+    noise = math.sqrt(s2)
+
+    if span * wd / (2 * math.pi) < _MIN_CYCLES:
+        raise ParameterError("t", f"{span:g} s", f"record spans {span * wd / (2 * math.pi):.2g} cycles of the "
+                             f"fitted frequency; need at least {_MIN_CYCLES:g}")
+
+    ld = _log_decrement(_extrema(tau, xv, max(sig, 0.0), wd, amp, phase, noise), c) if sig > 0 else None
+    if ld is None:
+        log_dec = log_dec_se = math.nan
+        peaks = np.zeros((0, 2))
+    else:
+        s_p, s_p_se, half, half_se, dof_p, peaks = ld
+        log_dec = 2.0 * half * s_p
+        # first order, sigma and half period independent
+        log_dec_se = 2.0 * math.hypot(half * s_p_se, s_p * half_se)
+
+    if method == "log-decrement":
+        if ld is None:
+            raise ParameterError("x", f"{len(peaks)} peaks", "too few peaks stand clear of the noise for the "
+                                 "log decrement (need at least three extrema in succession)")
+        sig = s_p
+        wd = math.pi / half
+        cov = np.diag([s_p_se**2, (math.pi * half_se / half**2) ** 2])
+        dof = dof_p
+        p, q, c = (float(v) for v in _linear(tau, xv, sig, wd)[0])
+        amp, phase = math.hypot(p, q), math.atan2(-q, p)
+        res = xv - _basis(tau, sig, wd) @ np.array([p, q, c])
+
+    if not sig > 0:
+        raise ParameterError("x", f"sigma = {sig:.4g} 1/s", "record does not decay: the fitted decay rate "
+                             "must be > 0")
+
+    sig_se = math.sqrt(cov[0, 0])
+    wd_se = math.sqrt(cov[1, 1])
+    tq = _t_quantile(dof, level)
+    ci = (sig - tq * sig_se, sig + tq * sig_se)
+    wn, wn_se, zeta, zeta_se = _derived(sig, wd, cov)
+
+    factor, unit = (2.0 * m, "N s/m") if m is not None else (2.0 * inert, "N m s/rad") if inert is not None \
+        else (None, None)
+    return DecayFit(
+        method=method, sigma=sig, sigma_stderr=sig_se, sigma_ci=ci,
+        damped_frequency=wd, damped_frequency_stderr=wd_se,
+        natural_frequency=wn, natural_frequency_stderr=wn_se,
+        damping_ratio=zeta, damping_ratio_stderr=zeta_se,
+        log_decrement=log_dec, log_decrement_stderr=log_dec_se,
+        amplitude=amp, phase=phase, offset=c,
+        damping_coefficient=None if factor is None else factor * sig,
+        damping_coefficient_stderr=None if factor is None else factor * sig_se,
+        damping_coefficient_ci=None if factor is None else (factor * ci[0], factor * ci[1]),
+        damping_unit=unit, mass=m, inertia=inert, covariance=cov, peaks=peaks,
+        t=tv, x=xv, residuals=res, rms_residual=float(np.sqrt(np.mean(res**2))), dof=dof, confidence=level,
+    )
