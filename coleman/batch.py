@@ -1,0 +1,521 @@
+"""Stability of many rotors at many speeds in one vectorised call.
+
+The constant-coefficient cases (``n >= 3`` blades on any pylon; ``n = 1, 2``
+on an isotropic pylon) follow exactly the steps of
+:class:`~coleman.polynomial.CharacteristicPolynomial` for one rotor, but for
+all points at once and with no Python loop over points:
+
+1. the generated coefficient functions of :mod:`coleman._generated.polynomials`
+   (eq. 31 for ``n >= 3``; eq. 32 on an isotropic pylon; the rotating-frame
+   determinants of eqs. 33 and 38 for ``n = 1, 2``) are evaluated on arrays of
+   parameters and speeds (they broadcast);
+2. ``D = D0 + s D1`` is combined as the single-rotor code does (exact at
+   ``s = 0`` and ``s = inf``, ``D1 + D0 / s`` for ``s > 1``), structural zero
+   roots are deflated and the leading coefficient divided out;
+3. the roots are the eigenvalues of stacked companion matrices (one
+   ``numpy.linalg.eigvals`` call per group of equal degree; real companion
+   matrices for undamped rotors, as for one rotor).
+
+Because every step is the same elementwise arithmetic, the growth rates equal
+the single-rotor ones to rounding (in practice bit for bit).  Points are
+grouped by case (a handful of groups) and processed in chunks of bounded size,
+so memory stays modest.
+
+Growth rate and verdict: ``g = max(-Im w)`` in units of ``w_r`` (Coleman's
+convention, a motion ``e^{i w t}`` grows when ``Im w < 0``); a point is
+unstable when ``g > growth_tolerance(damped)``
+(:func:`coleman.critical.growth_tolerance`).
+
+One or two blades on an anisotropic pylon have periodic coefficients and need
+Floquet analysis.  :func:`stability` never answers those with a
+constant-coefficient result: it passes them to ``floquet`` (a callable, see
+:func:`stability`), by default :func:`coleman.floquet.max_growth` when that
+module exists, and otherwise raises :class:`~coleman.errors.FloquetRequired`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable, Mapping, Sequence
+
+import numpy as np
+
+from ._generated import polynomials as gen
+from .critical import DAMPED_GROWTH_TOL, UNDAMPED_GROWTH_TOL
+from .errors import FloquetRequired, ParameterError
+from .rotor import Rotor
+
+__all__ = ["PARAMETERS", "RotorBatch", "BatchStability", "as_batch", "stability", "growth_rates",
+           "CHUNK_POINTS"]
+
+PARAMETERS = ("A1", "A2", "A3", "s", "mu", "lambda_x", "lambda_y", "lambda_beta", "lambda_a", "blades")
+"""Fields of a :class:`RotorBatch`, the nondimensional parameters of :class:`~coleman.rotor.Rotor`."""
+
+_DEFAULTS = {"s": 1.0, "mu": 1.0, "lambda_x": 0.0, "lambda_y": 0.0, "lambda_beta": 0.0, "lambda_a": 0.0,
+             "blades": 4}
+
+CHUNK_POINTS = 16_384
+"""Rotor-speed points evaluated together (bounds the temporaries to a few tens of MB)."""
+
+# paths (one per generated polynomial)
+_FIXED, _ISO, _ROT1, _ROT2, _FLOQUET = range(5)
+_S_LE1, _S_GT1, _S_ZERO, _S_INF = range(4)
+
+
+def _check(name: str, v: np.ndarray, *, lo: float = 0.0, strict: bool = False, allow_inf: bool = False) -> None:
+    bad = ~np.isfinite(v) & ~(allow_inf & (v == np.inf))
+    bad |= (v <= lo) if strict else (v < lo)
+    if np.any(bad):
+        i = int(np.flatnonzero(bad)[0])
+        x = float(v[i])
+        if math.isnan(x):
+            reason = "must not be NaN"
+        elif math.isinf(x):
+            reason = "must be finite"
+        else:
+            reason = f"must be {'>' if strict else '>='} {lo:g}"
+        raise ParameterError(f"{name}[{i}]", x, reason)
+
+
+@dataclass(frozen=True, eq=False)
+class RotorBatch:
+    """Many nondimensional rotors as arrays of equal length (one entry per rotor).
+
+    Build one with :func:`as_batch`.  The fields are those of
+    :class:`~coleman.rotor.Rotor` (:data:`PARAMETERS`), each a 1-D array,
+    validated as :class:`~coleman.rotor.Rotor` validates a scalar (the error
+    names the parameter and the index, e.g. ``A3[7]``).  Unlike
+    :class:`~coleman.rotor.Rotor`, a batch may hold one or two blades on an
+    anisotropic pylon; those need the Floquet path.
+    """
+
+    A1: np.ndarray
+    A2: np.ndarray
+    A3: np.ndarray
+    s: np.ndarray
+    mu: np.ndarray
+    lambda_x: np.ndarray
+    lambda_y: np.ndarray
+    lambda_beta: np.ndarray
+    lambda_a: np.ndarray
+    blades: np.ndarray
+
+    def __post_init__(self) -> None:
+        n = None
+        for name in PARAMETERS:
+            raw = np.atleast_1d(np.asarray(getattr(self, name)))
+            if raw.dtype == bool or raw.dtype.kind not in "iuf":
+                raise ParameterError(name, getattr(self, name), "must be an array of real numbers")
+            if raw.ndim != 1:
+                raise ParameterError(name, f"array of shape {raw.shape}", "must be one-dimensional")
+            if n is None:
+                n = raw.size
+            if raw.size != n:
+                raise ParameterError(name, f"array of length {raw.size}", f"must have the length {n} of A1")
+            v = raw.astype(float)
+            v.setflags(write=False)
+            object.__setattr__(self, name, v)
+        for name in ("A1", "A2", "lambda_x", "lambda_y", "lambda_beta", "lambda_a"):
+            _check(name, getattr(self, name))
+        _check("s", self.s, allow_inf=True)
+        _check("mu", self.mu, strict=True)
+        _check("A3", self.A3)
+        over = self.A3 >= 0.5 * np.minimum(1.0, self.mu)
+        if np.any(over):
+            i = int(np.flatnonzero(over)[0])
+            raise ParameterError(f"A3[{i}]", float(self.A3[i]), "must be < min(1, mu)/2 (blade mass cannot exceed "
+                                 "the total pylon mass)")
+        b = self.blades
+        _check("blades", b, lo=1.0)
+        if np.any(b != np.round(b)):
+            i = int(np.flatnonzero(b != np.round(b))[0])
+            raise ParameterError(f"blades[{i}]", float(b[i]), "must be an integer")
+        nb = b.astype(np.int64)
+        nb.setflags(write=False)
+        object.__setattr__(self, "blades", nb)
+
+    def __len__(self) -> int:
+        return int(self.A1.size)
+
+    @property
+    def isotropic(self) -> np.ndarray:
+        """Per rotor: polar symmetry of the pylon (``s = mu = 1``, ``lambda_x = lambda_y``)."""
+        return (self.s == 1.0) & (self.mu == 1.0) & (self.lambda_x == self.lambda_y)
+
+    @property
+    def damped(self) -> np.ndarray:
+        """Per rotor: any damping ratio positive."""
+        return (self.lambda_x > 0) | (self.lambda_y > 0) | (self.lambda_beta > 0) | (self.lambda_a > 0)
+
+    @property
+    def tolerance(self) -> np.ndarray:
+        """Per rotor: the verdict's growth tolerance (:func:`coleman.critical.growth_tolerance`)."""
+        return np.where(self.damped, DAMPED_GROWTH_TOL, UNDAMPED_GROWTH_TOL)
+
+    @property
+    def floquet(self) -> np.ndarray:
+        """Per rotor: ``n <= 2`` on an anisotropic pylon (periodic coefficients, Floquet analysis)."""
+        return (self.blades <= 2) & ~self.isotropic
+
+    def row(self, i: int) -> dict:
+        """Parameters of rotor ``i`` as a plain dict (floats, ``blades`` an int).
+
+        Parameters
+        ----------
+        i : int
+            Index into the batch.
+        """
+        d = {k: float(getattr(self, k)[i]) for k in PARAMETERS}
+        d["blades"] = int(self.blades[i])
+        return d
+
+    def rotor(self, i: int, w_r: float | None = None) -> Rotor:
+        """Rotor ``i`` as a :class:`~coleman.rotor.Rotor` (raises ``FloquetRequired`` on the Floquet path).
+
+        Parameters
+        ----------
+        i : int
+            Index into the batch.
+        w_r : float or None
+            Reference frequency to attach, rad/s.
+        """
+        return Rotor(**self.row(i), w_r=w_r)
+
+    def take(self, index) -> "RotorBatch":
+        """The sub-batch ``index`` (an integer array, slice or boolean mask).
+
+        Parameters
+        ----------
+        index : array_like or slice
+            Rotors to keep.
+        """
+        return RotorBatch(**{k: getattr(self, k)[index] for k in PARAMETERS})
+
+    def to_dict(self) -> dict:
+        """Lists keyed by parameter name; ``s = inf`` is written ``"inf"`` (JSON)."""
+        d = {k: getattr(self, k).tolist() for k in PARAMETERS}
+        d["s"] = ["inf" if math.isinf(x) else x for x in d["s"]]
+        return d
+
+
+def as_batch(params) -> RotorBatch:
+    """A :class:`RotorBatch` from rotors or arrays of parameters.
+
+    Parameters
+    ----------
+    params : RotorBatch, Rotor, sequence of Rotor, or mapping of arrays
+        A mapping (a dict of arrays, or a numpy structured array) needs
+        ``A1``, ``A2`` and ``A3``; the other fields default as in
+        :class:`~coleman.rotor.Rotor` (``s = mu = 1``, no damping,
+        ``blades = 4``) and scalars are broadcast.  Unknown keys raise a
+        :class:`~coleman.errors.ParameterError`.
+
+    Returns
+    -------
+    RotorBatch
+
+    Examples
+    --------
+    >>> b = as_batch({"A1": [0.07, 0.07], "A2": 0.22, "A3": [0.1, 0.05]})
+    >>> len(b), b.blades.tolist()
+    (2, [4, 4])
+    """
+    if isinstance(params, RotorBatch):
+        return params
+    if isinstance(params, Rotor):
+        params = [params]
+    if isinstance(params, np.ndarray) and params.dtype.names:
+        params = {k: params[k] for k in params.dtype.names}
+    if isinstance(params, Mapping):
+        unknown = sorted(set(params) - set(PARAMETERS))
+        if unknown:
+            raise ParameterError(unknown[0], params[unknown[0]], f"unknown rotor parameter; expected {PARAMETERS}")
+        missing = [k for k in ("A1", "A2", "A3") if k not in params]
+        if missing:
+            raise ParameterError(missing[0], None, "is required")
+        cols = {k: np.asarray(params.get(k, _DEFAULTS.get(k))) for k in PARAMETERS}
+        for k, v in cols.items():
+            if v.dtype == bool or v.dtype.kind not in "iuf":
+                raise ParameterError(k, params.get(k, _DEFAULTS.get(k)), "must be real numbers")
+        try:
+            shape = np.broadcast_shapes(*(np.atleast_1d(v).shape for v in cols.values()))
+        except ValueError:
+            raise ParameterError("params", {k: v.shape for k, v in cols.items()},
+                                 "parameter arrays have different lengths") from None
+        return RotorBatch(**{k: np.broadcast_to(np.atleast_1d(v), shape) for k, v in cols.items()})
+    if isinstance(params, Sequence) and all(isinstance(r, Rotor) for r in params):
+        if not params:
+            raise ParameterError("params", params, "no rotors given")
+        return RotorBatch(**{k: np.array([getattr(r, k) for r in params]) for k in PARAMETERS})
+    raise ParameterError("params", type(params).__name__, "must be a RotorBatch, Rotor, list of Rotor or a mapping "
+                         "of parameter arrays")
+
+
+def _paths(b: RotorBatch) -> np.ndarray:
+    iso = b.isotropic
+    path = np.where(iso, _ISO, _FIXED)
+    path = np.where((b.blades == 1) & iso, _ROT1, path)
+    path = np.where((b.blades == 2) & iso, _ROT2, path)
+    return np.where(b.floquet, _FLOQUET, path)
+
+
+def _s_kind(s: np.ndarray) -> np.ndarray:
+    return np.select([np.isinf(s), s == 0.0, s > 1.0], [_S_INF, _S_ZERO, _S_GT1], _S_LE1)
+
+
+def _pad(c: np.ndarray, degree: int) -> np.ndarray:
+    pad = degree + 1 - c.shape[-1]
+    if pad <= 0:
+        return c
+    return np.concatenate([np.zeros(c.shape[:-1] + (pad,), dtype=c.dtype), c], axis=-1)
+
+
+def _coefficients(path: int, skind: int, omega: np.ndarray, p: dict) -> np.ndarray:
+    """Coefficients as :meth:`CharacteristicPolynomial.coefficients` computes them, for arrays."""
+    if path == _FIXED:
+        c0, c1 = gen.fixed_frame(omega, p["A1"], p["A2"], p["A3"], p["mu"], p["lambda_x"], p["lambda_y"],
+                                 p["lambda_beta"], p["lambda_a"])
+        deg = max(c0.shape[-1], c1.shape[-1]) - 1
+        s = p["s"][..., None]
+        if skind == _S_INF:
+            return c1
+        if skind == _S_ZERO:
+            return c0
+        if skind == _S_GT1:
+            return _pad(c1, deg) + _pad(c0, deg) / s
+        return _pad(c0, deg) + s * _pad(c1, deg)
+    fn = {_ISO: gen.isotropic, _ROT1: gen.rotating_1, _ROT2: gen.rotating_2}[path]
+    parts = fn(omega, p["A1"], p["A2"], p["A3"], p["lambda_x"], p["lambda_beta"], p["lambda_a"])
+    return parts[0]
+
+
+def _deflation(path: int, skind: int, p: dict) -> np.ndarray:
+    """Per rotor, the structural zero roots (:attr:`CharacteristicPolynomial.deflation`)."""
+    om = np.array([1.0, 2.0])
+    q = {k: v[:, None] for k, v in p.items()}
+    c = _coefficients(path, skind, om[None, :], q)  # (R, 2, d + 1)
+    zero = np.all(c == 0, axis=1)[:, ::-1]  # trailing first
+    k = np.cumprod(zero, axis=1).sum(axis=1)
+    return np.minimum(k, c.shape[-1] - 2)
+
+
+def _roots_growth(c: np.ndarray, real: bool) -> np.ndarray:
+    """Largest ``-Im`` root of each row of ``c`` (unit leading coefficient), companion eigenvalues."""
+    if real:
+        c = c.real
+    d = c.shape[-1] - 1
+    comp = np.zeros(c.shape[:-1] + (d, d), dtype=c.dtype)
+    comp[..., 0, :] = -c[..., 1:] / c[..., :1]
+    idx = np.arange(d - 1)
+    comp[..., idx + 1, idx] = 1.0
+    r = np.linalg.eigvals(comp).astype(complex)
+    return np.max(-r.imag, axis=-1)
+
+
+def growth_rates(batch: RotorBatch, omega: np.ndarray, *, chunk_points: int = CHUNK_POINTS) -> np.ndarray:
+    """Largest growth rate at every rotor and speed, constant-coefficient rotors only.
+
+    Parameters
+    ----------
+    batch : RotorBatch
+        Rotors with no Floquet case (see :attr:`RotorBatch.floquet`).
+    omega : ndarray, shape (R, S)
+        Speeds, in units of ``w_r``, per rotor.
+    chunk_points : int
+        Points per companion-eigenvalue call.
+
+    Returns
+    -------
+    ndarray, shape (R, S)
+        ``max(-Im w)`` per ``w_r``.
+    """
+    R, S = omega.shape
+    out = np.empty((R, S))
+    if R == 0 or S == 0:
+        return out
+    path, skind = _paths(batch), _s_kind(batch.s)
+    skind = np.where(path == _FIXED, skind, 0)
+    if np.any(path == _FLOQUET):
+        raise FloquetRequired("growth_rates handles constant-coefficient rotors only")
+    real = ~batch.damped
+    params = {k: getattr(batch, k) for k in PARAMETERS if k != "blades"}
+    for pth in np.unique(path):
+        for sk in np.unique(skind[path == pth]):
+            sel = np.flatnonzero((path == pth) & (skind == sk))
+            defl = _deflation(int(pth), int(sk), {k: v[sel] for k, v in params.items()})
+            for k in np.unique(defl):
+                for rl in (False, True):
+                    rows = sel[(defl == k) & (real[sel] == rl)]
+                    if rows.size:
+                        _fill(out, omega, rows, int(pth), int(sk), int(k), rl, params, chunk_points)
+    return out
+
+
+def _fill(out, omega, rows, path, skind, k, real, params, chunk_points) -> None:
+    S = omega.shape[1]
+    flat_r = np.repeat(rows, S)
+    flat_s = np.tile(np.arange(S), rows.size)
+    step = max(1, int(chunk_points))
+    for a in range(0, flat_r.size, step):
+        r, s = flat_r[a:a + step], flat_s[a:a + step]
+        c = _coefficients(path, skind, omega[r, s], {n: v[r] for n, v in params.items()})
+        if k:
+            c = c[..., : c.shape[-1] - k]
+        c = c / c[..., :1]
+        out[r, s] = _roots_growth(c, real) if c.shape[-1] > 1 else -np.inf
+
+
+@dataclass(frozen=True, eq=False)
+class BatchStability:
+    """Growth rates and verdicts of many rotors at many speeds (from :func:`stability`).
+
+    Attributes
+    ----------
+    batch : RotorBatch
+        The rotors.
+    omega : ndarray, shape (R, S)
+        Speeds in units of ``w_r`` (each rotor's own ``w_r``).
+    growth : ndarray, shape (R, S)
+        Largest growth rate ``max(-Im w)`` per ``w_r``.
+    unstable : ndarray of bool, shape (R, S)
+        ``growth > tolerance`` (:func:`coleman.critical.growth_tolerance`).
+    tolerance : ndarray, shape (R,)
+        Verdict tolerance of each rotor.
+    floquet : ndarray of bool, shape (R,)
+        Rotors answered by the Floquet path.
+    """
+
+    batch: RotorBatch
+    omega: np.ndarray
+    growth: np.ndarray
+    unstable: np.ndarray
+    tolerance: np.ndarray
+    floquet: np.ndarray
+
+    @property
+    def any_unstable(self) -> np.ndarray:
+        """Per rotor: unstable at some speed."""
+        return np.any(self.unstable, axis=1)
+
+    @property
+    def max_growth(self) -> np.ndarray:
+        """Per rotor: the largest growth rate over its speeds (grid maximum)."""
+        return np.max(self.growth, axis=1)
+
+    def to_dict(self) -> dict:
+        """JSON-ready lists: parameters, speeds, growth rates, verdicts, tolerances."""
+        return {"parameters": self.batch.to_dict(), "omega": self.omega.tolist(), "growth": self.growth.tolist(),
+                "unstable": self.unstable.tolist(), "tolerance": self.tolerance.tolist(),
+                "floquet": self.floquet.tolist()}
+
+    def plot(self, ax=None, max_lines: int = 50):
+        """Growth rate against speed for (up to ``max_lines``) rotors; unstable points marked.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Axes to draw on; a new figure when ``None``.
+        max_lines : int
+            Rotors drawn at most (the first ones).
+
+        Returns
+        -------
+        list
+            The matplotlib artists drawn.
+        """
+        from .plot_sweeps import plot_batch
+
+        return plot_batch(self, ax=ax, max_lines=max_lines)
+
+
+def _speeds(speeds, R: int) -> np.ndarray:
+    om = np.asarray(speeds, dtype=float)
+    if om.ndim == 0:
+        om = om[None]
+    if om.ndim == 1:
+        om = np.broadcast_to(om, (R, om.size))
+    if om.ndim != 2 or om.shape[0] != R:
+        raise ParameterError("speeds", f"array of shape {np.shape(speeds)}", f"must be 1-D, or 2-D with {R} rows")
+    if not np.all(np.isfinite(om)) or np.any(om < 0):
+        bad = np.argwhere(~np.isfinite(om) | (om < 0))[0]
+        raise ParameterError(f"speeds[{', '.join(map(str, bad))}]", float(om[tuple(bad)]), "must be finite and >= 0")
+    return om
+
+
+def _default_floquet() -> Callable:
+    try:
+        from . import floquet  # noqa: F401 -- planned module (another issue); absent until it lands
+    except ImportError:
+        return None
+    return getattr(floquet, "batch_growth", None)
+
+
+def stability(params, speeds, *, floquet: Callable | None = None, chunk_points: int = CHUNK_POINTS) -> BatchStability:
+    """Largest growth rates and stability verdicts of many rotors at many speeds, vectorised.
+
+    Parameters
+    ----------
+    params : RotorBatch, Rotor, sequence of Rotor, or mapping of arrays
+        The rotors (see :func:`as_batch`); ``R`` of them.
+    speeds : array_like
+        Rotor speeds ``omega / w_r``: shape ``(S,)`` for the same speeds for
+        every rotor, or ``(R, S)`` for each rotor's own.
+    floquet : callable, optional
+        For rotors with one or two blades on an anisotropic pylon:
+        ``floquet(row, omega) -> growth``, with ``row`` the rotor's parameters
+        (:meth:`RotorBatch.row`) and ``omega`` a 1-D array of speeds; returns
+        ``max(-Im w)`` per ``w_r`` (the Floquet exponents' largest real part),
+        one per speed.  Default: ``coleman.floquet.batch_growth`` when the
+        Floquet module provides it; otherwise such rotors raise
+        :class:`~coleman.errors.FloquetRequired`.
+    chunk_points : int
+        Points per vectorised eigenvalue call (memory bound).
+
+    Returns
+    -------
+    BatchStability
+
+    Raises
+    ------
+    FloquetRequired
+        When some rotor needs Floquet analysis and no ``floquet`` is available.
+
+    Notes
+    -----
+    The roots are those of eq. 31 (``n >= 3``), eq. 32 with its mirror
+    (isotropic pylon) or eqs. 33/38 (``n = 1, 2``, rotating frame; the growth
+    rate is the same in either frame), computed as in
+    :meth:`coleman.polynomial.CharacteristicPolynomial.roots`.
+
+    Examples
+    --------
+    >>> from coleman.models import worked_example
+    >>> res = stability([worked_example()], [1.0, 1.7, 2.5])
+    >>> res.unstable.tolist()
+    [[False, True, False]]
+    """
+    batch = as_batch(params)
+    om = _speeds(speeds, len(batch))
+    fl = batch.floquet
+    growth = np.empty(om.shape)
+    constant = np.flatnonzero(~fl)
+    if constant.size:
+        growth[constant] = growth_rates(batch.take(constant), om[constant], chunk_points=chunk_points)
+    if np.any(fl):
+        fn = floquet if floquet is not None else _default_floquet()
+        idx = np.flatnonzero(fl)
+        if fn is None:
+            r = batch.row(int(idx[0]))
+            raise FloquetRequired(
+                f"{idx.size} rotor(s) have 1 or 2 blades on an anisotropic pylon (first: index {int(idx[0])}, "
+                f"blades={r['blades']}, s={r['s']:g}, mu={r['mu']:g}, lambda_x={r['lambda_x']:g}, "
+                f"lambda_y={r['lambda_y']:g}); their coefficients are periodic and Floquet analysis is needed "
+                "(pass floquet=...; coleman.floquet is not available)")
+        for i in idx:
+            g = np.asarray(fn(batch.row(int(i)), np.array(om[i])), dtype=float)
+            if g.shape != (om.shape[1],):
+                raise ValueError(f"floquet returned shape {g.shape}, expected ({om.shape[1]},)")
+            growth[i] = g
+    tol = batch.tolerance
+    return BatchStability(batch, np.array(om), growth, growth > tol[:, None], tol, fl)
