@@ -8,7 +8,8 @@ import pytest
 MODULES = ["coleman.analysis", "coleman.critical", "coleman.polynomial", "coleman.tracking", "coleman.results",
            "coleman.rotor", "coleman.stability_chart", "coleman.real_imaginary", "coleman.damping",
            "coleman.design", "coleman.sensitivity", "coleman.identify", "coleman.config", "coleman.units",
-           "coleman.physical", "coleman.fileio", "coleman.charts", "coleman.models", "coleman.curves"]
+           "coleman.physical", "coleman.fileio", "coleman.charts", "coleman.models", "coleman.curves",
+           "coleman.ground_check"]
 
 
 def _public(mod):
