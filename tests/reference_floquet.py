@@ -116,6 +116,8 @@ class BladeRotorSI:
     r : blade radius of gyration about its own centre of mass [m]
     K_beta : lag-hinge spring [N m/rad]
     B_beta : lag-hinge damper [N m s/rad]
+    (K_beta and B_beta may also be length-n sequences, one value per blade:
+    dissimilar blades, such as one damper inoperative)
     """
 
     n: int
@@ -138,7 +140,7 @@ class BladeRotorSI:
             raise ValueError(f"n must be an integer >= 2, got {self.n!r}")
         for name in ("m_x", "m_y", "K_x", "K_y", "B_x", "B_y", "B_a", "m_b",
                      "a", "b", "r", "K_beta", "B_beta"):
-            if not math.isfinite(getattr(self, name)):
+            if not np.all(np.isfinite(getattr(self, name))):
                 raise ValueError(f"{name} must be finite")
         if self.m_b <= 0:
             raise ValueError("m_b must be > 0")
@@ -192,7 +194,7 @@ def system_matrices(rotor: BladeRotorSI, omega: float, t: float):
     C[1, 1] = rotor.B_y + rotor.B_a
     C[0, 2:] = -2.0 * mbb * omega * c
     C[1, 2:] = -2.0 * mbb * omega * s
-    C[2:, 2:] = rotor.B_beta * np.eye(n)
+    C[2:, 2:] = np.diag(np.broadcast_to(np.asarray(rotor.B_beta, float), (n,)))
 
     K = np.zeros((N, N))
     K[0, 0] = rotor.K_x
@@ -201,7 +203,7 @@ def system_matrices(rotor: BladeRotorSI, omega: float, t: float):
     K[1, 0] = -rotor.B_a * omega
     K[0, 2:] = mbb * omega ** 2 * s
     K[1, 2:] = -mbb * omega ** 2 * c
-    K[2:, 2:] = (rotor.K_beta + rotor.m_b * rotor.a * rotor.b * omega ** 2) * np.eye(n)
+    K[2:, 2:] = np.diag(np.broadcast_to(rotor.K_beta + rotor.m_b * rotor.a * rotor.b * omega ** 2, (n,)))
     return M, C, K
 
 

@@ -1,8 +1,9 @@
 """Write the numeric polynomial-coefficient module from the symbolic layer.
 
 Run ``python -m coleman.symbolic.generate`` after changing the derivation; the
-output, ``coleman/_generated/polynomials.py``, is committed and the test
-suite fails if it is stale.  Pass ``--check`` to compare without writing.
+outputs, ``coleman/_generated/polynomials.py`` and ``coleman/_generated/blades.py``
+(individual-blade matrices, :mod:`coleman.symbolic.generate_blades`), are
+committed and the test suite fails if either is stale.  Pass ``--check`` to compare without writing.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from .charts import CHART_CASES, boundary_resultant, chart_polynomial
 from .rotating import rotating_polynomial
 
 TARGET = Path(__file__).resolve().parent.parent / "_generated" / "polynomials.py"
+BLADES_TARGET = TARGET.with_name("blades.py")
 
 FIXED_ARGS = (S.omega, S.A1, S.A2, S.A3, S.mu, S.lambda_x, S.lambda_y, S.lambda_beta, S.lambda_a)
 ROT_ARGS = (S.omega, S.A1, S.A2, S.A3, S.lambda_x, S.lambda_beta, S.lambda_a)
@@ -155,20 +157,24 @@ def render() -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from .generate_blades import render as render_blades
+
     ap = argparse.ArgumentParser(prog="python -m coleman.symbolic.generate", description=__doc__)
-    ap.add_argument("--check", action="store_true", help="exit 1 if the committed file is stale")
+    ap.add_argument("--check", action="store_true", help="exit 1 if a committed file is stale")
     args = ap.parse_args(argv)
-    text = render()
-    if args.check:
-        same = TARGET.exists() and TARGET.read_text() == text
-        print("up to date" if same else f"stale: {TARGET}")
-        return 0 if same else 1
-    TARGET.parent.mkdir(parents=True, exist_ok=True)
-    tmp = TARGET.with_suffix(".tmp")
-    tmp.write_text(text)
-    tmp.replace(TARGET)
-    print(f"wrote {TARGET}")
-    return 0
+    stale = 0
+    for target, text in ((TARGET, render()), (BLADES_TARGET, render_blades())):
+        if args.check:
+            same = target.exists() and target.read_text() == text
+            print("up to date" if same else f"stale: {target}")
+            stale += not same
+            continue
+        target.parent.mkdir(parents=True, exist_ok=True)
+        tmp = target.with_suffix(".tmp")
+        tmp.write_text(text)
+        tmp.replace(target)
+        print(f"wrote {target}")
+    return 1 if stale else 0
 
 
 if __name__ == "__main__":

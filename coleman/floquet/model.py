@@ -1,0 +1,258 @@
+"""Individual-blade rotor model: every blade with its own parameters and azimuth.
+
+This is the model for rotors without polar symmetry (THEORY.md, "Where the
+theory stops"): one lag damper inoperative or degraded, a mistuned lag spring,
+dissimilar or unequally spaced blades, and one or two blades on an anisotropic
+pylon.  Its equations (fixed frame: periodic coefficients; rotating frame on
+an isotropic pylon: constant coefficients) come from
+:mod:`coleman.symbolic.blades` through the generated
+``coleman/_generated/blades.py``.
+
+Any consistent set of units may be used (SI throughout the docs); speeds are
+then in rad per unit time.  :meth:`BladedRotor.from_rotor` builds a rotor in
+the report's nondimensional units (``w_r = 1``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, replace
+
+import numpy as np
+
+from .._generated import blades as gen
+from ..errors import ParameterError
+from ..physical import PhysicalRotor
+from ..rotor import Rotor
+
+__all__ = ["Blade", "BladedRotor"]
+
+
+def _value(name: str, value, *, positive: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise ParameterError(name, value, "must be a real number")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ParameterError(name, value, "must be finite")
+    if v < 0 or (positive and v == 0):
+        raise ParameterError(name, value, "must be > 0" if positive else "must be >= 0")
+    return v
+
+
+@dataclass(frozen=True)
+class Blade:
+    """One hinged blade (THEORY.md symbols; any consistent units).
+
+    Parameters
+    ----------
+    mass : float
+        ``m_b`` > 0.
+    hinge_offset : float
+        ``a`` >= 0, lag-hinge radius.
+    cg_offset : float
+        ``b`` > 0, hinge to blade centre of mass.
+    inertia : float
+        ``I`` about the hinge, ``>= m_b b^2`` (eq. 18: ``I = m_b (b^2 + r^2)``).
+    lag_spring, lag_damper : float
+        ``K_beta``, ``B_beta`` >= 0.
+    azimuth : float
+        Azimuth offset ``phi_k`` [rad] of the blade at ``t = 0``.
+    """
+
+    mass: float
+    hinge_offset: float
+    cg_offset: float
+    inertia: float
+    lag_spring: float = 0.0
+    lag_damper: float = 0.0
+    azimuth: float = 0.0
+
+    def __post_init__(self) -> None:
+        for f, pos in (("mass", True), ("hinge_offset", False), ("cg_offset", True), ("inertia", True),
+                       ("lag_spring", False), ("lag_damper", False)):
+            object.__setattr__(self, f, _value(f, getattr(self, f), positive=pos))
+        if isinstance(self.azimuth, bool) or not isinstance(self.azimuth, (int, float, np.integer, np.floating)) \
+                or not math.isfinite(float(self.azimuth)):
+            raise ParameterError("azimuth", self.azimuth, "must be a finite angle in radians")
+        object.__setattr__(self, "azimuth", float(self.azimuth))
+        if self.inertia < self.mass * self.cg_offset**2 * (1 - 1e-12):
+            raise ParameterError("inertia", self.inertia,
+                                 f"must be >= m_b b^2 = {self.mass * self.cg_offset**2:.6g} (I = m_b (b^2 + r^2))")
+
+    @property
+    def args(self) -> tuple[float, ...]:
+        """``(m_b, a, b, I, K_beta, B_beta)`` in the order of the generated code."""
+        return self.mass, self.hinge_offset, self.cg_offset, self.inertia, self.lag_spring, self.lag_damper
+
+
+@dataclass(frozen=True)
+class BladedRotor:
+    """A rotor of individual blades on a pylon (eqs. 15-21 without polar symmetry).
+
+    Parameters
+    ----------
+    blades : sequence of Blade
+        At least one.
+    pylon_mass_x, pylon_mass_y : float
+        ``m_x``, ``m_y`` > 0, the pylon's effective masses **without** the blades.
+    stiffness_x, stiffness_y : float
+        ``K_x``, ``K_y`` >= 0 (finite).
+    damping_x, damping_y, shaft_damping : float
+        ``B_x``, ``B_y``, ``B_a`` >= 0; ``B_a`` acts in the rotating shaft (eq. 21).
+
+    Notes
+    -----
+    Generalised coordinates are ``q = [x, y, beta_0, ..., beta_{n-1}]`` in the
+    fixed frame, or ``[X, Y, beta_0, ...]`` in the frame rotating with the
+    shaft.
+    """
+
+    blades: tuple[Blade, ...]
+    pylon_mass_x: float
+    stiffness_x: float
+    pylon_mass_y: float | None = None
+    stiffness_y: float | None = None
+    damping_x: float = 0.0
+    damping_y: float = 0.0
+    shaft_damping: float = 0.0
+
+    def __post_init__(self) -> None:
+        blades = tuple(self.blades)
+        if not blades or not all(isinstance(b, Blade) for b in blades):
+            raise ParameterError("blades", self.blades, "must be a non-empty sequence of Blade")
+        object.__setattr__(self, "blades", blades)
+        if self.pylon_mass_y is None:
+            object.__setattr__(self, "pylon_mass_y", self.pylon_mass_x)
+        if self.stiffness_y is None:
+            object.__setattr__(self, "stiffness_y", self.stiffness_x)
+        for f, pos in (("pylon_mass_x", True), ("pylon_mass_y", True), ("stiffness_x", False),
+                       ("stiffness_y", False), ("damping_x", False), ("damping_y", False),
+                       ("shaft_damping", False)):
+            object.__setattr__(self, f, _value(f, getattr(self, f), positive=pos))
+
+    # ------------------------------------------------------------ construction
+    @classmethod
+    def from_physical(cls, rotor: PhysicalRotor) -> "BladedRotor":
+        """Equal, equally spaced blades from a :class:`~coleman.physical.PhysicalRotor` (SI)."""
+        if not isinstance(rotor, PhysicalRotor):
+            raise ParameterError("rotor", rotor, "must be a PhysicalRotor")
+        if math.isinf(rotor.stiffness_y):
+            raise ParameterError("stiffness_y", rotor.stiffness_y,
+                                 "must be finite for the individual-blade model (use a large value)")
+        n = rotor.blades
+        blades = tuple(Blade(rotor.blade_mass, rotor.hinge_offset, rotor.blade_cg_offset, rotor.inertia,
+                             rotor.lag_spring, rotor.lag_damper, 2 * math.pi * k / n) for k in range(n))
+        return cls(blades, rotor.pylon_mass_x, rotor.stiffness_x, rotor.pylon_mass_y, rotor.stiffness_y,
+                   rotor.damping_x, rotor.damping_y, rotor.shaft_damping)
+
+    @classmethod
+    def from_rotor(cls, rotor: Rotor) -> "BladedRotor":
+        """A realisation of a nondimensional :class:`~coleman.rotor.Rotor` in units with ``w_r = 1``.
+
+        ``M_x = 1``, ``K_x = 1``, ``I = 1`` and point-mass blades (``r = 0``):
+        ``m_b b = sqrt(2 A3 / n)`` from ``A3 = n m_b^2 b^2 / (2 M_x I)``, so
+        ``m_b = 2 A3 / n``, ``b = 1 / (m_b b)``, ``a = A1 / (m_b b)``,
+        ``K_beta = A2``; ``m_x = 1 - 2 A3`` and ``m_y = mu - 2 A3`` must be > 0
+        (physically ``A3 <= 1/2``).  Speeds are then the report's ``omega``.
+        """
+        if not isinstance(rotor, Rotor):
+            raise ParameterError("rotor", rotor, "must be a Rotor")
+        if rotor.A3 <= 0:
+            raise ParameterError("A3", rotor.A3, "must be > 0 for a blade model with mass")
+        if math.isinf(rotor.s):
+            raise ParameterError("s", rotor.s, "must be finite for the individual-blade model")
+        n = rotor.blades
+        S = math.sqrt(2 * rotor.A3 / n)
+        mb = S * S
+        for name, m in (("A3", 1 - 2 * rotor.A3), ("mu", rotor.mu - 2 * rotor.A3)):
+            if m <= 0:
+                raise ParameterError(name, getattr(rotor, name),
+                                     "leaves no pylon mass (need A3 < 1/2 and mu > 2 A3)")
+        blades = tuple(Blade(mb, rotor.A1 / S, 1 / S, 1.0, rotor.A2, rotor.lambda_beta, 2 * math.pi * k / n)
+                       for k in range(n))
+        return cls(blades, 1 - 2 * rotor.A3, 1.0, rotor.mu - 2 * rotor.A3, rotor.s,
+                   rotor.lambda_x, rotor.lambda_y * rotor.mu, rotor.lambda_a)
+
+    def with_blade(self, index: int, **changes) -> "BladedRotor":
+        """A copy with blade ``index`` changed, e.g. ``with_blade(0, lag_damper=0)``."""
+        if isinstance(index, bool) or not isinstance(index, (int, np.integer)) or not 0 <= index < len(self.blades):
+            raise ParameterError("index", index, f"must be a blade index 0 .. {len(self.blades) - 1}")
+        blades = list(self.blades)
+        blades[index] = replace(blades[index], **changes)
+        return replace(self, blades=tuple(blades))
+
+    # ------------------------------------------------------------- properties
+    @property
+    def n(self) -> int:
+        """Number of blades."""
+        return len(self.blades)
+
+    @property
+    def dof(self) -> int:
+        """Degrees of freedom ``2 + n``."""
+        return 2 + self.n
+
+    @property
+    def isotropic(self) -> bool:
+        """Equal pylon mass, stiffness and damping in x and y: constant coefficients in the rotating frame."""
+        return (self.pylon_mass_x == self.pylon_mass_y and self.stiffness_x == self.stiffness_y
+                and self.damping_x == self.damping_y)
+
+    @property
+    def total_mass_x(self) -> float:
+        """``M_x = m_x + sum m_b``."""
+        return self.pylon_mass_x + sum(b.mass for b in self.blades)
+
+    @property
+    def total_mass_y(self) -> float:
+        """``M_y = m_y + sum m_b``."""
+        return self.pylon_mass_y + sum(b.mass for b in self.blades)
+
+    @property
+    def reference_frequency(self) -> float:
+        """``w_r = sqrt(K_x / M_x)``."""
+        return math.sqrt(self.stiffness_x / self.total_mass_x)
+
+    # --------------------------------------------------------------- matrices
+    def _pylon(self, omega):
+        return gen.fixed_pylon(omega, self.pylon_mass_x, self.pylon_mass_y, self.stiffness_x, self.stiffness_y,
+                               self.damping_x, self.damping_y, self.shaft_damping)
+
+    def fixed_matrices(self, t, omega: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``M(t), C(t), K(t)`` of ``M q'' + C q' + K q = 0`` in the fixed frame.
+
+        Periodic with period ``2 pi / omega``.  ``t`` may be an array; the
+        matrices are then stacked along the leading axes.
+        """
+        t = np.asarray(t, dtype=float)
+        N = self.dof
+        out = [np.zeros(t.shape + (N, N)) for _ in range(3)]
+        for mat, p in zip(out, self._pylon(omega)):
+            mat[..., :2, :2] = p
+        for k, bl in enumerate(self.blades):
+            rows, cols = np.ix_([0, 1, 2 + k], [0, 1, 2 + k])
+            for mat, p in zip(out, gen.fixed_blade(omega * t + bl.azimuth, omega, *bl.args)):
+                mat[..., rows, cols] += p
+        return tuple(out)
+
+    def rotating_matrices(self, omega: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Constant ``M, C, K`` in the frame rotating with the shaft (isotropic pylon only)."""
+        if not self.isotropic:
+            raise ParameterError("pylon", "anisotropic",
+                                 "the rotating frame has constant coefficients only on an isotropic pylon")
+        N = self.dof
+        out = [np.zeros((N, N)) for _ in range(3)]
+        for mat, p in zip(out, gen.rotating_pylon(omega, self.pylon_mass_x, self.stiffness_x, self.damping_x,
+                                                  self.shaft_damping)):
+            mat[:2, :2] = p
+        for k, bl in enumerate(self.blades):
+            idx = np.ix_([0, 1, 2 + k], [0, 1, 2 + k])
+            for mat, p in zip(out, gen.rotating_blade(bl.azimuth, omega, *bl.args)):
+                mat[idx] += p
+        return tuple(out)
+
+    def to_dict(self) -> dict:
+        """Plain floats; ``BladedRotor(**d)`` with ``blades=[Blade(**b) ...]`` rebuilds it."""
+        d = asdict(self)
+        d["blades"] = [asdict(b) for b in self.blades]
+        return d
