@@ -100,12 +100,26 @@ class GroundResonanceCheck:
         """Shaft-critical speeds (eq. 39) in the analysed range [rpm]."""
         return [w * self.reference_frequency / RPM for w in self.result.shaft_critical]
 
-    @property
-    def unstable_ranges_rpm(self) -> list[tuple[float, float]]:
-        """``(start, end)`` of each unstable range [rpm]; ``inf`` where it runs past the analysed speeds."""
+    def _ranges_rpm(self, marginal: bool) -> list[tuple[float, float]]:
         k = self.reference_frequency / RPM
         return [(r.start.omega * k if r.start else self.result.omega_range[0] * k,
-                 r.end.omega * k if r.end else math.inf) for r in self.result.unstable_ranges]
+                 r.end.omega * k if r.end else math.inf) for r in self.result.unstable_ranges
+                if r.marginal is marginal]
+
+    @property
+    def unstable_ranges_rpm(self) -> list[tuple[float, float]]:
+        """``(start, end)`` of each growing range [rpm]; ``inf`` where it runs past the analysed speeds.
+
+        Ranges flagged ``marginal`` by the analysis (growth below
+        :data:`coleman.results.MARGINAL_GROWTH`, the level of rounding) are in
+        :attr:`marginal_ranges_rpm` instead.
+        """
+        return self._ranges_rpm(False)
+
+    @property
+    def marginal_ranges_rpm(self) -> list[tuple[float, float]]:
+        """``(start, end)`` of the marginal ranges [rpm], e.g. a lag mode without a spring at rest."""
+        return self._ranges_rpm(True)
 
     def _lag_si(self, ratio: float) -> float:
         """A lag damping ratio ``lambda_beta`` as ``B_beta = lambda_beta I w_r`` [N m s/rad]."""
@@ -194,6 +208,9 @@ class GroundResonanceCheck:
         for a, b in self.unstable_ranges_rpm:
             d = _distance(a, b, lo, hi)
             row("self-excited range", (a, b), "rpm", d, "rpm", "INSIDE the operating range" if d < 0 else "")
+        for a, b in self.marginal_ranges_rpm:
+            row("marginal range (growth at rounding level)", (a, b), "rpm",
+                note="reported, not a growing mode: growth < 1e-6 w_r")
         if not self.unstable_ranges_rpm:
             top = self.result.omega_range[1] * self.reference_frequency / RPM
             row("self-excited range", None, "rpm", top - hi, "rpm",
@@ -262,6 +279,7 @@ class GroundResonanceCheck:
             "reference_frequency_cpm": self.reference_frequency / RPM,
             "shaft_critical_rpm": self.shaft_critical_rpm,
             "unstable_ranges_rpm": [list(r) for r in self.unstable_ranges_rpm],
+            "marginal_ranges_rpm": [list(r) for r in self.marginal_ranges_rpm],
             "min_lag_damper": self.min_lag_damper,
             "report_criterion_lag_damper": self.report_criterion,
             "deutsch_criterion_lag_damper": self.deutsch_criterion,

@@ -71,7 +71,8 @@ def test_min_lag_damper_is_the_stability_boundary(heli):
     for factor, unstable in ((0.99, True), (1.01, False)):
         rotor = replace(heli.rotor, lag_damper=factor * need)
         res = stability(rotor.to_rotor(), top / rotor.reference_frequency)
-        assert bool(res.unstable_ranges) is unstable, (factor, res.unstable_ranges)
+        growing = [r for r in res.unstable_ranges if not r.marginal]  # no lag spring: a marginal mode at rest
+        assert bool(growing) is unstable, (factor, res.unstable_ranges)
 
 
 def test_deutsch_criterion_closed_form(heli):
