@@ -161,9 +161,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     from .cli_design import add_design_parser
     from .cli_identify import add_identify_parser
+    from .cli_sweep import add_sweep_parser
 
     add_design_parser(sub)
     add_identify_parser(sub)
+    add_sweep_parser(sub)
     return ap
 
 

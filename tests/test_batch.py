@@ -1,0 +1,144 @@
+"""coleman.batch: vectorised growth rates and verdicts against the single-rotor path and an
+independent real multiblade state-space model."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from coleman import CharacteristicPolynomial, FloquetRequired, ParameterError, Rotor
+from coleman.batch import as_batch, stability
+from coleman.critical import growth_tolerance
+from coleman.models import worked_example
+
+
+def _random_rotors(rng, count):
+    rotors = []
+    for _ in range(count):
+        iso = rng.random() < 0.35
+        n = int(rng.integers(1, 7)) if iso else int(rng.integers(3, 7))
+        mu = 1.0 if iso else float(rng.uniform(0.5, 2.0))
+        s = 1.0 if iso else float(rng.choice([0.0, math.inf, rng.uniform(0.05, 1.0), rng.uniform(1.0, 5.0)]))
+        damped = rng.random() < 0.6
+        lx = float(rng.uniform(0, 0.1)) if damped else 0.0
+        ly = lx if iso else (float(rng.uniform(0, 0.1)) if damped else 0.0)
+        rotors.append(Rotor(A1=float(rng.uniform(0, 0.3)), A2=float(rng.uniform(0, 1)),
+                            A3=float(rng.uniform(0, 0.45 * min(1.0, mu))), s=s, mu=mu, lambda_x=lx, lambda_y=ly,
+                            lambda_beta=float(rng.uniform(0, 0.1)) if damped else 0.0,
+                            lambda_a=float(rng.uniform(0, 0.05)) if damped and rng.random() < 0.5 else 0.0,
+                            blades=n))
+    return rotors
+
+
+def test_batch_equals_single_rotor_roots_on_random_sets():
+    rng = np.random.default_rng(12)
+    rotors = _random_rotors(rng, 150)
+    om = np.sort(rng.uniform(0.0, 3.5, 37))
+    res = stability(rotors, om)
+    for i, r in enumerate(rotors):
+        ref = np.max(-CharacteristicPolynomial(r).roots(om).imag, axis=1)
+        np.testing.assert_allclose(res.growth[i], ref, rtol=0, atol=1e-12, err_msg=str(r))
+        np.testing.assert_array_equal(res.unstable[i], ref > growth_tolerance(r.damped))
+    assert res.unstable.any() and not res.unstable.all()
+
+
+def test_per_rotor_speeds_and_mapping_input():
+    rng = np.random.default_rng(3)
+    rotors = _random_rotors(rng, 20)
+    om = rng.uniform(0.0, 3.0, (20, 9))
+    params = {k: np.array([getattr(r, k) for r in rotors]) for k in
+              ("A1", "A2", "A3", "s", "mu", "lambda_x", "lambda_y", "lambda_beta", "lambda_a", "blades")}
+    res = stability(params, om)
+    for i, r in enumerate(rotors):
+        ref = np.max(-CharacteristicPolynomial(r).roots(om[i]).imag, axis=1)
+        np.testing.assert_allclose(res.growth[i], ref, rtol=0, atol=1e-12)
+
+
+def _state_matrix(r: Rotor, om: float) -> np.ndarray:
+    """Real multiblade coordinates [x, y, S, C] (S, C = sums of sin/cos psi_k beta_k), n >= 3.
+
+    Written from the individual-blade equations of tests/reference_floquet.py, nondimensional
+    time w_r t, S and C scaled by m_b b / M_x; no complex coordinates and no determinant.
+    """
+    nu2 = r.A2 + r.A1 * om**2
+    la, lb = r.lambda_a, r.lambda_beta
+    M = np.array([[1, 0, -1, 0], [0, r.mu, 0, 1], [-r.A3, 0, 1, 0], [0, r.A3, 0, 1]], dtype=float)
+    C = np.array([[r.lambda_x + la, 0, 0, 0], [0, r.mu * r.lambda_y + la, 0, 0],
+                  [0, 0, lb, -2 * om], [0, 0, 2 * om, lb]])
+    K = np.array([[1, la * om, 0, 0], [-la * om, r.s, 0, 0],
+                  [0, 0, nu2 - om**2, -lb * om], [0, 0, lb * om, nu2 - om**2]])
+    Mi = np.linalg.inv(M)
+    return np.block([[np.zeros((4, 4)), np.eye(4)], [-Mi @ K, -Mi @ C]])
+
+
+def test_batch_matches_independent_state_space_model():
+    rng = np.random.default_rng(5)
+    rotors = [r for r in _random_rotors(rng, 60) if r.blades >= 3 and math.isfinite(r.s) and r.s > 0 and r.damped]
+    om = np.linspace(0.1, 3.0, 15)
+    res = stability(rotors, om)
+    for i, r in enumerate(rotors):
+        ref = [np.max(np.linalg.eigvals(_state_matrix(r, w)).real) for w in om]
+        np.testing.assert_allclose(res.growth[i], ref, rtol=0, atol=1e-9, err_msg=str(r))
+
+
+def test_worked_example_verdicts_follow_the_reports_range():
+    # report p. 28 / Fig. 4: self-excited for 1.609 < omega^2 < 4.836
+    om2 = np.array([0.5, 1.55, 1.65, 3.0, 4.8, 4.9, 6.0])
+    res = stability(worked_example(), np.sqrt(om2))
+    assert res.unstable[0].tolist() == [False, False, True, True, True, False, False]
+
+
+def test_one_or_two_blades_on_anisotropic_pylon_need_floquet():
+    params = {"A1": [0.07, 0.07], "A2": 0.22, "A3": 0.1, "s": [1.0, 2.0], "blades": [4, 2]}
+    with pytest.raises(FloquetRequired, match="index 1"):
+        stability(params, [1.0, 2.0])
+
+
+def test_floquet_rows_are_routed_to_the_floquet_callable():
+    import reference_floquet as rf
+
+    def floquet(row, omega):
+        blade = rf.from_nondimensional(row["A1"], row["A2"], row["A3"], s=row["s"], mu=row["mu"],
+                                       lambda_x=row["lambda_x"], lambda_y=row["lambda_y"],
+                                       lambda_beta=row["lambda_beta"], lambda_a=row["lambda_a"], n=row["blades"])
+        return np.array([rf.max_growth(blade, w) for w in omega])
+
+    params = {"A1": 0.07, "A2": 0.22, "A3": 0.1, "s": [1.0, 1.5], "blades": [4, 2], "lambda_beta": 0.02}
+    om = np.array([1.3])
+    res = stability(params, om, floquet=floquet)
+    assert res.floquet.tolist() == [False, True]
+    ref0 = np.max(-CharacteristicPolynomial(worked_example(lambda_beta=0.02)).roots(om).imag, axis=1)
+    np.testing.assert_allclose(res.growth[0], ref0, atol=1e-12)
+    np.testing.assert_allclose(res.growth[1], floquet(as_batch(params).row(1), om), atol=1e-12)
+
+
+@pytest.mark.parametrize(("params", "match"), [
+    ({"A1": [0.1, 0.1], "A2": 0.2, "A3": [0.1, 0.6]}, r"A3\[1\]"),
+    ({"A1": [0.1, -1.0], "A2": 0.2, "A3": 0.1}, r"A1\[1\]"),
+    ({"A1": 0.1, "A2": 0.2, "A3": 0.1, "blades": 2.5}, r"blades\[0\]"),
+    ({"A1": 0.1, "A2": 0.2, "A3": 0.1, "lambda_z": 0.1}, "lambda_z"),
+    ({"A1": 0.1, "A2": 0.2}, "A3"),
+    ({"A1": [0.1, 0.2], "A2": [0.2, 0.3, 0.4], "A3": 0.1}, "lengths"),
+])
+def test_bad_parameters_are_named(params, match):
+    with pytest.raises(ParameterError, match=match):
+        stability(params, [1.0])
+
+
+def test_bad_speeds_are_named():
+    with pytest.raises(ParameterError, match="speeds"):
+        stability(worked_example(), [1.0, -0.5])
+    with pytest.raises(ParameterError, match="speeds"):
+        stability(worked_example(), np.ones((2, 3)))
+
+
+def test_results_object_to_dict_and_plot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    res = stability([worked_example(), worked_example(A3=0.05)], np.linspace(0, 3, 7))
+    d = res.to_dict()
+    assert len(d["growth"]) == 2 and len(d["growth"][0]) == 7 and d["unstable"][0][3] is True
+    assert res.plot()
