@@ -361,6 +361,36 @@ class Simulation:
         return plot_simulation(self, axes=axes, length_unit=length_unit)
 
 
+    def frames(self, count: int = 24, **kwargs) -> list[bytes]:
+        """PNG images of the whirling rotor at ``count`` evenly spread times (:func:`~coleman.floquet.plot_simulation.frame_images`).
+
+        Parameters
+        ----------
+        count : int
+            Number of frames.
+        **kwargs
+            ``dpi``, ``hub_scale``, ``lag_scale``.
+        """
+        from .plot_simulation import frame_images
+
+        return frame_images(self, count, **kwargs)
+
+    def animate(self, count: int = 48, fps: float = 12.0, **kwargs) -> bytes:
+        """A looping GIF of the whirling rotor (:func:`~coleman.floquet.plot_simulation.animate`).
+
+        Parameters
+        ----------
+        count : int
+            Number of frames.
+        fps : float
+            Frames per second.
+        **kwargs
+            ``dpi``, ``hub_scale``, ``lag_scale``.
+        """
+        from .plot_simulation import animate
+
+        return animate(self, count, fps, **kwargs)
+
 def simulate(rotor: BladedRotor, omega: float, duration: float, *, initial=None, linear: bool = True,
              samples_per_rev: int = 64, rtol: float = 1e-10) -> Simulation:
     """Integrate the individual-blade equations from an initial disturbance.
