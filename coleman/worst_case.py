@@ -138,7 +138,7 @@ def _range(rotor: PhysicalRotor, spec: UncertaintySpec, speed_range) -> tuple[fl
 
 
 def worst_case(rotor: PhysicalRotor, spec: UncertaintySpec, speed_range=None, *, seed: int | None = None,
-               maxiter: int = 100, popsize: int = 15, max_corners: int = 256, grid: int = 64) -> WorstCase:
+               maxiter: int = 60, popsize: int = 12, max_corners: int = 256, grid: int = 64) -> WorstCase:
     """Least stable combination of parameters in the box, and speed, with the margin there.
 
     Parameters
@@ -203,10 +203,10 @@ def worst_case(rotor: PhysicalRotor, spec: UncertaintySpec, speed_range=None, *,
     init[:m] = zc[order]
 
     res = differential_evolution(neg_sigma, [(0.0, 1.0)] * (k + 1), init=init, seed=rng, maxiter=maxiter,
-                                 tol=1e-10, atol=0.0, polish=False, vectorized=True, updating="deferred")
+                                 tol=1e-7, atol=0.0, polish=False, vectorized=True, updating="deferred")
     best = np.clip(res.x, 0.0, 1.0)
     pol = minimize(neg_sigma, best, method="L-BFGS-B", bounds=[(0.0, 1.0)] * (k + 1),
-                   options={"ftol": 1e-15, "gtol": 1e-12, "maxiter": 200})
+                   options={"ftol": 1e-15, "gtol": 1e-12, "maxiter": 40})
     if pol.fun <= res.fun:
         best = np.clip(pol.x, 0.0, 1.0)
 
