@@ -30,6 +30,29 @@ more keys describe the analysis::
     range = ["0 rpm", "400 rpm"]       # optional rotor-speed range to analyse
     points = 801                       # optional, 10 <= points <= 100000
 
+Per-blade overrides
+-------------------
+A rotor whose blades differ (one lag damper inoperative, a mistuned lag
+spring, dissimilar or unequally spaced blades) repeats a ``[[blade]]`` table
+for each blade that differs from the top-level values::
+
+    [[blade]]
+    index = 0                          # 0 .. blades-1; blade k sits at azimuth 2 pi k / n
+    lag_damper = 0                     # this blade's damper is inoperative
+
+Allowed keys: ``index`` (required, each index at most once), ``blade_mass``,
+``hinge_offset``, ``blade_cg_offset``, ``blade_radius_of_gyration`` or
+``blade_inertia`` (at most one), ``lag_spring``, ``lag_damper`` (same units as
+at the top level) and ``azimuth`` (the blade's azimuth at ``t = 0``: a
+number in rad, or a string in ``deg`` or ``rad``, e.g. ``"95 deg"``).  A blade
+that changes its mass or c.g. offset keeps the top-level radius of gyration
+``r`` (so ``I = m_b (b^2 + r^2)`` is recomputed) when the file gives ``r``,
+and keeps ``blade_inertia`` when the file gives that.  Such a rotor has no
+polar symmetry, so only the Floquet tools read it:
+``load_rotor(path, per_blade=True)`` and :meth:`RotorConfig.bladed_rotor`
+(``coleman floquet``, ``coleman simulate``); the other readers refuse it with
+a :class:`~coleman.errors.ConfigError` rather than ignore the overrides.
+
 A plain number is in SI units (kg, m, N/m, N s/m, N m/rad, N m s/rad, rad/s,
 kg m^2).  A string carries its own unit; angular speeds accept ``rad/s``,
 ``rpm``, ``cpm`` and ``Hz`` (Hz = cycles per second, see
@@ -49,6 +72,7 @@ Errors
 from __future__ import annotations
 
 import difflib
+import math
 import os
 import re
 import stat
@@ -60,7 +84,8 @@ from .errors import ConfigError, ParameterError
 from .physical import PhysicalRotor
 from .units import parse_quantity
 
-__all__ = ["RotorConfig", "load_rotor", "loads_rotor", "dumps_example", "ROTOR_KEYS", "KEY_DIMENSIONS"]
+__all__ = ["RotorConfig", "load_rotor", "loads_rotor", "dumps_example", "ROTOR_KEYS", "KEY_DIMENSIONS",
+           "BLADE_KEYS"]
 
 #: Dimension (see :data:`coleman.units.DIMENSIONS`) of every dimensional rotor key.
 KEY_DIMENSIONS: dict[str, str] = {
@@ -84,7 +109,10 @@ KEY_DIMENSIONS: dict[str, str] = {
 ROTOR_KEYS: tuple[str, ...] = tuple(f.name for f in fields(PhysicalRotor))
 _REQUIRED = ("blades", "blade_mass", "hinge_offset", "blade_cg_offset", "pylon_mass_x", "stiffness_x")
 _ANALYSIS_KEYS = ("range", "points", "name")
-_ALL_KEYS = ROTOR_KEYS + _ANALYSIS_KEYS
+_ALL_KEYS = ROTOR_KEYS + _ANALYSIS_KEYS + ("blade",)
+#: Keys of a ``[[blade]]`` table.
+BLADE_KEYS: tuple[str, ...] = ("index", "blade_mass", "hinge_offset", "blade_cg_offset", "blade_radius_of_gyration",
+                               "blade_inertia", "lag_spring", "lag_damper", "azimuth")
 _MIN_POINTS, _MAX_POINTS = 10, 100_000
 
 assert set(KEY_DIMENSIONS) | {"blades"} == set(ROTOR_KEYS)
@@ -104,12 +132,46 @@ class RotorConfig:
         Number of speeds to analyse, from ``points``.
     name : str or None
         From ``name``.
+    blade_overrides : tuple of dict
+        One dict per ``[[blade]]`` table, SI floats keyed like the file
+        (``index`` an int); empty without overrides.
     """
 
     rotor: PhysicalRotor
     speed_range: tuple[float, float] | None = None
     points: int | None = None
     name: str | None = None
+    blade_overrides: tuple[dict, ...] = ()
+
+    def bladed_rotor(self):
+        """The individual-blade :class:`~coleman.floquet.BladedRotor` with the ``[[blade]]`` overrides applied."""
+        from .floquet.model import Blade, BladedRotor
+
+        base = BladedRotor.from_physical(self.rotor)
+        r_top = self.rotor.blade_radius_of_gyration
+        blades = list(base.blades)
+        for o in self.blade_overrides:
+            k = o["index"]
+            b0 = blades[k]
+            mass = o.get("blade_mass", b0.mass)
+            cg = o.get("blade_cg_offset", b0.cg_offset)
+            if "blade_inertia" in o:
+                inertia = o["blade_inertia"]
+            elif "blade_radius_of_gyration" in o:
+                inertia = mass * (cg**2 + o["blade_radius_of_gyration"] ** 2)
+            elif r_top is not None:
+                inertia = mass * (cg**2 + r_top**2)
+            else:
+                inertia = b0.inertia
+            try:
+                blades[k] = Blade(mass, o.get("hinge_offset", b0.hinge_offset), cg, inertia,
+                                  o.get("lag_spring", b0.lag_spring), o.get("lag_damper", b0.lag_damper),
+                                  o.get("azimuth", b0.azimuth))
+            except ParameterError as err:
+                key = {"mass": "blade_mass", "cg_offset": "blade_cg_offset", "inertia": "blade_inertia"}.get(err.name, err.name)
+                raise ParameterError(f"blade[{k}].{key}", err.value, err.reason) from err
+        return BladedRotor(tuple(blades), base.pylon_mass_x, base.stiffness_x, base.pylon_mass_y, base.stiffness_y,
+                           base.damping_x, base.damping_y, base.shaft_damping)
 
 
 def _suggest(key: str) -> str:
@@ -150,7 +212,60 @@ def _parse_blades(value):
     return value
 
 
-def _from_document(doc: dict, source: str) -> RotorConfig:
+_ANGLE = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(deg|degree|degrees|rad|radian|radians)\s*$")
+
+
+def _parse_azimuth(name: str, value) -> float:
+    if isinstance(value, str):
+        m = _ANGLE.match(value)
+        if not m:
+            raise ParameterError(name, value, 'must be an angle: a number (rad) or e.g. "90 deg", "1.57 rad"')
+        v = float(m.group(1))
+        v = v * math.pi / 180 if m.group(2).startswith("deg") else v
+    elif isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ParameterError(name, value, 'must be an angle: a number (rad) or e.g. "90 deg"')
+    else:
+        v = float(value)
+    if not math.isfinite(v):
+        raise ParameterError(name, value, "must be finite")
+    return v
+
+
+def _parse_blade_overrides(tables, n: int, source: str) -> tuple[dict, ...]:
+    if not isinstance(tables, list) or not all(isinstance(t, dict) for t in tables):
+        raise ParameterError("blade", tables, "must be [[blade]] tables (an array of tables, each with an index)")
+    out, seen = [], {}
+    for i, t in enumerate(tables):
+        where = f"[[blade]] #{i + 1}"
+        unknown = [k for k in t if k not in BLADE_KEYS]
+        if unknown:
+            parts = []
+            for k in unknown:
+                close = difflib.get_close_matches(k, BLADE_KEYS, n=1, cutoff=0.6)
+                parts.append(f"unknown key {k!r}" + (f" (did you mean {close[0]!r}?)" if close else ""))
+            raise ConfigError(f"{source}: {where}: " + "; ".join(parts) + f"; allowed: {', '.join(BLADE_KEYS)}")
+        if "index" not in t:
+            raise ConfigError(f"{source}: {where}: missing required key: index (0 .. {n - 1})")
+        k = t["index"]
+        if isinstance(k, bool) or not isinstance(k, int) or not 0 <= k < n:
+            raise ParameterError("index", k, f"must be an integer 0 .. {n - 1} (blades = {n}; {where})")
+        if k in seen:
+            raise ConfigError(f"{source}: {where}: duplicate index = {k} (also in [[blade]] #{seen[k] + 1})")
+        seen[k] = i
+        if "blade_radius_of_gyration" in t and "blade_inertia" in t:
+            raise ParameterError(f"blade[{k}].blade_inertia", t["blade_inertia"],
+                                 "give blade_radius_of_gyration or blade_inertia, not both")
+        d = {"index": k}
+        for key, v in t.items():
+            if key == "azimuth":
+                d[key] = _parse_azimuth(f"blade[{k}].azimuth", v)
+            elif key != "index":
+                d[key] = parse_quantity(f"blade[{k}].{key}", v, KEY_DIMENSIONS[key])
+        out.append(d)
+    return tuple(sorted(out, key=lambda d: d["index"]))
+
+
+def _from_document(doc: dict, source: str, per_blade: bool = False) -> RotorConfig:
     if not doc:
         raise ConfigError(f"{source}: no rotor parameters (the file is empty)")
 
@@ -163,6 +278,10 @@ def _from_document(doc: dict, source: str) -> RotorConfig:
                 hint = " (tables are not used: put the rotor keys at the top level of the file)"
             parts.append(f"unknown key {k!r}{hint}")
         raise ConfigError(f"{source}: " + "; ".join(parts))
+
+    if "blade" in doc and not per_blade:
+        raise ConfigError(f"{source}: [[blade]] overrides make the blades differ (no polar symmetry); "
+                          "this analysis needs equal blades: use coleman floquet or coleman simulate")
 
     if not any(k in doc for k in ROTOR_KEYS):
         raise ConfigError(f"{source}: no rotor parameters (expected keys such as {', '.join(_REQUIRED)})")
@@ -188,13 +307,31 @@ def _from_document(doc: dict, source: str) -> RotorConfig:
         name = doc.get("name")
         if name is not None and not isinstance(name, str):
             raise ParameterError("name", name, "must be a string")
+        overrides = _parse_blade_overrides(doc["blade"], rotor.blades, source) if "blade" in doc else ()
+        cfg = RotorConfig(rotor=rotor, speed_range=speed_range, points=points, name=name, blade_overrides=overrides)
+        if "blade" in doc:
+            cfg.bladed_rotor()  # validate the blades now (I >= m_b b^2, finite stiffness_y), naming the file
     except ParameterError as err:
         raise _tagged(err, source) from err
-    return RotorConfig(rotor=rotor, speed_range=speed_range, points=points, name=name)
+    return cfg
 
 
-def loads_rotor(text: str, *, source: str = "<string>") -> RotorConfig:
-    """Parse rotor-file text (TOML); ``source`` names it in error messages."""
+def loads_rotor(text: str, *, source: str = "<string>", per_blade: bool = False) -> RotorConfig:
+    """Parse rotor-file text (TOML); ``source`` names it in error messages.
+
+    Parameters
+    ----------
+    text : str
+        TOML text (layout in the module docstring).
+    source : str
+        Name used in error messages.
+    per_blade : bool
+        Accept ``[[blade]]`` overrides (refused with a ConfigError otherwise).
+
+    Returns
+    -------
+    RotorConfig
+    """
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
@@ -205,7 +342,7 @@ def loads_rotor(text: str, *, source: str = "<string>") -> RotorConfig:
         # tomllib parses nested arrays / inline tables recursively; no rotor
         # file needs more than one level, so a deep nest is refused as such.
         raise ConfigError(f"{source}: invalid TOML: arrays or inline tables nested too deeply") from None
-    return _from_document(doc, source)
+    return _from_document(doc, source, per_blade)
 
 
 def _read_regular_file(p: Path) -> bytes:
@@ -228,8 +365,20 @@ def _read_regular_file(p: Path) -> bytes:
             os.close(fd)
 
 
-def load_rotor(path: str | os.PathLike) -> RotorConfig:
-    """Read and validate a rotor file (layout in the module docstring)."""
+def load_rotor(path: str | os.PathLike, *, per_blade: bool = False) -> RotorConfig:
+    """Read and validate a rotor file (layout in the module docstring).
+
+    Parameters
+    ----------
+    path : str or PathLike
+        The rotor file.
+    per_blade : bool
+        Accept ``[[blade]]`` overrides (refused with a ConfigError otherwise).
+
+    Returns
+    -------
+    RotorConfig
+    """
     p = Path(path)
     try:
         data = _read_regular_file(p)
@@ -239,7 +388,7 @@ def load_rotor(path: str | os.PathLike) -> RotorConfig:
         text = data.decode("utf-8")
     except UnicodeDecodeError as err:
         raise ConfigError(f"{p}: rotor file is not UTF-8 text ({err.reason} at byte {err.start})") from None
-    return loads_rotor(text, source=str(p))
+    return loads_rotor(text, source=str(p), per_blade=per_blade)
 
 
 _EXAMPLE = '''\
