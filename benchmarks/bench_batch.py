@@ -1,0 +1,104 @@
+"""Benchmark: :func:`coleman.batch.stability` against (a) the single-rotor API in a loop over points
+and (b) batched ``numpy.linalg.eigvals`` on the first-order state matrices.
+
+Cases (random rotors, ``R`` rotors x ``S`` speeds):
+
+* ``aniso-damped``: ``n = 4``, anisotropic pylon, damped (eq. 31, degree 8, complex);
+* ``aniso-undamped``: the same without damping (real companion matrices);
+* ``iso-damped``: isotropic pylon (eq. 32, degree 4, complex).
+
+(a) calls :func:`coleman.critical.growth_rate` once per rotor-speed point (a
+subset of points, the rate extrapolated).  (b) builds the 8x8 real state
+matrix of the multiblade equations ``[x, y, S, C]`` for every point
+(vectorised) and takes ``max Re(lambda)``; it also serves as an accuracy check
+(``max |difference|`` printed).  Single process, one thread for BLAS is
+recommended: ``OPENBLAS_NUM_THREADS=1 python benchmarks/bench_batch.py``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from coleman import CharacteristicPolynomial, Rotor
+from coleman.batch import as_batch, stability
+from coleman.critical import growth_rate
+
+
+def rotors(case: str, R: int, rng) -> dict:
+    p = {"A1": rng.uniform(0.0, 0.3, R), "A2": rng.uniform(0.0, 1.0, R), "A3": rng.uniform(0.01, 0.2, R),
+         "blades": np.full(R, 4)}
+    if case.startswith("aniso"):
+        p.update(s=rng.uniform(0.3, 3.0, R), mu=rng.uniform(0.8, 1.6, R))
+    if case.endswith("-damped"):
+        lx = rng.uniform(0.0, 0.1, R)
+        p.update(lambda_x=lx, lambda_y=lx if case.startswith("iso") else rng.uniform(0.0, 0.1, R),
+                 lambda_beta=rng.uniform(0.0, 0.2, R))
+    return p
+
+
+def state_growth(p: dict, om: np.ndarray) -> np.ndarray:
+    """Baseline (b): ``max Re`` of the eigenvalues of the 8x8 state matrices, all points at once."""
+    b = as_batch(p)
+    R, S = len(b), om.size
+    w = np.broadcast_to(om, (R, S))
+    get = lambda v: np.broadcast_to(v[:, None], (R, S))  # noqa: E731
+    A3, mu, s = get(b.A3), get(b.mu), get(b.s)
+    nu2 = get(b.A2) + get(b.A1) * w**2
+    la, lb = get(b.lambda_a), get(b.lambda_beta)
+    M = np.zeros((R, S, 4, 4))
+    M[..., 0, 0], M[..., 0, 2], M[..., 1, 1], M[..., 1, 3] = 1, -1, mu, 1
+    M[..., 2, 0], M[..., 2, 2], M[..., 3, 1], M[..., 3, 3] = -A3, 1, A3, 1
+    C = np.zeros((R, S, 4, 4))
+    C[..., 0, 0], C[..., 1, 1] = get(b.lambda_x) + la, mu * get(b.lambda_y) + la
+    C[..., 2, 2], C[..., 2, 3], C[..., 3, 2], C[..., 3, 3] = lb, -2 * w, 2 * w, lb
+    K = np.zeros((R, S, 4, 4))
+    K[..., 0, 0], K[..., 0, 1], K[..., 1, 0], K[..., 1, 1] = 1, la * w, -la * w, s
+    K[..., 2, 2], K[..., 2, 3], K[..., 3, 2], K[..., 3, 3] = nu2 - w**2, -lb * w, lb * w, nu2 - w**2
+    Mi = np.linalg.inv(M)
+    A = np.zeros((R, S, 8, 8))
+    A[..., :4, 4:] = np.eye(4)
+    A[..., 4:, :4] = -Mi @ K
+    A[..., 4:, 4:] = -Mi @ C
+    return np.max(np.linalg.eigvals(A).real, axis=-1)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--rotors", type=int, default=2000)
+    ap.add_argument("--speeds", type=int, default=50)
+    ap.add_argument("--loop-points", type=int, default=2000, help="points timed for baseline (a)")
+    args = ap.parse_args()
+    rng = np.random.default_rng(0)
+    om = np.linspace(0.0, 3.0, args.speeds)
+    N = args.rotors * args.speeds
+    print(f"{args.rotors} rotors x {args.speeds} speeds = {N} points per case")
+    print(f"{'case':16s} {'batch pts/s':>12s} {'(a) loop pts/s':>15s} {'ratio':>7s} {'(b) state pts/s':>16s} "
+          f"{'ratio':>7s} {'max|batch-(b)|':>15s}")
+    for case in ("aniso-damped", "aniso-undamped", "iso-damped"):
+        p = rotors(case, args.rotors, rng)
+        t = time.perf_counter()
+        res = stability(p, om)
+        t_batch = time.perf_counter() - t
+        b = as_batch(p)
+        n_loop = max(1, args.loop_points // args.speeds)
+        t = time.perf_counter()
+        loop = np.array([[growth_rate(CharacteristicPolynomial(Rotor(**b.row(i))), w)[0] for w in om]
+                         for i in range(n_loop)])
+        t_loop = (time.perf_counter() - t) / (n_loop * args.speeds)
+        assert np.array_equal(loop, res.growth[:n_loop])
+        t = time.perf_counter()
+        g_state = state_growth(p, om)
+        t_state = time.perf_counter() - t
+        err = np.max(np.abs(g_state - res.growth)) if case.endswith("-damped") else float("nan")
+        r_batch = N / t_batch
+        print(f"{case:16s} {r_batch:12.3g} {1 / t_loop:15.3g} {r_batch * t_loop:7.1f} {N / t_state:16.3g} "
+              f"{t_state / t_batch:7.2f} {err:15.2g}")
+    print("ratios: batch speed over each baseline's; (b)'s difference is shown for damped rotors only "
+          "(undamped double roots are accurate to ~1e-8 in either method)")
+
+
+if __name__ == "__main__":
+    main()
