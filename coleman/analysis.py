@@ -8,16 +8,19 @@ from dataclasses import replace
 import numpy as np
 
 from .critical import (
+    growth_rate,
     growth_tolerance,
     maximise_growth,
     point_e_speeds,
     refine_boundary,
     shaft_critical_speeds,
+    verdict_growth,
 )
 from .errors import ParameterError
 from .polynomial import CharacteristicPolynomial
 from .results import SELF_EXCITED, SHAFT_CRITICAL, StabilityResult, UnstableRange, WhirlSpeeds
 from .rotor import Rotor
+from .subgrid import subgrid_speeds
 from .tracking import track_roots
 
 __all__ = ["stability", "whirl_speeds", "critical_speeds", "unstable_ranges_on_grid", "check_speed_range",
@@ -79,11 +82,42 @@ def whirl_speeds(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0
     return WhirlSpeeds(om, _to_fixed(poly, roots, om), rotor, growth_tolerance(rotor.damped))
 
 
-def unstable_ranges_on_grid(poly: CharacteristicPolynomial, om: np.ndarray, g: np.ndarray) -> list[UnstableRange]:
-    """Unstable ranges from growth rates ``g`` on the speed grid ``om``, each end refined exactly.
+def _touches_zero_root(poly: CharacteristicPolynomial, lo: float, hi: float) -> bool:
+    """A branch touching ``w = 0`` inside ``[lo, hi]``, resolved damped elsewhere there.
 
-    See :func:`coleman.critical.refine_boundary` for the refinement and
-    :func:`coleman.critical.growth_tolerance` for the verdict.
+    True when the constant coefficient (a root ``w = 0``) vanishes somewhere on
+    ``[lo, hi]`` and the stretch is short (``<= 0.1 max(1, hi)``): the
+    tolerance band around an isolated zero root, not a mode that stays
+    neutral over the speeds (a heuristic; see docs/robustness.md).
+    """
+    from scipy.optimize import minimize_scalar
+
+
+    c0 = lambda om: abs(poly.reduced_coefficients(np.array([om]))[0, -1])  # noqa: E731
+    xs = np.linspace(lo, hi, 17)
+    vals = np.array([c0(x) for x in xs])
+    k = int(np.argmin(vals))
+    x0, best = xs[k], vals[k]
+    if best > 0 and hi > lo:
+        res = minimize_scalar(c0, bounds=(xs[max(k - 1, 0)], xs[min(k + 1, 16)]), method="bounded",
+                              options={"xatol": 1e-14 * max(1.0, hi)})
+        if res.fun < best:
+            x0, best = float(res.x), float(res.fun)
+    if best > 1e-9 * np.max(np.abs(poly.reduced_coefficients(xs))):
+        return False
+    return bool(hi - lo <= 0.1 * max(1.0, hi))
+
+
+def unstable_ranges_on_grid(poly: CharacteristicPolynomial, om: np.ndarray, g: np.ndarray | None = None, *,
+                            subgrid: bool = True) -> list[UnstableRange]:
+    """Unstable ranges bracketed on the speed grid ``om``, each end refined exactly.
+
+    The grid is first completed with the speeds of
+    :func:`coleman.subgrid.subgrid_speeds`, so that ranges narrower than its
+    spacing are bracketed too.  See :func:`coleman.critical.refine_boundary`
+    for the refinement and :func:`coleman.critical.verdict_growth` for the
+    verdict (with a damped rotor, speeds whose growth is zero within the
+    roots' tolerance belong to a range, flagged ``marginal``).
 
     Parameters
     ----------
@@ -91,8 +125,11 @@ def unstable_ranges_on_grid(poly: CharacteristicPolynomial, om: np.ndarray, g: n
         The rotor's polynomial (eq. 31, or eqs. 33/38 for ``n <= 2``).
     om : ndarray, shape (N,)
         Increasing rotor speeds (units of ``w_r``).
-    g : ndarray, shape (N,)
-        Largest growth rate ``max(-Im w)`` at each speed of ``om``.
+    g : ndarray, shape (N,), optional
+        Largest growth rate ``max(-Im w)`` at each speed of ``om`` (computed
+        when not given).
+    subgrid : bool
+        Add the sub-grid speeds (``False`` only for tests of the grid alone).
 
     Returns
     -------
@@ -100,7 +137,15 @@ def unstable_ranges_on_grid(poly: CharacteristicPolynomial, om: np.ndarray, g: n
         In order of speed; frequencies in the fixed frame.
     """
     rotor = poly.rotor
-    unstable = g > growth_tolerance(rotor.damped)
+    om = np.asarray(om, dtype=float)
+    g = growth_rate(poly, om) if g is None else np.asarray(g, dtype=float)
+    if subgrid:
+        extra = np.setdiff1d(subgrid_speeds(poly, om), om)
+        if extra.size:
+            om_all = np.concatenate([om, extra])
+            order = np.argsort(om_all, kind="stable")
+            om, g = om_all[order], np.concatenate([g, growth_rate(poly, extra)])[order]
+    unstable = verdict_growth(poly, om) > 0
     ranges = []
     i = 0
     N = len(om)
@@ -117,6 +162,12 @@ def unstable_ranges_on_grid(poly: CharacteristicPolynomial, om: np.ndarray, g: n
         hi = end.omega if end else om[j]
         seed = om[i + int(np.argmax(g[i:j + 1]))]
         om_w, gmax, root = maximise_growth(poly, lo, hi, seed)
+        if gmax <= growth_tolerance(rotor.damped) and _touches_zero_root(poly, lo, hi):
+            # only within tolerance, at a zero root: a branch touching w = 0 (point E, or omega = 0
+            # without a lag spring), a static configuration whose growth is zero for any damping,
+            # negative on both sides -- not a neutral oscillation (see docs/robustness.md)
+            i = j + 1
+            continue
         w_f = root if poly.frame == "fixed" else root + om_w
         if poly.frame == "rotating":
             start = replace(start, frequency=start.frequency + start.omega) if start else None
@@ -156,8 +207,7 @@ def critical_speeds(rotor: Rotor, omega_max: float, *, omega_min: float = 0.0,
     poly = CharacteristicPolynomial(rotor)
     sc = [w for w in shaft_critical_speeds(poly, omega_max) if w >= omega_min]
     om = np.union1d(np.linspace(omega_min, omega_max, points), [w for w in sc if w > omega_min])
-    g = np.max(-poly.roots(om).imag, axis=1)
-    return sc, unstable_ranges_on_grid(poly, om, g)
+    return sc, unstable_ranges_on_grid(poly, om)
 
 
 def stability(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, points: int = 401) -> StabilityResult:

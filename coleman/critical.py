@@ -4,22 +4,35 @@
   ``w_a = 0`` (eq. 39 for an isotropic pylon, eq. 38 for two blades),
   polished by Newton's method.
 * Point E: real roots of the undamped determinant at ``w_f = 0``.
-* Ends of unstable ranges, bracketed on the speed grid and then refined:
+* Ends of unstable ranges, bracketed on the speed grid (with the sub-grid
+  speeds of :mod:`coleman.subgrid`, so ranges narrower than the grid are
+  bracketed too) and then refined:
 
   - undamped: a pair of real roots merges (the vertical tangent B and D of
     Fig. 2).  Newton's method on ``P = dP/dw = 0`` in ``(w, omega)``;
   - damped: a root crosses the real axis.  Brent's method on the largest
     growth rate, then Coleman's method (report p. 29): Newton on the real
     and imaginary parts of ``P(w, omega) = 0`` with ``w`` real.  Both values
-    are kept and must agree.
+    are kept; Coleman's crossing is reported when the two agree, or when the
+    growth between them is below the verdict tolerance (a root leaving the
+    axis slowly, as at point E with pylon damping only).
 
-Stability verdict: with ``g = max(-Im w)`` the largest growth rate (in units
-of ``w_r``), a speed is unstable when ``g > growth_tol``.  Undamped roots are
-computed to about ``1e-8`` near double roots, so ``growth_tol = 1e-7`` for
-undamped rotors.  Damped rotors use ``growth_tol = 1e-11``: simple roots are
-accurate to about ``1e-15``, and the margin keeps a mode that no damper
-reaches (neutral, ``g = 0`` up to rounding) from being reported as a range.
-The reported limits are then the exact crossings of ``g = 0``.
+Stability verdict (:func:`verdict_growth`): each computed root ``w_k`` gets a
+tolerance ``tol_k = max(base, 100 eps S_k / |P'(w_k)|)``, where
+``S_k = sum |c_i| |w_k|^i`` and ``eps`` is the machine epsilon: the
+first-order error bound of the root, which, evaluated at the computed roots,
+is about ``sqrt(eps)`` for a double root and ``eps`` for a well-separated one.
+``base`` is :data:`UNDAMPED_GROWTH_TOL` = ``1e-7`` (undamped rotors: roots
+near the fold of a range end carry ~1e-8 error) or :data:`DAMPED_GROWTH_TOL`
+= ``1e-11``.
+
+* Undamped rotor: a speed is unstable when some ``-Im w_k > tol_k``; real
+  roots (neutral oscillation) are Coleman's stable case.
+* Damped rotor: a speed is **not stable** when some ``-Im w_k > -tol_k``: a
+  mode whose growth is zero within its tolerance (a neutral mode no damper
+  reaches, or an undamped multiple root) is reported, in a range flagged
+  ``marginal``; it is never called stable.  The reported limits are the
+  exact crossings of ``g = 0`` where the growth changes sign.
 """
 
 from __future__ import annotations
@@ -41,6 +54,8 @@ __all__ = [
     "UNDAMPED_GROWTH_TOL",
     "DAMPED_GROWTH_TOL",
     "growth_tolerance",
+    "root_tolerances",
+    "verdict_growth",
 ]
 
 UNDAMPED_GROWTH_TOL = 1e-7
@@ -50,7 +65,61 @@ DAMPED_GROWTH_TOL = 1e-11
 def growth_tolerance(damped: bool) -> float:
     """Growth rate above which a speed counts as unstable (see module notes)."""
     return DAMPED_GROWTH_TOL if damped else UNDAMPED_GROWTH_TOL
+
+
 _RTOL = 1e-13
+_COND_FACTOR = 100.0
+
+
+def root_tolerances(poly: CharacteristicPolynomial, omega, *, base: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The polynomial's own roots at ``omega`` and the growth tolerance of each (module notes).
+
+    Parameters
+    ----------
+    poly : CharacteristicPolynomial
+    omega : float or array_like
+        Rotor speed(s) in units of ``w_r``.
+    base : float, optional
+        Lower bound of the tolerances; ``growth_tolerance(damped)`` by default.
+
+    Returns
+    -------
+    roots : ndarray, shape (N, m), complex
+        :meth:`CharacteristicPolynomial.own_roots`.
+    tol : ndarray, shape (N, m)
+        ``max(growth_tolerance(damped), 100 eps S_k / |P'(w_k)|)``.
+    """
+    from .polynomial import batched_roots, polyder, polyval
+
+    om = np.atleast_1d(np.asarray(omega, dtype=float))
+    c = poly.reduced_coefficients(om)
+    r = batched_roots(c)
+    S = polyval(np.abs(c)[:, None, :], np.abs(r)).real
+    Pw = np.abs(polyval(polyder(c)[:, None, :], r))
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        err = np.where(Pw > 0, _COND_FACTOR * np.finfo(float).eps * S / Pw, np.inf)
+    lo = growth_tolerance(poly.rotor.damped) if base is None else base
+    return r, np.maximum(lo, np.nan_to_num(err, nan=np.inf))
+
+
+def verdict_growth(poly: CharacteristicPolynomial, omega) -> np.ndarray:
+    """Per speed, a number that is positive exactly where the rotor is not stable (module notes).
+
+    Undamped: ``max_k(-Im w_k - tol_k)``; damped: ``max_k(-Im w_k + tol_k)``.
+
+    Parameters
+    ----------
+    poly : CharacteristicPolynomial
+    omega : float or array_like
+        Rotor speed(s) in units of ``w_r``.
+
+    Returns
+    -------
+    ndarray, shape (N,)
+    """
+    r, tol = root_tolerances(poly, omega)
+    sign = 1.0 if poly.rotor.damped else -1.0
+    return np.max(-r.imag + sign * np.minimum(tol, 1e300), axis=-1)
 
 
 def growth_rate(poly: CharacteristicPolynomial, omega) -> np.ndarray:
@@ -102,6 +171,8 @@ def _newton_poly(c: np.ndarray, x: float) -> float:
 def real_roots_in(coeffs: np.ndarray, lo: float, hi: float) -> list[float]:
     """Real roots of a real polynomial in ``(lo, hi]``, polished by Newton.
 
+    A leading coefficient below ``1e-8`` of the largest is handled through
+    the reversed polynomial (roots ``1 / y``), so the finite roots survive it.
     Candidates within ``1e-5`` of each other are one root of multiplicity
     ``m`` (such as point E on an isotropic pylon, where the determinant is a
     square); it is polished as a simple root of the ``(m-1)``-th derivative.
@@ -122,7 +193,13 @@ def real_roots_in(coeffs: np.ndarray, lo: float, hi: float) -> list[float]:
     c = np.trim_zeros(np.asarray(coeffs, dtype=float), "f")
     if c.size <= 1:
         return []
-    z = np.roots(c)
+    if abs(c[0]) < 1e-8 * np.max(np.abs(c)) and c[-1] != 0:
+        # a negligible leading coefficient puts entries ~1/c0 in the companion matrix and
+        # loses the finite roots: take the reciprocals of the reversed polynomial's roots
+        y = np.roots(c[::-1])
+        z = 1.0 / y[y != 0]
+    else:
+        z = np.roots(c)
     z = np.sort_complex(z[np.abs(z.imag) <= 1e-5 * (1 + np.abs(z))])
     clusters: list[list[complex]] = []
     for r in z:
@@ -258,7 +335,13 @@ def _growth_scalar(poly: CharacteristicPolynomial, om: float) -> float:
 
 
 def _is_unstable(poly: CharacteristicPolynomial, om: float) -> bool:
-    return _growth_scalar(poly, om) > growth_tolerance(poly.rotor.damped)
+    return float(verdict_growth(poly, om)[0]) > 0.0
+
+
+def _unresolved(poly: CharacteristicPolynomial, a: float, b: float) -> bool:
+    """Growth within every root's tolerance of zero inside ``(a, b)`` (11 samples)."""
+    r, tol = root_tolerances(poly, np.linspace(min(a, b), max(a, b), 13)[1:-1])
+    return bool(np.all(np.max(-r.imag - tol, axis=1) <= 0) and np.all(np.max(-r.imag + tol, axis=1) >= 0))
 
 
 def _bisect(poly: CharacteristicPolynomial, lo: float, hi: float) -> float:
@@ -291,16 +374,27 @@ def refine_boundary(poly: CharacteristicPolynomial, om_stable: float, om_unstabl
     inside = lambda om: lo - 1e-9 * max(1.0, hi) <= om <= hi + 1e-9 * max(1.0, hi)  # noqa: E731
     if poly.rotor.damped:
         g = lambda om: _growth_scalar(poly, om)  # noqa: E731
-        # the exact crossing g = 0 where it is bracketed, else the verdict threshold
-        shift = 0.0 if g(om_stable) < 0 < g(om_unstable) else DAMPED_GROWTH_TOL
-        om_g = brentq(lambda om: g(om) - shift, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
+        if g(om_stable) < 0 < g(om_unstable):  # the exact crossing g = 0 is bracketed
+            f = g
+        else:  # the edge of the tolerance band
+            f = lambda om: float(verdict_growth(poly, om)[0])  # noqa: E731
+        om_g = brentq(f, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
         # the crossing root: the one nearest the unstable side's worst root (neutral modes that
         # no damper reaches may tie with it on growth at om_g)
         r_g = poly.own_roots(np.array([om_g]))[0]
         w_c = complex(r_g[np.argmin(np.abs(r_g - worst_root(poly, om_unstable)))])
-        sol = _coleman(poly, w_c.real, om_g)
-        if sol is not None and inside(sol[1]) and abs(sol[1] - om_g) <= 1e-7 * max(1.0, om_g):
-            return Boundary(float(sol[1]), float(sol[0]), "coleman", float(om_g))
+        # Coleman's method from the crossing root; where the growth leaves zero too slowly for
+        # Newton to start there, also from point E (a root w_f = 0 of the undamped determinant)
+        starts = [(w_c.real, om_g)]
+        if poly.frame == "fixed":
+            starts += [(0.0, e) for e in point_e_speeds(poly, om_g + 0.25 * max(1.0, om_g))
+                       if abs(e - om_g) <= 0.25 * max(1.0, om_g)]
+        for w0, o0 in starts:
+            sol = _coleman(poly, w0, o0)
+            if sol is not None and np.isfinite(sol[1]) and (
+                    (inside(sol[1]) and abs(sol[1] - om_g) <= 1e-7 * max(1.0, om_g))
+                    or (abs(sol[1] - om_g) <= 0.25 * max(1.0, om_g) and _unresolved(poly, sol[1], om_g))):
+                return Boundary(float(sol[1]), float(sol[0]), "coleman", float(om_g))
         return Boundary(float(om_g), float(w_c.real), "growth-rate", float(om_g))
     w_u = worst_root(poly, om_unstable)
     sol = _double_root(poly, w_u.real, om_unstable)
@@ -316,9 +410,11 @@ def refine_boundary(poly: CharacteristicPolynomial, om_stable: float, om_unstabl
 
 
 def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: float) -> tuple[float, float, complex]:
-    """Largest growth rate over ``[lo, hi]`` starting from the grid maximum ``seed``.
+    """Largest growth rate over ``[lo, hi]``, searched over the whole interval.
 
-    Returns ``(omega, growth, root)``.
+    The growth is sampled at 33 speeds across ``[lo, hi]`` and at ``seed``;
+    the three best local maxima of the samples are each polished by bounded
+    Brent maximisation between their neighbouring samples.
 
     Parameters
     ----------
@@ -327,8 +423,8 @@ def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: 
     lo, hi : float
         Speed interval searched (units of ``w_r``).
     seed : float
-        Grid speed with the largest growth rate; the bounded search covers
-        ``seed +- 0.05 (hi - lo)`` within ``[lo, hi]``.
+        A speed known to have a large growth rate (the best grid point); one
+        of the starts.
 
     Returns
     -------
@@ -341,13 +437,17 @@ def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: 
     """
     from scipy.optimize import minimize_scalar
 
-    width = hi - lo
-    a = max(lo, seed - 0.05 * width)
-    b = min(hi, seed + 0.05 * width)
-    f = lambda om: -_growth_scalar(poly, om)  # noqa: E731
-    best_om, best = seed, -f(seed)
-    if b > a:
-        res = minimize_scalar(f, bounds=(a, b), method="bounded", options={"xatol": 1e-10 * max(1.0, b)})
-        if -res.fun > best:
-            best_om, best = float(res.x), float(-res.fun)
-    return best_om, best, worst_root(poly, best_om)
+    seed = float(min(max(seed, lo), hi))
+    xs = np.union1d(np.linspace(lo, hi, 33), [seed])
+    gs = growth_rate(poly, xs)
+    best = int(np.argmax(gs))
+    best_om, best_g = float(xs[best]), float(gs[best])
+    if hi > lo:
+        peaks = [k for k in range(len(xs)) if (k == 0 or gs[k] >= gs[k - 1]) and (k == len(xs) - 1 or gs[k] >= gs[k + 1])]
+        f = lambda om: -_growth_scalar(poly, om)  # noqa: E731
+        for k in sorted(peaks, key=lambda k: -gs[k])[:3]:
+            a, b = xs[max(k - 1, 0)], xs[min(k + 1, len(xs) - 1)]
+            res = minimize_scalar(f, bounds=(a, b), method="bounded", options={"xatol": 1e-12 * max(1.0, b)})
+            if -res.fun > best_g:
+                best_om, best_g = float(res.x), float(-res.fun)
+    return best_om, best_g, worst_root(poly, best_om)

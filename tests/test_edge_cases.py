@@ -134,13 +134,6 @@ def test_zero_width_range_at_the_A3_threshold_is_no_range_or_marginal(a3_thresho
         assert r.start is not None and r.end is not None and r.end.omega - r.start.omega < 1e-3, r
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "BUG: coleman.stability misses an unstable range narrower than the speed grid.  "
-    "analysis.unstable_ranges_on_grid only brackets ranges on the tracking grid, and "
-    "tracking.track_roots refines only where branches move fast, not where a root pair is about to "
-    "leave the real axis.  Damped worked example at A3 = 1.001 A3_c: true range width 0.0027 "
-    "(omega 1.63693..1.63963), true max growth 7.1e-6 >> DAMPED_GROWTH_TOL = 1e-11; with the default "
-    "points=401 (spacing 0.0075) stability() returns no range (stable=True)."))
 def test_narrow_damped_range_just_above_the_A3_threshold_is_found(a3_threshold):
     rotor = worked_example(A3=a3_threshold * 1.001, **LIGHT)
     g, om = true_max_growth(rotor, 1.4, 1.9)
@@ -149,11 +142,6 @@ def test_narrow_damped_range_just_above_the_A3_threshold_is_found(a3_threshold):
     assert len(res.unstable_ranges) == 1 and not res.stable
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "BUG: max_growth of a range that holds only one or two grid points is underestimated.  "
-    "critical.maximise_growth searches only seed +- 5% of the range width around the best grid "
-    "point.  Damped worked example at A3 = 1.01 A3_c: reported max_growth 3.9e-5 at the grid "
-    "point, true maximum 7.1e-5 at omega = 1.6387 (45% low; omega_max_growth also wrong)."))
 def test_max_growth_of_a_narrow_range_is_the_true_maximum(a3_threshold):
     rotor = worked_example(A3=a3_threshold * 1.01, **LIGHT)
     res = cm.stability(rotor)
@@ -179,12 +167,6 @@ def test_undamped_range_contracts_continuously_as_A3_to_zero():
         assert (1 - res.shaft_critical[0]) / a3 == pytest.approx(1 / (2 * (A2 + A1)), rel=10 * a3 + 2e-4), a3
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "BUG (same root cause as test_narrow_damped_range_just_above_the_A3_threshold_is_found): for "
-    "small A3 the undamped self-excited range is narrower than the grid and is dropped.  "
-    "Rotor(A1=0.07, A2=0.22, A3=1e-6, s=1), default points=401: stability() reports stable, but at "
-    "omega = 1.63874 the growth rate is 6.3e-4 (range 1.63721..1.64026); A3 = 1e-8 gives growth "
-    "6.3e-5 (range width 3e-4), also dropped.  The verdict is wrong, not just the limits."))
 @pytest.mark.parametrize("a3", [1e-6, 1e-8])
 def test_undamped_narrow_range_for_small_A3_is_reported(a3):
     rotor = worked_example(A3=a3)
@@ -194,11 +176,6 @@ def test_undamped_narrow_range_for_small_A3_is_reported(a3):
     assert any(r.start.omega < om < r.end.omega for r in res.unstable_ranges), (g, om, res.unstable_ranges)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "BUG: critical.real_roots_in loses the roots of a polynomial whose leading coefficient is negligible "
-    "but not zero (np.roots on a companion matrix with entries ~1/c0).  Eq. 39 is "
-    "-(A1 + A3) w^4 + (A1 - A2) w^2 + A2: Rotor(A1=1e-50, A2=2, A3=0) (or A1=0, A3=1e-50) gives "
-    "shaft_critical == [] although the root is omega = 1 to 1e-50; A1 = 0 and A1 = 1e-30 give [1.0]."))
 @pytest.mark.parametrize("kw", [dict(A1=1e-50, A3=0.0), dict(A1=0.0, A3=1e-50), dict(A1=1e-100, A3=0.0)],
                          ids=["A1=1e-50", "A3=1e-50", "A1=1e-100"])
 def test_shaft_critical_speed_survives_a_negligible_A1(kw):
@@ -278,11 +255,33 @@ def test_large_s_approaches_the_exact_s_inf_limit_like_one_over_s():
 
 def test_small_s_approaches_the_exact_s_zero_limit_like_s():
     """s -> 0: range limits and the two finite shaft-critical speeds converge like s; the extra
-    shaft-critical speed of the soft y spring, sqrt(s / mu) to leading order, tends continuously to 0."""
-    sc0, lim0 = _speeds(cm.stability(worked_example(s=0.0)))
+    shaft-critical speed of the soft y spring, sqrt(s / mu) to leading order, tends continuously to 0.
+
+    For s > 0 the soft y mode (frequency ~ sqrt(s)) also meets the backward lag mode just above point E
+    and opens a narrow range that the s = 0 rotor lacks: width 0.690 s^(3/4) and growth 0.160 s^(3/4)
+    (so it vanishes continuously), confirmed by the independent Floquet model.  It was missed by the
+    grid before the sub-grid search; at s = 1e-9 its growth 2.8e-8 is below UNDAMPED_GROWTH_TOL."""
+    res0 = cm.stability(worked_example(s=0.0))
+    sc0, lim0 = _speeds(res0)
+    e = point_e_speeds(CharacteristicPolynomial(worked_example(s=1e-6)), 3.0)[0]
     errs = {}
     for s in (1e-3, 1e-6, 1e-9):
-        sc, lim = _speeds(cm.stability(worked_example(s=s)))
+        rotor = worked_example(s=s)
+        res = cm.stability(rotor)
+        narrow = [r for r in res.unstable_ranges if r.end.omega - r.start.omega < 0.01]
+        wide = [r for r in res.unstable_ranges if r not in narrow]
+        if s >= 1e-6:
+            assert len(narrow) == 1, (s, res.unstable_ranges)
+            r = narrow[0]
+            assert e < r.start.omega < e + 0.04, (s, r)
+            assert (r.end.omega - r.start.omega) / s**0.75 == pytest.approx(0.690, rel=0.01), (s, r)
+            assert r.max_growth / s**0.75 == pytest.approx(0.160, rel=0.01), (s, r)
+            model = ref.from_nondimensional(rotor.A1, rotor.A2, rotor.A3, s=s, mu=rotor.mu, lambda_x=0.0,
+                                            lambda_y=0.0, lambda_beta=0.0, lambda_a=0.0, n=rotor.blades)
+            assert ref.max_growth(model, r.omega_max_growth) == pytest.approx(r.max_growth, rel=1e-6)
+        else:
+            assert all(r.max_growth < 2 * UNDAMPED_GROWTH_TOL for r in narrow), (s, narrow)
+        sc, lim = res.shaft_critical, [b.omega for r in wide for b in (r.start, r.end)]
         assert len(sc) == len(sc0) + 1 and len(lim) == len(lim0), (s, sc, sc0)
         assert sc[0] == pytest.approx(math.sqrt(s), rel=2 * s + 1e-6), (s, sc)
         errs[s] = max(np.max(np.abs(np.subtract(sc[1:], sc0))), np.max(np.abs(np.subtract(lim, lim0))))
@@ -515,10 +514,6 @@ class TestVerdictTolerance:
         assert json.loads(below.to_json())["unstable_ranges"][0]["marginal"] is True
         assert cm.stability(rotor.replace(lambda_beta=lam * (1 + 1e-6)), omega_max=2.5).stable
 
-    @pytest.mark.xfail(strict=True, reason=(
-        "BUG (grid bracketing, see test_narrow_damped_range_just_above_the_A3_threshold_is_found): at "
-        "lambda_beta = lambda* (1 - 1e-8) the growth peak is 7.6e-10 > DAMPED_GROWTH_TOL over a range of "
-        "width ~1e-4 around omega = 1.6129; stability() reports stable instead of a marginal range."))
     def test_just_below_the_min_damping_threshold_a_marginal_range_is_reported(self, threshold):
         from coleman.damping import max_growth_over_speed
 
@@ -528,14 +523,6 @@ class TestVerdictTolerance:
         res = cm.stability(r, omega_max=2.5)
         assert not res.stable and all(x.marginal for x in res.unstable_ranges)
 
-    @pytest.mark.xfail(strict=True, reason=(
-        "BUG: DAMPED_GROWTH_TOL = 1e-11 assumes simple roots, but a damped rotor can keep undamped MULTIPLE "
-        "roots, whose rounding error is ~sqrt(eps).  Rotor(A1=0.07, A2=0.22, A3=0, s=2, mu=2, "
-        "lambda_beta=0.1): the pylon's x and y modes both have frequency sqrt(s/mu) = 1 (a double root of "
-        "eq. 31 at every speed, neutral, untouched by the lag damper); the computed roots carry growth "
-        "~1e-7, so stability() reports a marginal 'unstable' range over the whole speed range "
-        "(start=None, end=None, max_growth 1.3e-7, stable=False).  The physically identical rotor with "
-        "s = mu = 1 (eq. 32, no double root) is reported stable: the verdict depends on rounding."))
     @pytest.mark.parametrize("s_mu", [2.0, 0.75])
     def test_multiple_undamped_roots_of_a_damped_rotor_give_the_same_verdict(self, s_mu):
         """Whatever the policy for neutral modes, equal pylon frequencies must not change the verdict."""
@@ -546,23 +533,10 @@ class TestVerdictTolerance:
         res = cm.stability(worked_example(A3=0.0, s=s_mu, mu=s_mu, lambda_beta=0.1))
         assert verdict(res) == verdict(iso), (res.unstable_ranges, iso.unstable_ranges)
 
-    @pytest.mark.xfail(strict=True, reason=(
-        "Contract mismatch (fix the code or the docstring): results.UnstableRange says a lag mode that no "
-        "damper reaches is a marginal case that 'must not be called stable', but critical.py's "
-        "DAMPED_GROWTH_TOL margin makes exactly that case stable.  Rotor(A1=0.07, A2=0.22, A3=0, lambda_x=lambda_y=0.01, lambda_beta=0): the lag "
-        "mode is neutral (g = 0, numerically up to 1.3e-13) and any A3 > 0 makes it grow beyond point E; "
-        "stability() returns stable=True with no (marginal) range."))
     def test_neutral_lag_mode_no_damper_reaches_is_marginal_not_stable(self):
         res = cm.stability(worked_example(A3=0.0, lambda_x=0.01, lambda_y=0.01))
         assert not res.stable and all(r.marginal for r in res.unstable_ranges)
 
-    @pytest.mark.xfail(strict=True, reason=(
-        "critical.py says 'The reported limits are then the exact crossings of g = 0', but where the growth "
-        "rises from 0 slower than DAMPED_GROWTH_TOL, refine_boundary returns the crossing of g = 1e-11 "
-        "instead (method 'growth-rate').  Worked example with pylon damping only (lambda_x = lambda_y = "
-        "0.01): g > 0 from point E (omega = 0.486373; checked with 50-digit mpmath: g = 4.5e-16 at 0.49, "
-        "3.3e-13 at 0.50, 5.2e-12 at 0.51), but the range is reported from omega = 0.5133, so speeds in "
-        "(0.4864, 0.5133) with a resolved positive growth are reported stable."))
     def test_pylon_damping_range_starts_at_point_e(self):
         res = cm.stability(worked_example(lambda_x=0.01, lambda_y=0.01))
         assert res.unstable_ranges[0].start.omega == pytest.approx(res.point_e[0], abs=1e-6)
