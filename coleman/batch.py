@@ -44,6 +44,8 @@ import numpy as np
 from ._generated import polynomials as gen
 from .critical import DAMPED_GROWTH_TOL, UNDAMPED_GROWTH_TOL
 from .errors import FloquetRequired, ParameterError
+from .omega_series import omega_tables
+from .polyroots import backward_ok, companion_roots, factors_from_roots, max_real_part, refine
 from .rotor import Rotor
 
 __all__ = ["PARAMETERS", "RotorBatch", "BatchStability", "as_batch", "stability", "growth_rates",
@@ -313,7 +315,30 @@ def _roots_growth(c: np.ndarray, real: bool) -> np.ndarray:
     return np.max(-r.imag, axis=-1)
 
 
-def growth_rates(batch: RotorBatch, omega: np.ndarray, *, chunk_points: int = CHUNK_POINTS) -> np.ndarray:
+def _roots_growth(c: np.ndarray, real: bool) -> np.ndarray:
+    """Largest ``-Im`` root of each row of ``c`` (unit leading coefficient), companion eigenvalues."""
+    if real:
+        c = c.real
+    d = c.shape[-1] - 1
+    comp = np.zeros(c.shape[:-1] + (d, d), dtype=c.dtype)
+    comp[..., 0, :] = -c[..., 1:] / c[..., :1]
+    idx = np.arange(d - 1)
+    comp[..., idx + 1, idx] = 1.0
+    r = np.linalg.eigvals(comp).astype(complex)
+    return np.max(-r.imag, axis=-1)
+
+
+METHODS = ("bairstow", "eigvals")
+"""Root-finding methods of :func:`growth_rates` and :func:`stability` (see the module notes)."""
+
+_GEN = {_ISO: gen.isotropic, _ROT1: gen.rotating_1, _ROT2: gen.rotating_2}
+_TABLE_ROTORS = 1024  # rotors per omega_tables call (keeps its arrays small)
+_LANES = 2048  # tracked polynomials per vectorised step
+_ITERATIONS = 3  # Bairstow steps from the predicted factors
+
+
+def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairstow",
+                 chunk_points: int = CHUNK_POINTS) -> np.ndarray:
     """Largest growth rate at every rotor and speed, constant-coefficient rotors only.
 
     Parameters
@@ -322,14 +347,23 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, chunk_points: int = CH
         Rotors with no Floquet case (see :attr:`RotorBatch.floquet`).
     omega : ndarray, shape (R, S)
         Speeds, in units of ``w_r``, per rotor.
+    method : {"bairstow", "eigvals"}
+        ``"bairstow"`` (default): quadratic factors of the real polynomial in
+        ``lambda = i w`` tracked along each rotor's sorted speeds and accepted
+        only with a coefficient-wise backward error below
+        :data:`coleman.polyroots.BACKWARD_TOL`; points that fail are solved by
+        eigenvalues.  ``"eigvals"``: companion eigenvalues at every point,
+        the single-rotor arithmetic.
     chunk_points : int
-        Points per companion-eigenvalue call.
+        Points per companion-eigenvalue call (``"eigvals"``).
 
     Returns
     -------
     ndarray, shape (R, S)
         ``max(-Im w)`` per ``w_r``.
     """
+    if method not in METHODS:
+        raise ParameterError("method", method, f"must be one of {METHODS}")
     R, S = omega.shape
     out = np.empty((R, S))
     if R == 0 or S == 0:
@@ -345,11 +379,154 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, chunk_points: int = CH
             sel = np.flatnonzero((path == pth) & (skind == sk))
             defl = _deflation(int(pth), int(sk), {k: v[sel] for k, v in params.items()})
             for k in np.unique(defl):
+                if method == "bairstow":
+                    rows = sel[defl == k]
+                    for a in range(0, rows.size, _TABLE_ROTORS):
+                        _track_rows(out, omega, rows[a:a + _TABLE_ROTORS], int(pth), int(sk), int(k), params)
+                    continue
                 for rl in (False, True):
                     rows = sel[(defl == k) & (real[sel] == rl)]
                     if rows.size:
                         _fill(out, omega, rows, int(pth), int(sk), int(k), rl, params, chunk_points)
     return out
+
+
+def _tables(path: int, skind: int, k: int, p: dict) -> tuple[np.ndarray, np.ndarray | None, bool]:
+    """Per rotor, the real polynomial in ``lambda = i w`` as a table in ``x = omega`` (or ``omega**2``).
+
+    Returns ``T`` of shape ``(R, d + 1, K)``: coefficient ``kk`` (highest power
+    of lambda first) is ``sum_j T[:, kk, j] x**j``.  On an isotropic pylon the
+    polynomial is ``q(lambda) conj(q)(lambda)`` with ``q`` eq. 32 in lambda, and
+    the complex table of ``q`` is returned too.  ``even``: ``x = omega**2``.
+    """
+    if path == _FIXED:
+        t0, t1 = omega_tables(gen.fixed_frame, p["A1"], p["A2"], p["A3"], p["mu"], p["lambda_x"], p["lambda_y"],
+                              p["lambda_beta"], p["lambda_a"])
+        deg = max(t0.shape[1], t1.shape[1]) - 1
+        K = max(t0.shape[2], t1.shape[2])
+
+        def pad(t):
+            out = np.zeros((t.shape[0], deg + 1, K), dtype=complex)
+            out[:, deg + 1 - t.shape[1]:, : t.shape[2]] = t
+            return out
+
+        s = p["s"][:, None, None]
+        if skind == _S_INF:
+            T = t1
+        elif skind == _S_ZERO:
+            T = t0
+        elif skind == _S_GT1:
+            T = pad(t1) + pad(t0) / s
+        else:
+            T = pad(t0) + s * pad(t1)
+    else:
+        (T,) = omega_tables(_GEN[path], p["A1"], p["A2"], p["A3"], p["lambda_x"], p["lambda_beta"], p["lambda_a"])
+    if k:
+        T = T[:, : T.shape[1] - k]
+    d = T.shape[1] - 1
+    # w = -i lambda: the coefficient of lambda**(d - kk) is c_kk (-i)**(d - kk), real up to the common
+    # factor (-i)**d (eq. 31 and the rotating-frame determinants alternate real and imaginary coefficients)
+    T = T * (1j ** np.arange(d + 1))[None, :, None]
+    q = None
+    if path == _ISO:
+        q = T
+        P = np.zeros((T.shape[0], 2 * d + 1, 2 * T.shape[2] - 1), dtype=complex)
+        for i in range(d + 1):
+            for j in range(T.shape[2]):
+                P[:, i: i + d + 1, j: j + T.shape[2]] += T[:, i: i + 1, j: j + 1] * np.conj(T)
+        T = P
+    T = T.real
+    even = not np.any(T[:, :, 1::2]) and (q is None or not np.any(q[:, :, 1::2]))
+    if even:
+        T = T[:, :, ::2]
+        q = None if q is None else q[:, :, ::2]
+    return T, q, even
+
+
+def _horner(T: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """``sum_j T[j] x**j`` for a table ``T`` of shape ``(K, n, M)`` and ``x`` of shape ``(M,)``."""
+    a = T[-1].copy()
+    for j in range(T.shape[0] - 2, -1, -1):
+        a *= x
+        a += T[j]
+    return a
+
+
+def _eig_points(a: np.ndarray, q: np.ndarray | None):
+    """Growth rates and factors of the columns of ``a`` by LAPACK (``q``: eq. 32's complex coefficients)."""
+    if q is None:
+        r = companion_roots(a)
+        u, v, t = factors_from_roots(r)
+        return np.max(r.real, axis=1) if r.shape[1] else np.full(a.shape[1], -np.inf), u, v, t
+    d = q.shape[0] - 1
+    comp = np.zeros((q.shape[1], d, d), dtype=complex)
+    comp[:, 0, :] = -(q[1:] / q[0]).T
+    idx = np.arange(d - 1)
+    comp[:, idx + 1, idx] = 1.0
+    rho = np.linalg.eigvals(comp)  # roots of q in lambda; the product's factors pair each with its conjugate
+    return np.max(rho.real, axis=1), (-2.0 * rho.real).T.copy(), (rho.real**2 + rho.imag**2).T.copy(), None
+
+
+def _track_rows(out, omega, rows, path, skind, k, params) -> None:
+    """Growth rates of ``rows`` at all their speeds by tracked Bairstow factors (eigenvalues where needed)."""
+    T, q, even = _tables(path, skind, k, {n: v[rows] for n, v in params.items()})
+    S = omega.shape[1]
+    nr = rows.size
+    order = np.argsort(omega[rows], axis=1, kind="stable")
+    oms = np.take_along_axis(omega[rows], order, axis=1)
+    B = 1 if nr >= _LANES else int(min(math.ceil(_LANES / nr), max(1, S // 16)))
+    L = math.ceil(S / B)
+    padded = np.concatenate([oms, np.repeat(oms[:, -1:], B * L - S, axis=1)], axis=1) if B * L > S else oms
+    lane_om = padded.reshape(nr * B, L)
+    lane_rotor = np.repeat(np.arange(nr), B)
+    g = np.empty((nr * B, L))
+    for a in range(0, nr * B, _LANES):
+        sl = slice(a, a + _LANES)
+        lr = lane_rotor[sl]
+        TL = np.ascontiguousarray(T[lr].transpose(2, 1, 0))
+        QL = None if q is None else np.ascontiguousarray(q[lr].transpose(2, 1, 0))
+        g[sl] = _march(TL, QL, lane_om[sl], even)
+    g = g.reshape(nr, B * L)[:, :S]
+    res = np.empty((nr, S))
+    np.put_along_axis(res, order, g, axis=1)
+    out[rows] = res
+
+
+def _march(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool) -> np.ndarray:
+    M, L = om.shape
+    g = np.empty((M, L))
+    u = v = t = None
+    with np.errstate(all="ignore"):
+        for j in range(L):
+            x = om[:, j] ** 2 if even else om[:, j]
+            a = _horner(TL, x)
+            a /= a[0]
+            qa = None if QL is None else _horner(QL, x.astype(complex))
+            if j == 0:
+                g[:, 0], u, v, t = _eig_points(a, qa)
+                u_prev, v_prev, t_prev = u, v, t
+                fresh = np.ones(M, dtype=bool)
+                continue
+            # predictor: linear extrapolation in omega (after an eigenvalue start, the previous factors)
+            h0, h1 = om[:, j - 1] - (om[:, j - 2] if j >= 2 else om[:, j - 1]), om[:, j] - om[:, j - 1]
+            ratio = np.where(fresh | (h0 <= 0), 0.0, h1 / np.where(h0 > 0, h0, 1.0))
+            un, vn = u + ratio * (u - u_prev), v + ratio * (v - v_prev)
+            tn = None if t is None else t + ratio * (t - t_prev)
+            refine(a, un, vn, tn, _ITERATIONS)
+            ok = backward_ok(a, un, vn, tn)
+            gj = max_real_part(un, vn, tn)
+            bad = np.flatnonzero(~ok)
+            fresh = np.zeros(M, dtype=bool)
+            if bad.size:
+                gb, ub, vb, tb = _eig_points(a[:, bad], None if qa is None else qa[:, bad])
+                gj[bad], un[:, bad], vn[:, bad] = gb, ub, vb
+                if tn is not None:
+                    tn[bad] = tb
+                fresh[bad] = True
+            g[:, j] = gj
+            u_prev, v_prev, t_prev = u, v, t
+            u, v, t = un, vn, tn
+    return g
 
 
 def _fill(out, omega, rows, path, skind, k, real, params, chunk_points) -> None:
@@ -451,7 +628,8 @@ def _default_floquet() -> Callable:
     return getattr(floquet, "batch_growth", None)
 
 
-def stability(params, speeds, *, floquet: Callable | None = None, chunk_points: int = CHUNK_POINTS) -> BatchStability:
+def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | None = None,
+              chunk_points: int = CHUNK_POINTS) -> BatchStability:
     """Largest growth rates and stability verdicts of many rotors at many speeds, vectorised.
 
     Parameters
@@ -501,7 +679,7 @@ def stability(params, speeds, *, floquet: Callable | None = None, chunk_points: 
     growth = np.empty(om.shape)
     constant = np.flatnonzero(~fl)
     if constant.size:
-        growth[constant] = growth_rates(batch.take(constant), om[constant], chunk_points=chunk_points)
+        growth[constant] = growth_rates(batch.take(constant), om[constant], method=method, chunk_points=chunk_points)
     if np.any(fl):
         fn = floquet if floquet is not None else _default_floquet()
         idx = np.flatnonzero(fl)
