@@ -45,7 +45,7 @@ from ._generated import polynomials as gen
 from .critical import DAMPED_GROWTH_TOL, UNDAMPED_GROWTH_TOL
 from .errors import FloquetRequired, ParameterError
 from .omega_series import omega_tables
-from .polyroots import backward_ok, companion_roots, factors_from_roots, max_real_part, refine
+from .polyroots import accepted, companion_roots, factors_from_roots, match_factors, max_real_part, refine
 from .rotor import Rotor
 
 __all__ = ["PARAMETERS", "RotorBatch", "BatchStability", "as_batch", "stability", "growth_rates",
@@ -334,7 +334,8 @@ METHODS = ("bairstow", "eigvals")
 _GEN = {_ISO: gen.isotropic, _ROT1: gen.rotating_1, _ROT2: gen.rotating_2}
 _TABLE_ROTORS = 1024  # rotors per omega_tables call (keeps its arrays small)
 _LANES = 2048  # tracked polynomials per vectorised step
-_ITERATIONS = 3  # Bairstow steps from the predicted factors
+_MIN_LANES = 256  # below this, rotors' speed grids are split into blocks (each block starts by eigenvalues)
+_ITERATIONS = 4  # Bairstow steps from the predicted factors (the last one is the error estimate)
 
 
 def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairstow",
@@ -350,9 +351,8 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
     method : {"bairstow", "eigvals"}
         ``"bairstow"`` (default): quadratic factors of the real polynomial in
         ``lambda = i w`` tracked along each rotor's sorted speeds and accepted
-        only with a coefficient-wise backward error below
-        :data:`coleman.polyroots.BACKWARD_TOL`; points that fail are solved by
-        eigenvalues.  ``"eigvals"``: companion eigenvalues at every point,
+        only when converged to distinct roots (:func:`coleman.polyroots.accepted`);
+        points that fail are solved by eigenvalues.  ``"eigvals"``: companion eigenvalues at every point,
         the single-rotor arithmetic.
     chunk_points : int
         Points per companion-eigenvalue call (``"eigvals"``).
@@ -474,7 +474,8 @@ def _track_rows(out, omega, rows, path, skind, k, params) -> None:
     nr = rows.size
     order = np.argsort(omega[rows], axis=1, kind="stable")
     oms = np.take_along_axis(omega[rows], order, axis=1)
-    B = 1 if nr >= _LANES else int(min(math.ceil(_LANES / nr), max(1, S // 16)))
+    # few rotors with many speeds: split each rotor's speeds into blocks marched side by side
+    B = 1 if nr >= _MIN_LANES else int(min(math.ceil(_MIN_LANES / nr), max(1, S // 64)))
     L = math.ceil(S / B)
     padded = np.concatenate([oms, np.repeat(oms[:, -1:], B * L - S, axis=1)], axis=1) if B * L > S else oms
     lane_om = padded.reshape(nr * B, L)
@@ -492,40 +493,68 @@ def _track_rows(out, omega, rows, path, skind, k, params) -> None:
     out[rows] = res
 
 
+def _extrapolate(hist: list, xs: list, x: np.ndarray):
+    """Lagrange extrapolation of the factor history (``hist[i]``: factors at speeds ``xs[i]``) to ``x``."""
+    n = len(hist)
+    if n == 1:
+        w = [np.ones_like(x)]
+    else:
+        nodes = xs[-min(n, 3):]
+        w = []
+        for i, xi in enumerate(nodes):
+            li = np.ones_like(x)
+            for m, xm in enumerate(nodes):
+                if m != i:
+                    li = li * (x - xm) / (xi - xm)
+            w.append(li)
+        w = [np.where(np.all(np.isfinite(w), axis=0), wi, float(i == len(nodes) - 1)) for i, wi in enumerate(w)]
+        hist = hist[-len(nodes):]
+    u = sum(wi * h[0] for wi, h in zip(w, hist))
+    v = sum(wi * h[1] for wi, h in zip(w, hist))
+    t = None if hist[0][2] is None else sum(wi * h[2] for wi, h in zip(w, hist))
+    return u, v, t
+
+
 def _march(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool) -> np.ndarray:
+    """Growth rates along the speeds ``om`` (shape ``(M, L)``, increasing along each lane)."""
     M, L = om.shape
     g = np.empty((M, L))
-    u = v = t = None
+    hist, xs = [], []
     with np.errstate(all="ignore"):
         for j in range(L):
-            x = om[:, j] ** 2 if even else om[:, j]
-            a = _horner(TL, x)
+            x = om[:, j]
+            a = _horner(TL, x * x if even else x)
             a /= a[0]
-            qa = None if QL is None else _horner(QL, x.astype(complex))
+            qa = None if QL is None else _horner(QL, (x * x if even else x).astype(complex))
             if j == 0:
                 g[:, 0], u, v, t = _eig_points(a, qa)
-                u_prev, v_prev, t_prev = u, v, t
-                fresh = np.ones(M, dtype=bool)
-                continue
-            # predictor: linear extrapolation in omega (after an eigenvalue start, the previous factors)
-            h0, h1 = om[:, j - 1] - (om[:, j - 2] if j >= 2 else om[:, j - 1]), om[:, j] - om[:, j - 1]
-            ratio = np.where(fresh | (h0 <= 0), 0.0, h1 / np.where(h0 > 0, h0, 1.0))
-            un, vn = u + ratio * (u - u_prev), v + ratio * (v - v_prev)
-            tn = None if t is None else t + ratio * (t - t_prev)
-            refine(a, un, vn, tn, _ITERATIONS)
-            ok = backward_ok(a, un, vn, tn)
-            gj = max_real_part(un, vn, tn)
-            bad = np.flatnonzero(~ok)
-            fresh = np.zeros(M, dtype=bool)
-            if bad.size:
-                gb, ub, vb, tb = _eig_points(a[:, bad], None if qa is None else qa[:, bad])
-                gj[bad], un[:, bad], vn[:, bad] = gb, ub, vb
-                if tn is not None:
-                    tn[bad] = tb
-                fresh[bad] = True
-            g[:, j] = gj
-            u_prev, v_prev, t_prev = u, v, t
-            u, v, t = un, vn, tn
+            else:
+                u_p, v_p, t_p = _extrapolate(hist, xs, x)
+                u, v = u_p.copy(), v_p.copy()
+                t = None if t_p is None else t_p.copy()
+                bad = np.flatnonzero(~accepted(u, v, t, *refine(a, u, v, t, _ITERATIONS)))
+                if bad.size:  # two more steps for the stragglers, then eigenvalues
+                    ab = a[:, bad]
+                    ub, vb = u[:, bad], v[:, bad]
+                    tb = None if t is None else t[bad]
+                    ok = accepted(ub, vb, tb, *refine(ab, ub, vb, tb, 2))
+                    u[:, bad], v[:, bad] = ub, vb
+                    if t is not None:
+                        t[bad] = tb
+                    bad = bad[~ok]
+                gj = max_real_part(u, v, t)
+                if bad.size:
+                    gb, ub, vb, tb = _eig_points(a[:, bad], None if qa is None else qa[:, bad])
+                    ub, vb = match_factors(ub, vb, u_p[:, bad], v_p[:, bad])
+                    gj[bad], u[:, bad], v[:, bad] = gb, ub, vb
+                    if t is not None:
+                        t[bad] = tb
+                g[:, j] = gj
+            hist.append((u, v, t))
+            xs.append(x)
+            if len(hist) > 3:
+                hist.pop(0)
+                xs.pop(0)
     return g
 
 

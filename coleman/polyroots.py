@@ -12,14 +12,14 @@ odd ``d``, one linear factor ``lambda + t``.
   method on the remainder of the division by each quadratic; Newton's method
   on the root for the linear factor), every factor against the full
   polynomial.
-* :func:`backward_ok` is the acceptance test: the product of the factors,
-  expanded, must reproduce every coefficient to ``64 eps`` times the size of
-  the terms in the expansion (a coefficient-wise backward error, as small as
-  that of LAPACK's companion eigenvalues).  The product of the factors is then
-  the exact characteristic polynomial of nearby coefficients, so the roots
-  are *all* the roots, with no root missed or found twice.  Factors that
-  converged to the same quadratic, diverged, or stalled at a multiple root
-  fail it, and :mod:`coleman.batch` recomputes those points by eigenvalues.
+* :func:`accepted` is the acceptance test: every factor's last Newton step
+  is below :data:`STEP_TOL` of its root scale (the error estimate of a
+  converged simple factor), and no two factors share a root (their
+  resultants are not small).  Each factor then divides the polynomial and
+  the ``d`` roots are distinct: they are *all* its roots, none missed or
+  found twice.  Factors that converged to the same root, diverged, or stalled
+  at a multiple root fail it, and :mod:`coleman.batch` recomputes those
+  points by eigenvalues.
 * :func:`factors_from_roots` turns roots (from eigenvalues) into factors,
   the start of the tracking along each rotor's speed grid.
 """
@@ -28,10 +28,14 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["companion_roots", "factors_from_roots", "refine", "backward_ok", "max_real_part", "BACKWARD_TOL"]
+__all__ = ["companion_roots", "factors_from_roots", "refine", "match_factors", "accepted", "max_real_part", "STEP_TOL",
+           "SEPARATION_TOL"]
 
-BACKWARD_TOL = 64 * np.finfo(float).eps
-"""Accepted coefficient-wise backward error of a factorisation (relative to the expansion's terms)."""
+STEP_TOL = 1e-13
+"""Largest accepted last Newton step of a factor, relative to its root scale."""
+
+SEPARATION_TOL = 1e-10
+"""Smallest accepted resultant of two factors, relative to ``(rho_f rho_g)**2`` (a relative root separation of about 1e-10)."""
 
 
 def companion_roots(a: np.ndarray) -> np.ndarray:
@@ -92,67 +96,122 @@ def refine(a: np.ndarray, u: np.ndarray, v: np.ndarray, t: np.ndarray | None, it
     Parameters
     ----------
     a : ndarray, shape (d + 1, M)
-        Monic coefficients, highest power first.
+        Monic coefficients (``a[0] == 1``), highest power first.
     u, v : ndarray, shape (F, M)
         Quadratic factors ``lambda**2 + u lambda + v``; overwritten.
     t : ndarray, shape (M,), or None
         Linear factor ``lambda + t`` (odd degree); overwritten.
     iterations : int
-        Steps taken (no convergence test here: see :func:`backward_ok`).
+        Steps taken (>= 1).
+
+    Returns
+    -------
+    du, dv : ndarray, shape (F, M)
+        The last steps (the error estimates of :func:`accepted`).
+    dt : ndarray, shape (M,), or None
+        The last step of the linear factor.
+
+    Notes
+    -----
+    With ``b_k = a_k - u b_{k-1} - v b_{k-2}`` (the quotient and remainder of
+    the division by the quadratic) and ``c_k = b_k - u c_{k-1} - v c_{k-2}``
+    (their derivatives), Newton's step on the remainder ``(b_{d-1}, b_d)``
+    solves ``[c_{d-2} c_{d-3}; c_{d-1} c_{d-2}] [du, dv] = [b_{d-1}, b_d]``.
     """
     d = a.shape[0] - 1
+    F = u.shape[0]
+    du = dv = np.zeros_like(u)
+    dt = None
     with np.errstate(all="ignore"):
-        for _ in range(iterations):
-            if u.shape[0]:
-                # b_k = a_k - u b_{k-1} - v b_{k-2}, c_k = b_k - u c_{k-1} - v c_{k-2}; then Newton on
-                # the remainder (b_{d-1}, b_d):  [c_{d-2} c_{d-3}; c_{d-1} c_{d-2}] [du dv]' = [b_{d-1} b_d]'
-                b = [np.broadcast_to(a[0], u.shape), a[1] - u * a[0]]
+        if F:
+            bp, bq, cp, cq, c3, tmp = (np.empty_like(u) for _ in range(6))
+            for _ in range(iterations):
+                np.subtract(a[1], u, out=bp)      # b_1   (bp: b_{k-1}, bq: b_{k-2})
+                bq.fill(1.0)                      # b_0
+                np.subtract(bp, u, out=cp)        # c_1
+                cq.fill(1.0)                      # c_0
+                if d == 2:
+                    c3.fill(0.0)
+                elif d == 3:
+                    c3.fill(1.0)
+                elif d == 4:
+                    c3[...] = cp
                 for k in range(2, d + 1):
-                    b.append(a[k] - u * b[k - 1] - v * b[k - 2])
-                c = [b[0], b[1] - u * b[0]]
-                for k in range(2, d):
-                    c.append(b[k] - u * c[k - 1] - v * c[k - 2])
-                cm3 = c[d - 3] if d >= 3 else 0.0
-                det = c[d - 2] * c[d - 2] - cm3 * c[d - 1]
-                u += (b[d - 1] * c[d - 2] - b[d] * cm3) / det
-                v += (b[d] * c[d - 2] - b[d - 1] * c[d - 1]) / det
-            if t is not None:
+                    np.multiply(u, bp, out=tmp)
+                    np.subtract(a[k], tmp, out=tmp)
+                    np.multiply(v, bq, out=bq)
+                    np.subtract(tmp, bq, out=bq)
+                    bp, bq = bq, bp               # bp = b_k
+                    if k <= d - 1:
+                        np.multiply(u, cp, out=tmp)
+                        np.subtract(bp, tmp, out=tmp)
+                        np.multiply(v, cq, out=cq)
+                        np.subtract(tmp, cq, out=cq)
+                        cp, cq = cq, cp           # cp = c_k
+                        if k == d - 3:
+                            c3[...] = cp
+                # now bp = b_d, bq = b_{d-1}, cp = c_{d-1}, cq = c_{d-2}, c3 = c_{d-3}
+                det = cq * cq - c3 * cp
+                du = (bq * cq - bp * c3) / det
+                dv = (bp * cq - bq * cp) / det
+                u += du
+                v += dv
+        if t is not None:
+            for _ in range(iterations):
                 x = -t
-                p, dp = a[0] * np.ones_like(x), np.zeros_like(x)
+                p, dp = np.ones_like(x), np.zeros_like(x)
                 for k in range(1, d + 1):
                     dp = dp * x + p
                     p = p * x + a[k]
-                t += p / dp
+                dt = p / dp
+                t += dt
+    return du, dv, dt
 
 
-def _expand(u: np.ndarray, v: np.ndarray, t: np.ndarray | None) -> np.ndarray:
-    """Coefficients of the product of the factors, shape ``(d + 1, M)``."""
+def match_factors(u: np.ndarray, v: np.ndarray, u_ref: np.ndarray, v_ref: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Reorder the factors ``(u, v)`` (shape ``(F, M)``) to follow ``(u_ref, v_ref)``, greedily by distance."""
     F, M = u.shape
-    e = [np.ones(M)] if t is None else [np.ones(M), t]
-    for f in range(F):
-        n = len(e)
-        new = []
-        for k in range(n + 2):
-            term = e[k] if k < n else 0.0
-            if 0 <= k - 1 < n:
-                term = term + u[f] * e[k - 1]
-            if 0 <= k - 2 < n:
-                term = term + v[f] * e[k - 2]
-            new.append(term)
-        e = new
-    return np.array(e)
+    if F <= 1:
+        return u, v
+    D = np.abs(u[:, None, :] - u_ref[None, :, :]) + np.abs(v[:, None, :] - v_ref[None, :, :])  # (new, ref, M)
+    D = np.where(np.isfinite(D), D, np.inf)
+    pos = np.empty((F, M), dtype=np.intp)  # pos[ref] = new
+    cols = np.arange(M)
+    for _ in range(F):
+        flat = np.argmin(D.reshape(F * F, M), axis=0)
+        i, j = np.divmod(flat, F)
+        pos[j, cols] = i
+        D[i, :, cols] = np.inf
+        D[:, j, cols] = np.inf
+    return np.take_along_axis(u, pos, axis=0), np.take_along_axis(v, pos, axis=0)
 
 
-def backward_ok(a: np.ndarray, u: np.ndarray, v: np.ndarray, t: np.ndarray | None) -> np.ndarray:
-    """Per polynomial: the factors reproduce ``a`` to :data:`BACKWARD_TOL` (module notes).
+def accepted(u: np.ndarray, v: np.ndarray, t: np.ndarray | None, du: np.ndarray, dv: np.ndarray,
+             dt: np.ndarray | None) -> np.ndarray:
+    """Per polynomial: the factors are converged and share no root (module notes), shape ``(M,)``.
 
-    Returns a boolean array of shape ``(M,)``; NaN or infinite factors fail.
+    Converged: the last Newton steps are below :data:`STEP_TOL` times the
+    factor's root scale ``rho_f = max(|u_f|, sqrt|v_f|)`` (``rho_f**2`` for
+    ``v``).  No shared root: the resultant of every two quadratic factors,
+    ``(v_f - v_g)**2 + (u_f - u_g)(u_f v_g - u_g v_f)`` (the product of the
+    four root differences), exceeds :data:`SEPARATION_TOL` times
+    ``(rho_f rho_g)**2``, and so does ``|Q_f(-t)| / rho_f**2`` for the linear
+    factor.  Each factor then divides the polynomial (to the step) and the
+    ``d`` roots are distinct, so they are all its roots.  NaN fails.
     """
     with np.errstate(all="ignore"):
-        e = _expand(u, v, t)
-        s = _expand(np.abs(u), np.abs(v), None if t is None else np.abs(t))
-        ok = np.abs(e - a) <= BACKWARD_TOL * (s + np.abs(a))
-        return np.all(ok, axis=0) & np.all(np.isfinite(s), axis=0)
+        rho = np.maximum(np.abs(u), np.sqrt(np.abs(v)))
+        ok = np.all((np.abs(du) <= STEP_TOL * rho) & (np.abs(dv) <= STEP_TOL * rho * rho), axis=0)
+        F = u.shape[0]
+        for f in range(F):
+            for g in range(f + 1, F):
+                res = (v[f] - v[g]) ** 2 + (u[f] - u[g]) * (u[f] * v[g] - u[g] * v[f])
+                ok &= np.abs(res) > SEPARATION_TOL * (rho[f] * rho[g]) ** 2
+        if t is not None:
+            ok &= np.abs(dt) <= STEP_TOL * np.maximum(np.abs(t), np.max(rho, axis=0) if F else 0.0)
+            for f in range(F):
+                ok &= np.abs(t * t - u[f] * t + v[f]) > SEPARATION_TOL * np.maximum(rho[f], np.abs(t)) ** 2
+        return ok
 
 
 def max_real_part(u: np.ndarray, v: np.ndarray, t: np.ndarray | None) -> np.ndarray:
