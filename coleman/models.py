@@ -4,8 +4,32 @@
   ``A1 = 0.07, A2 = 0.22, A3 = 0.1, s = 1``, ``w_r = 155`` cycles per minute.
   The report reads 136, 196 and 342 rpm off the chart.
 * :func:`example_helicopter` -- a physical-unit four-blade helicopter on its
-  landing gear (SI values, illustrative, not a particular aircraft).
+  landing gear: Hammond's (1974) rotor, SI values (see :func:`hammond_1974`).
 * :func:`two_blade_example` -- a two-blade rotor on an isotropic pylon (eq. 38).
+
+Rotors without polar symmetry (individual-blade
+:class:`~coleman.floquet.BladedRotor`, analysed with Floquet theory):
+
+* :func:`hammond_1974` -- Hammond's four-blade rotor, optionally with one lag
+  damper inoperative (the standard certification case, 14 CFR 27.663).
+* :func:`one_damper_inoperative`, :func:`degraded_damper`,
+  :func:`mistuned_lag_spring` -- one dissimilar blade on a 3-, 4- or 5-blade
+  version of that rotor.
+* :func:`two_blade_anisotropic` -- two blades on an anisotropic pylon.
+
+Hammond's hub masses
+--------------------
+Hammond lists "hub" masses ``m_x = 8026.6 kg`` and ``m_y = 3283.6 kg`` next to
+the blade mass ``m_b = 94.9 kg``.  We read them as **excluding** the blades
+(the rotor's ``M_x = m_x + 4 m_b = 8406.2 kg``), because the blade mass and
+inertia are given separately and enter the hub equations through the blade
+coordinates, as in eqs. 17-24; the individual-blade model and
+:class:`~coleman.physical.PhysicalRotor` both add ``n m_b`` to the hub.
+Pass ``hub_includes_blades=True`` to :func:`hammond_1974` for the other
+reading (``m_x = 8026.6 - 4 m_b``).  The test suite
+(``tests/test_floquet.py::test_hammond_hub_mass_readings``) reports how much
+the unstable range moves between the two readings; the sources available to
+us do not settle the question beyond this argument.
 """
 
 from __future__ import annotations
@@ -14,7 +38,9 @@ import math
 
 from .rotor import Rotor
 
-__all__ = ["CPM", "worked_example", "two_blade_example", "example_helicopter", "WORKED_EXAMPLE_REPORT_RPM"]
+__all__ = ["CPM", "worked_example", "two_blade_example", "example_helicopter", "WORKED_EXAMPLE_REPORT_RPM",
+           "hammond_1974", "one_damper_inoperative", "degraded_damper", "mistuned_lag_spring",
+           "two_blade_anisotropic", "HAMMOND_1974"]
 
 CPM = 2 * math.pi / 60.0
 """One cycle per minute in rad/s."""
@@ -35,25 +61,88 @@ def two_blade_example(**changes) -> Rotor:
     return worked_example(blades=2, **changes)
 
 
-def example_helicopter():
-    """A four-blade helicopter on its landing gear, in SI units.
+HAMMOND_1974 = dict(
+    blades=4,
+    blade_mass=94.9,                 # kg
+    hinge_offset=0.3048,             # m
+    blade_cg_offset=289.1 / 94.9,    # m, from S_b = m_b b = 289.1 kg m
+    blade_inertia=1084.7,            # kg m^2 about the lag hinge
+    lag_spring=0.0,
+    lag_damper=4067.5,               # N m s/rad
+    pylon_mass_x=8026.6,             # kg ("hub" mass; blades excluded, see module docstring)
+    pylon_mass_y=3283.6,             # kg
+    stiffness_x=1_240_481.8,         # N/m
+    stiffness_y=1_240_481.8,         # N/m
+    damping_x=51_078.7,              # N s/m
+    damping_y=25_539.35,             # N s/m, half of damping_x
+)
+"""Hammond (1974), J. American Helicopter Society 19(4), SI units."""
 
-    Returns a :class:`coleman.physical.PhysicalRotor` (imports the units layer lazily).
+
+def example_helicopter(**changes):
+    """A four-blade helicopter on its landing gear, in SI units: Hammond's (1974) rotor.
+
+    Returns a :class:`coleman.physical.PhysicalRotor` (imports the units layer
+    lazily); ``changes`` override fields, e.g. ``blades=3``.
     """
     from .physical import PhysicalRotor
 
-    return PhysicalRotor(
-        blades=4,
-        blade_mass=94.9,
-        hinge_offset=0.3048,
-        blade_cg_offset=289.1 / 94.9,
-        blade_inertia=1084.7,
-        lag_spring=0.0,
-        lag_damper=4067.5,
-        pylon_mass_x=8026.6,
-        pylon_mass_y=3283.6,
-        stiffness_x=1_240_481.8,
-        stiffness_y=1_240_481.8,
-        damping_x=51_078.7,
-        damping_y=25_539.35,
-    )
+    return PhysicalRotor(**{**HAMMOND_1974, **changes})
+
+
+def hammond_1974(inoperative: int | None = None, *, hub_includes_blades: bool = False):
+    """Hammond's four-blade rotor as an individual-blade :class:`~coleman.floquet.BladedRotor` (SI).
+
+    Parameters
+    ----------
+    inoperative : int, optional
+        Index of a blade whose lag damper is removed (``B_beta = 0``).
+    hub_includes_blades : bool
+        Read the hub masses as including the four blades (see the module docstring).
+    """
+    from .floquet import BladedRotor
+
+    changes = {}
+    if hub_includes_blades:
+        nb = HAMMOND_1974["blades"] * HAMMOND_1974["blade_mass"]
+        changes = dict(pylon_mass_x=HAMMOND_1974["pylon_mass_x"] - nb, pylon_mass_y=HAMMOND_1974["pylon_mass_y"] - nb)
+    rotor = BladedRotor.from_physical(example_helicopter(**changes))
+    return rotor if inoperative is None else rotor.with_blade(inoperative, lag_damper=0.0)
+
+
+def _dissimilar(blades: int, index: int, **blade_changes):
+    from .floquet import BladedRotor
+
+    return BladedRotor.from_physical(example_helicopter(blades=blades)).with_blade(index, **blade_changes)
+
+
+def one_damper_inoperative(blades: int = 4, index: int = 0):
+    """Hammond's rotor with ``blades`` blades (3, 4, 5, ...) and the lag damper of blade ``index`` removed."""
+    return _dissimilar(blades, index, lag_damper=0.0)
+
+
+def degraded_damper(k: float, blades: int = 4, index: int = 0):
+    """Hammond's rotor with the lag damping of blade ``index`` scaled by ``k`` (``0 <= k``)."""
+    from .floquet.model import _value
+
+    return _dissimilar(blades, index, lag_damper=_value("k", k) * HAMMOND_1974["lag_damper"])
+
+
+def mistuned_lag_spring(lag_spring: float, blades: int = 4, index: int = 0, nominal: float = 0.0):
+    """Hammond's rotor with lag spring ``nominal`` on every blade but ``lag_spring`` on blade ``index`` [N m/rad]."""
+    from .floquet import BladedRotor
+
+    rotor = BladedRotor.from_physical(example_helicopter(blades=blades, lag_spring=nominal))
+    return rotor.with_blade(index, lag_spring=lag_spring)
+
+
+def two_blade_anisotropic(s: float = 2.0, mu: float = 1.0, **changes):
+    """Two blades on an anisotropic pylon (``s = K_y / K_x``), the worked example's other parameters.
+
+    Nondimensional (``w_r = 1``); the report stops at this case (p. 22).
+    """
+    from .floquet import BladedRotor
+
+    base = dict(A1=0.07, A2=0.22, A3=0.1, s=s, mu=mu, blades=2)
+    base.update(changes)
+    return BladedRotor.nondimensional(**base)

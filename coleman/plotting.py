@@ -182,3 +182,37 @@ def plot_real_imaginary(curves, ax=None):
                        mlines.Line2D([], [], color="tab:red", marker="o", ls="", label="limits of unstable range")],
               loc="lower right", fontsize=8)
     return artists
+
+
+def floquet_sweep_plot(sweep, axes=None, *, speed_scale: float = 1.0, speed_label: str = r"rotor speed $\Omega$",
+                       frequency_label: str = r"frequency Im $\lambda$", growth_label: str = r"growth rate Re $\lambda$"):
+    """Floquet frequencies (physical branch) and growth rates against rotor speed.
+
+    Every exponent is a point (Floquet branches are not tracked across
+    speeds); a point is red where its growth rate exceeds the sweep's
+    tolerance.  Unstable ranges are shaded on both panels.
+    """
+    if axes is None:
+        import matplotlib.pyplot as plt
+
+        _, axes = plt.subplots(2, 1, sharex=True, figsize=(7, 7))
+    ax_f, ax_g = axes
+    om = np.repeat(sweep.speeds, [len(e.exponents) for e in sweep.exponents]) * speed_scale
+    lam = np.concatenate([e.exponents for e in sweep.exponents])
+    bad = lam.real > sweep.tolerance
+    keep = lam.imag >= 0
+    ax_f.plot(om[keep & ~bad], lam.imag[keep & ~bad] * speed_scale, ".", ms=2.5, color="k")
+    ax_f.plot(om[keep & bad], lam.imag[keep & bad] * speed_scale, ".", ms=3.5, color="tab:red")
+    ax_f.plot(sweep.speeds * speed_scale, sweep.speeds * speed_scale, ":", color="0.5", lw=0.8)
+    ax_g.plot(om[~bad], lam.real[~bad] * speed_scale, ".", ms=2.5, color="k")
+    ax_g.plot(om[bad], lam.real[bad] * speed_scale, ".", ms=3.5, color="tab:red")
+    ax_g.axhline(0.0, color="0.6", lw=0.6)
+    lo, hi = sweep.speeds[0], sweep.speeds[-1]
+    for r in sweep.unstable_ranges:
+        for ax in axes:
+            ax.axvspan((lo if r.start is None else r.start) * speed_scale,
+                       (hi if r.end is None else r.end) * speed_scale, color="tab:red", alpha=0.12, lw=0)
+    ax_f.set_ylabel(frequency_label)
+    ax_g.set_ylabel(growth_label)
+    ax_g.set_xlabel(speed_label)
+    return axes

@@ -9,5 +9,7 @@ with Floquet theory.
 
 from .exponents import METHODS, FloquetExponents, floquet_exponents
 from .model import Blade, BladedRotor
+from .sweep import FloquetRange, FloquetSweep, floquet_sweep, max_growth
 
-__all__ = ["Blade", "BladedRotor", "FloquetExponents", "floquet_exponents", "METHODS"]
+__all__ = ["Blade", "BladedRotor", "FloquetExponents", "floquet_exponents", "METHODS", "FloquetRange",
+           "FloquetSweep", "floquet_sweep", "max_growth"]

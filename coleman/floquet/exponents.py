@@ -140,7 +140,7 @@ def _monodromy(rotor: BladedRotor, omega: float, steps: int | None):
     n_t = hist.shape[0]
     tj = np.arange(n_t) * T / n_t
     N = rotor.dof
-    X = np.einsum("jab,bm->mja", hist, vec)[:, :, :N]          # (modes, times, N)
+    X = np.moveaxis((hist[:, :N, :] @ vec), -1, 0)              # (modes, times, N)
     p = X * np.exp(-lam[:, None, None] * tj[None, :, None])
     c = np.fft.fft(p, axis=1) / n_t
     ks = np.fft.fftfreq(n_t, 1 / n_t)

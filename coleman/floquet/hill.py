@@ -14,9 +14,11 @@ determinant, truncated).  Each Floquet exponent appears ``2H + 1`` times,
 shifted by ``i k omega``; the copy whose eigenvector has its most energetic
 harmonic at ``m = 0`` (the centre, farthest from the truncation) is kept, and
 that choice is exactly the branch rule of :mod:`coleman.floquet.branches`.
-Convergence in ``H`` is exponential; the tests show the exponents of the
-reference rotors agree with the monodromy matrix to 1e-10 by ``H = 8``
-(see :data:`DEFAULT_HARMONICS`).
+Convergence in ``H`` is exponential: on Hammond's rotor with one damper
+inoperative the exponents agree with the monodromy matrix to 5e-6 ``w_r`` at
+``H = 2`` and 6e-12 ``w_r`` at ``H = 4``; beyond that the round-off of the
+larger eigenproblem grows slowly (5e-11 at ``H = 8``), so the default is
+``H = 6`` (:data:`DEFAULT_HARMONICS`; ``tests/test_floquet.py``).
 """
 
 from __future__ import annotations
@@ -29,7 +31,7 @@ from .model import BladedRotor
 
 __all__ = ["hill_exponents", "DEFAULT_HARMONICS"]
 
-DEFAULT_HARMONICS = 12
+DEFAULT_HARMONICS = 6
 _SAMPLES = 16          # azimuth samples for the Fourier coefficients (exact up to harmonic 7)
 
 

@@ -147,31 +147,44 @@ class BladedRotor:
 
     @classmethod
     def from_rotor(cls, rotor: Rotor) -> "BladedRotor":
-        """A realisation of a nondimensional :class:`~coleman.rotor.Rotor` in units with ``w_r = 1``.
-
-        ``M_x = 1``, ``K_x = 1``, ``I = 1`` and point-mass blades (``r = 0``):
-        ``m_b b = sqrt(2 A3 / n)`` from ``A3 = n m_b^2 b^2 / (2 M_x I)``, so
-        ``m_b = 2 A3 / n``, ``b = 1 / (m_b b)``, ``a = A1 / (m_b b)``,
-        ``K_beta = A2``; ``m_x = 1 - 2 A3`` and ``m_y = mu - 2 A3`` must be > 0
-        (physically ``A3 <= 1/2``).  Speeds are then the report's ``omega``.
-        """
+        """A realisation of a nondimensional :class:`~coleman.rotor.Rotor`; see :meth:`nondimensional`."""
         if not isinstance(rotor, Rotor):
             raise ParameterError("rotor", rotor, "must be a Rotor")
-        if rotor.A3 <= 0:
-            raise ParameterError("A3", rotor.A3, "must be > 0 for a blade model with mass")
-        if math.isinf(rotor.s):
-            raise ParameterError("s", rotor.s, "must be finite for the individual-blade model")
-        n = rotor.blades
-        S = math.sqrt(2 * rotor.A3 / n)
+        return cls.nondimensional(rotor.A1, rotor.A2, rotor.A3, s=rotor.s, mu=rotor.mu, lambda_x=rotor.lambda_x,
+                                  lambda_y=rotor.lambda_y, lambda_beta=rotor.lambda_beta, lambda_a=rotor.lambda_a,
+                                  blades=rotor.blades)
+
+    @classmethod
+    def nondimensional(cls, A1: float, A2: float, A3: float, *, s: float = 1.0, mu: float = 1.0,
+                       lambda_x: float = 0.0, lambda_y: float = 0.0, lambda_beta: float = 0.0,
+                       lambda_a: float = 0.0, blades: int = 4) -> "BladedRotor":
+        """Equal, equally spaced blades with the report's parameters (eq. 25), in units with ``w_r = 1``.
+
+        Unlike :class:`~coleman.rotor.Rotor` this accepts one or two blades on
+        an anisotropic pylon.  The realisation: ``M_x = 1``, ``K_x = 1``,
+        ``I = 1`` and point-mass blades (``r = 0``), so ``m_b b = sqrt(2 A3 / n)``
+        from ``A3 = n m_b^2 b^2 / (2 M_x I)``, ``m_b = 2 A3 / n``,
+        ``b = 1 / (m_b b)``, ``a = A1 / (m_b b)``, ``K_beta = A2``; the pylon
+        masses ``m_x = 1 - 2 A3`` and ``m_y = mu - 2 A3`` must be > 0
+        (physically ``A3 <= 1/2``).  Speeds are then the report's ``omega``
+        and growth rates ``-Im w`` in units of ``w_r``.
+        """
+        vals = dict(A1=A1, A2=A2, A3=A3, s=s, mu=mu, lambda_x=lambda_x, lambda_y=lambda_y,
+                    lambda_beta=lambda_beta, lambda_a=lambda_a)
+        for k, v in vals.items():
+            vals[k] = _value(k, v, positive=k in ("A3", "mu"))
+        if isinstance(blades, bool) or not isinstance(blades, (int, np.integer)) or not 1 <= blades <= 64:
+            raise ParameterError("blades", blades, "must be an integer 1 .. 64")
+        n = int(blades)
+        S = math.sqrt(2 * vals["A3"] / n)
         mb = S * S
-        for name, m in (("A3", 1 - 2 * rotor.A3), ("mu", rotor.mu - 2 * rotor.A3)):
+        for name, m in (("A3", 1 - 2 * vals["A3"]), ("mu", vals["mu"] - 2 * vals["A3"])):
             if m <= 0:
-                raise ParameterError(name, getattr(rotor, name),
-                                     "leaves no pylon mass (need A3 < 1/2 and mu > 2 A3)")
-        blades = tuple(Blade(mb, rotor.A1 / S, 1 / S, 1.0, rotor.A2, rotor.lambda_beta, 2 * math.pi * k / n)
-                       for k in range(n))
-        return cls(blades, 1 - 2 * rotor.A3, 1.0, rotor.mu - 2 * rotor.A3, rotor.s,
-                   rotor.lambda_x, rotor.lambda_y * rotor.mu, rotor.lambda_a)
+                raise ParameterError(name, vals[name], "leaves no pylon mass (need A3 < 1/2 and mu > 2 A3)")
+        blade_list = tuple(Blade(mb, vals["A1"] / S, 1 / S, 1.0, vals["A2"], vals["lambda_beta"], 2 * math.pi * k / n)
+                           for k in range(n))
+        return cls(blade_list, 1 - 2 * vals["A3"], 1.0, vals["mu"] - 2 * vals["A3"], vals["s"], vals["lambda_x"],
+                   vals["lambda_y"] * vals["mu"], vals["lambda_a"])
 
     def with_blade(self, index: int, **changes) -> "BladedRotor":
         """A copy with blade ``index`` changed, e.g. ``with_blade(0, lag_damper=0)``."""
@@ -218,21 +231,31 @@ class BladedRotor:
         return gen.fixed_pylon(omega, self.pylon_mass_x, self.pylon_mass_y, self.stiffness_x, self.stiffness_y,
                                self.damping_x, self.damping_y, self.shaft_damping)
 
+    def _blade_arrays(self) -> tuple[np.ndarray, ...]:
+        """Per-blade parameters as arrays ``(m_b, a, b, I, K_beta, B_beta)`` and azimuths."""
+        cols = np.array([bl.args for bl in self.blades]).T
+        return (*cols, np.array([bl.azimuth for bl in self.blades]))
+
     def fixed_matrices(self, t, omega: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``M(t), C(t), K(t)`` of ``M q'' + C q' + K q = 0`` in the fixed frame.
 
         Periodic with period ``2 pi / omega``.  ``t`` may be an array; the
-        matrices are then stacked along the leading axes.
+        matrices are then stacked along the leading axes.  All blades are
+        evaluated in one broadcast call of the generated code.
         """
         t = np.asarray(t, dtype=float)
         N = self.dof
-        out = [np.zeros(t.shape + (N, N)) for _ in range(3)]
-        for mat, p in zip(out, self._pylon(omega)):
-            mat[..., :2, :2] = p
-        for k, bl in enumerate(self.blades):
-            rows, cols = np.ix_([0, 1, 2 + k], [0, 1, 2 + k])
-            for mat, p in zip(out, gen.fixed_blade(omega * t + bl.azimuth, omega, *bl.args)):
-                mat[..., rows, cols] += p
+        *params, azimuth = self._blade_arrays()
+        psi = omega * t[..., None] + azimuth
+        diag = np.arange(2, N)
+        out = []
+        for p, blade in zip(self._pylon(omega), gen.fixed_blade(psi, omega, *params)):
+            mat = np.zeros(t.shape + (N, N))
+            mat[..., :2, :2] = p + blade[..., :2, :2].sum(axis=-3)
+            mat[..., :2, 2:] = np.swapaxes(blade[..., :2, 2], -1, -2)
+            mat[..., 2:, :2] = blade[..., 2, :2]
+            mat[..., diag, diag] = blade[..., 2, 2]
+            out.append(mat)
         return tuple(out)
 
     def rotating_matrices(self, omega: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

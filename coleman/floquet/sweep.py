@@ -1,0 +1,189 @@
+"""Floquet growth rates against rotor speed, and unstable ranges by root-finding.
+
+The largest Floquet growth rate ``g(omega) = max_j Re lambda_j`` is a
+continuous function of the rotor speed.  A range is unstable where
+``g > tol`` with ``tol = GROWTH_TOL * w_r`` (``w_r = sqrt(K_x / M_x)``; the
+integrator's own error is about 1e-11 ``w_r``, see
+:mod:`coleman.floquet.monodromy`).  Each range end is the root of
+``g(omega) - tol`` found by Brent's method to ``xtol = 1e-10 w_r`` between
+the two grid speeds that bracket it, and the peak growth inside a range is
+maximised with a bounded scalar search seeded by the grid.  As in the
+constant-coefficient core, an unstable range narrower than the grid spacing
+can be missed: refine the grid (``points``) when a range is suspected.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import ParameterError
+from .exponents import FloquetExponents, floquet_exponents
+from .model import BladedRotor
+
+__all__ = ["FloquetRange", "FloquetSweep", "floquet_sweep", "max_growth", "GROWTH_TOL", "MAX_SPEEDS"]
+
+GROWTH_TOL = 1e-9
+MAX_SPEEDS = 20_000
+
+
+@dataclass(frozen=True)
+class FloquetRange:
+    """One self-excited range ``start < omega < end`` (rad per time unit).
+
+    ``start``/``end`` are ``None`` when the range runs past the swept speeds
+    (open at that side); ``max_growth`` is the peak ``Re lambda`` at
+    ``omega_at_max``.
+    """
+
+    start: float | None
+    end: float | None
+    max_growth: float
+    omega_at_max: float
+
+    def to_dict(self) -> dict:
+        return {"start": self.start, "end": self.end, "max_growth": self.max_growth,
+                "omega_at_max": self.omega_at_max}
+
+
+@dataclass(frozen=True)
+class FloquetSweep:
+    """Floquet exponents over a speed grid, with the unstable ranges.
+
+    Attributes
+    ----------
+    rotor : BladedRotor
+    speeds : ndarray
+    exponents : list of FloquetExponents
+    unstable_ranges : list of FloquetRange
+    tolerance : float
+        Growth above which a speed is called unstable.
+    """
+
+    rotor: BladedRotor
+    speeds: np.ndarray
+    exponents: list[FloquetExponents]
+    unstable_ranges: list[FloquetRange] = field(default_factory=list)
+    tolerance: float = 0.0
+
+    @property
+    def max_growth(self) -> np.ndarray:
+        """Largest growth rate at each speed."""
+        return np.array([e.max_growth for e in self.exponents])
+
+    @property
+    def stable(self) -> bool:
+        """No unstable range in the swept speeds."""
+        return not self.unstable_ranges
+
+    def to_dict(self) -> dict:
+        """JSON-ready summary: verdict, ranges, per-speed maximum growth and all modes."""
+        return {
+            "stable": self.stable,
+            "tolerance": self.tolerance,
+            "method": sorted({e.method for e in self.exponents}),
+            "unstable_ranges": [r.to_dict() for r in self.unstable_ranges],
+            "speeds": self.speeds.tolist(),
+            "max_growth": self.max_growth.tolist(),
+            "modes": [e.to_dict()["modes"] for e in self.exponents],
+        }
+
+    def plot(self, axes=None, *, speed_scale: float = 1.0, speed_label: str = r"rotor speed $\Omega$",
+             frequency_label: str = r"frequency Im $\lambda$", growth_label: str = r"growth rate Re $\lambda$"):
+        """Frequencies and growth rates of every Floquet exponent against rotor speed.
+
+        Unstable ranges are shaded.  ``speed_scale`` multiplies the speeds and
+        frequencies on the axes (e.g. ``60 / (2 pi)`` for rpm from rad/s).
+        Returns the two axes.
+        """
+        from ..plotting import floquet_sweep_plot
+
+        return floquet_sweep_plot(self, axes, speed_scale=speed_scale, speed_label=speed_label,
+                                  frequency_label=frequency_label, growth_label=growth_label)
+
+
+def _speeds(speeds) -> np.ndarray:
+    try:
+        s = np.asarray(speeds, dtype=float).ravel()
+    except (TypeError, ValueError):
+        raise ParameterError("speeds", speeds, "must be an array of rotor speeds") from None
+    if s.size == 0 or s.size > MAX_SPEEDS:
+        raise ParameterError("speeds", f"{s.size} values", f"must hold 1 .. {MAX_SPEEDS} speeds")
+    if not np.all(np.isfinite(s)) or np.any(s < 0):
+        raise ParameterError("speeds", speeds, "must be finite and >= 0")
+    return s
+
+
+def max_growth(rotor: BladedRotor, speeds, method: str = "auto") -> np.ndarray:
+    """Largest Floquet growth rate ``max Re lambda`` at each speed (``-Im w`` in Coleman's terms)."""
+    return np.array([floquet_exponents(rotor, float(w), method).max_growth for w in _speeds(speeds)])
+
+
+def _range(g, lo, hi, extent: tuple[float, float], seed: float, tol: float, xtol: float) -> FloquetRange:
+    """Range ends by Brent in the brackets ``lo``/``hi`` (``None``: open), then the peak growth."""
+    from scipy.optimize import brentq, minimize_scalar
+
+    def end(bracket):
+        return None if bracket is None else float(brentq(lambda w: g(w) - tol, *bracket, xtol=xtol,
+                                                         rtol=4 * np.finfo(float).eps))
+
+    start, stop = end(lo), end(hi)
+    a = extent[0] if start is None else start
+    b = extent[1] if stop is None else stop
+    best_w, best_g = seed, g(seed)
+    if b > a:
+        res = minimize_scalar(lambda w: -g(w), bounds=(a, b), method="bounded", options={"xatol": 10 * xtol})
+        if -res.fun > best_g:
+            best_w, best_g = float(res.x), float(-res.fun)
+    return FloquetRange(start, stop, best_g, best_w)
+
+
+def floquet_sweep(rotor: BladedRotor, speeds, method: str = "auto") -> FloquetSweep:
+    """Floquet exponents at each speed and the unstable ranges (ends by Brent's method).
+
+    Parameters
+    ----------
+    rotor : BladedRotor
+    speeds : array_like
+        Increasing rotor speeds >= 0 (rad per time unit), at most :data:`MAX_SPEEDS`.
+    method : str
+        As :func:`coleman.floquet.floquet_exponents`.
+
+    Returns
+    -------
+    FloquetSweep
+    """
+    if not isinstance(rotor, BladedRotor):
+        raise ParameterError("rotor", rotor, "must be a BladedRotor")
+    s = _speeds(speeds)
+    if s.size > 1 and np.any(np.diff(s) <= 0):
+        raise ParameterError("speeds", speeds, "must be strictly increasing")
+    exps = [floquet_exponents(rotor, float(w), method) for w in s]
+    gs = np.array([e.max_growth for e in exps])
+    w_r = rotor.reference_frequency if rotor.stiffness_x > 0 else 1.0
+    tol = GROWTH_TOL * w_r
+    xtol = 1e-10 * w_r
+    cache: dict[float, float] = {}
+
+    def g(w: float) -> float:
+        if w not in cache:
+            cache[w] = floquet_exponents(rotor, float(w), method).max_growth
+        return cache[w]
+
+    bad = gs > tol
+    ranges = []
+    i = 0
+    while i < len(s):
+        if not bad[i]:
+            i += 1
+            continue
+        j = i
+        while j + 1 < len(s) and bad[j + 1]:
+            j += 1
+        seed = float(s[i + int(np.argmax(gs[i:j + 1]))])
+        ranges.append(_range(g, (s[i - 1], s[i]) if i > 0 else None, (s[j], s[j + 1]) if j + 1 < len(s) else None,
+                             (float(s[i]), float(s[j])), seed, tol, xtol))
+        i = j + 1
+    return FloquetSweep(rotor, s, exps, ranges, tol)
+
