@@ -8,12 +8,12 @@ from dataclasses import replace
 import numpy as np
 
 from .critical import (
-    growth_rate,
     growth_tolerance,
     maximise_growth,
     point_e_speeds,
     refine_boundary,
     shaft_critical_speeds,
+    static_neutral_speed,
     verdict_growth,
 )
 from .errors import ParameterError
@@ -82,34 +82,18 @@ def whirl_speeds(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0
     return WhirlSpeeds(om, _to_fixed(poly, roots, om), rotor, growth_tolerance(rotor.damped))
 
 
-def _touches_zero_root(poly: CharacteristicPolynomial, lo: float, hi: float) -> bool:
-    """A branch touching ``w = 0`` inside ``[lo, hi]``, resolved damped elsewhere there.
-
-    True when the constant coefficient (a root ``w = 0``) vanishes somewhere on
-    ``[lo, hi]`` and the stretch is short (``<= 0.1 max(1, hi)``): the
-    tolerance band around an isolated zero root, not a mode that stays
-    neutral over the speeds (a heuristic; see docs/robustness.md).
-    """
-    from scipy.optimize import minimize_scalar
-
-
-    c0 = lambda om: abs(poly.reduced_coefficients(np.array([om]))[0, -1])  # noqa: E731
-    xs = np.linspace(lo, hi, 17)
-    vals = np.array([c0(x) for x in xs])
-    k = int(np.argmin(vals))
-    x0, best = xs[k], vals[k]
-    if best > 0 and hi > lo:
-        res = minimize_scalar(c0, bounds=(xs[max(k - 1, 0)], xs[min(k + 1, 16)]), method="bounded",
-                              options={"xatol": 1e-14 * max(1.0, hi)})
-        if res.fun < best:
-            x0, best = float(res.x), float(res.fun)
-    if best > 1e-9 * np.max(np.abs(poly.reduced_coefficients(xs))):
-        return False
-    return bool(hi - lo <= 0.1 * max(1.0, hi))
+def _band(start, end, lo: float, hi: float) -> tuple[float, float]:
+    """Every speed of a range that the verdict calls not stable: its ends and, for a damped rotor,
+    Brent's estimates of them (``omega_growth``), whichever lie further out."""
+    if start is not None and start.omega_growth is not None:
+        lo = min(lo, start.omega_growth)
+    if end is not None and end.omega_growth is not None:
+        hi = max(hi, end.omega_growth)
+    return lo, hi
 
 
 def unstable_ranges_on_grid(poly: CharacteristicPolynomial, om: np.ndarray, g: np.ndarray | None = None, *,
-                            subgrid: bool = True) -> list[UnstableRange]:
+                            subgrid: bool = True, own: np.ndarray | None = None) -> list[UnstableRange]:
     """Unstable ranges bracketed on the speed grid ``om``, each end refined exactly.
 
     The grid is first completed with the speeds of
@@ -117,7 +101,10 @@ def unstable_ranges_on_grid(poly: CharacteristicPolynomial, om: np.ndarray, g: n
     spacing are bracketed too.  See :func:`coleman.critical.refine_boundary`
     for the refinement and :func:`coleman.critical.verdict_growth` for the
     verdict (with a damped rotor, speeds whose growth is zero within the
-    roots' tolerance belong to a range, flagged ``marginal``).
+    roots' tolerance belong to a range, flagged ``marginal``).  A band that
+    only a root passing through ``w_f = 0`` at one speed makes (point E, or
+    ``omega = 0`` without a lag spring) is that single static speed, not a
+    range, and is dropped: see :func:`coleman.critical.static_neutral_speed`.
 
     Parameters
     ----------
@@ -130,6 +117,9 @@ def unstable_ranges_on_grid(poly: CharacteristicPolynomial, om: np.ndarray, g: n
         when not given).
     subgrid : bool
         Add the sub-grid speeds (``False`` only for tests of the grid alone).
+    own : ndarray, shape (N, m), optional
+        :meth:`CharacteristicPolynomial.own_roots` at ``om`` (computed when
+        not given).
 
     Returns
     -------
@@ -138,14 +128,19 @@ def unstable_ranges_on_grid(poly: CharacteristicPolynomial, om: np.ndarray, g: n
     """
     rotor = poly.rotor
     om = np.asarray(om, dtype=float)
-    g = growth_rate(poly, om) if g is None else np.asarray(g, dtype=float)
+    own = poly.own_roots(om) if own is None else own
+    g = np.max(-own.imag, axis=1) if g is None else np.asarray(g, dtype=float)
+    v = verdict_growth(poly, om, roots=own)
     if subgrid:
-        extra = np.setdiff1d(subgrid_speeds(poly, om), om)
+        extra = np.setdiff1d(subgrid_speeds(poly, om, own=own), om)
         if extra.size:
+            r_e = poly.own_roots(extra)
             om_all = np.concatenate([om, extra])
             order = np.argsort(om_all, kind="stable")
-            om, g = om_all[order], np.concatenate([g, growth_rate(poly, extra)])[order]
-    unstable = verdict_growth(poly, om) > 0
+            om = om_all[order]
+            g = np.concatenate([g, np.max(-r_e.imag, axis=1)])[order]
+            v = np.concatenate([v, verdict_growth(poly, extra, roots=r_e)])[order]
+    unstable = v > 0
     ranges = []
     i = 0
     N = len(om)
@@ -162,10 +157,12 @@ def unstable_ranges_on_grid(poly: CharacteristicPolynomial, om: np.ndarray, g: n
         hi = end.omega if end else om[j]
         seed = om[i + int(np.argmax(g[i:j + 1]))]
         om_w, gmax, root = maximise_growth(poly, lo, hi, seed)
-        if gmax <= growth_tolerance(rotor.damped) and _touches_zero_root(poly, lo, hi):
-            # only within tolerance, at a zero root: a branch touching w = 0 (point E, or omega = 0
-            # without a lag spring), a static configuration whose growth is zero for any damping,
-            # negative on both sides -- not a neutral oscillation (see docs/robustness.md)
+        if (gmax <= growth_tolerance(rotor.damped) and (start is not None or end is not None)
+                and (om0 := static_neutral_speed(poly, *_band(start, end, lo, hi))) is not None
+                and (start is not None or om0 == lo) and (end is not None or om0 == hi)):
+            # not stable only within the tolerance, and only through a root that passes w_f = 0 at
+            # the single speed om0: a static configuration (point E, or omega = 0 without a lag
+            # spring), stable on either side -- not a range (docs/robustness.md)
             i = j + 1
             continue
         w_f = root if poly.frame == "fixed" else root + om_w
@@ -248,7 +245,8 @@ def stability(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, p
     pe = [w for w in point_e_speeds(poly, omega_max) if w >= omega_min]
     om, roots = track_roots(poly, omega_min, omega_max, points=points, extra=sc + pe,
                             max_points=max(20_000, 4 * points))
-    ranges = unstable_ranges_on_grid(poly, om, np.max(-roots.imag, axis=1))
+    # the tracked roots are the own roots, reordered, unless mirror roots were appended
+    ranges = unstable_ranges_on_grid(poly, om, np.max(-roots.imag, axis=1), own=None if poly.mirrored else roots)
     extra = sc + pe + [b.omega for r in ranges for b in (r.start, r.end) if b is not None]
     whirl = whirl_speeds(rotor, omega_max, omega_min=omega_min, points=points, extra=extra)
     return StabilityResult(rotor, (float(omega_min), float(omega_max)), sc, pe, ranges, whirl)

@@ -34,11 +34,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .polynomial import CharacteristicPolynomial, polyder, polyval
+from .polynomial import CharacteristicPolynomial, batched_roots, polyder, polyval
 
 __all__ = ["root_velocities", "match_roots", "subgrid_speeds"]
 
 _SECANT_STEPS = 12
+_HUMP_STEPS = 16
 _PROBES = 2.0 ** -np.arange(0, 34, 1.5)  # relative offsets probed around a closest approach
 
 
@@ -70,9 +71,23 @@ def root_velocities(poly: CharacteristicPolynomial, om: np.ndarray, own: np.ndar
     c, dc = _own_parts(poly, np.atleast_1d(om))
     Pw = polyval(polyder(c)[:, None, :], own)
     Po = polyval(dc[:, None, :], own)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         v = -Po / Pw
     return np.where(np.isfinite(v), v, np.inf)
+
+
+def _roots_and_velocities(poly: CharacteristicPolynomial, x: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """Own roots at ``x`` and their speed derivatives, from one evaluation of the coefficients
+    (``k`` = :attr:`CharacteristicPolynomial.deflation`)."""
+    c, dc = poly.coefficients(x), poly.coefficients_domega(x)
+    if k:
+        c, dc = c[..., : c.shape[-1] - k], dc[..., : dc.shape[-1] - k]
+    r = batched_roots(c / c[..., :1])
+    Pw = polyval(polyder(c)[:, None, :], r)
+    Po = polyval(dc[:, None, :], r)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        v = -Po / Pw
+    return r, np.where(np.isfinite(v), v, np.inf)
 
 
 def match_roots(nxt: np.ndarray, pred: np.ndarray) -> np.ndarray:
@@ -96,43 +111,81 @@ def match_roots(nxt: np.ndarray, pred: np.ndarray) -> np.ndarray:
     return perm
 
 
-def _closest_pair(poly: CharacteristicPolynomial, x: float, centre: complex):
-    r = poly.own_roots(np.array([x]))
-    v = root_velocities(poly, np.array([x]), r)[0]
-    r = r[0]
-    a, b = np.argsort(np.abs(r - centre))[:2]
+def _pair_data(poly: CharacteristicPolynomial, x: np.ndarray, centre: np.ndarray, k: int):
+    """At each speed ``x[i]``, ``(d, dv, c, cv)`` of the two roots nearest ``centre[i]``: their
+    difference, its speed derivative, their mean and its derivative (vectorised)."""
+    r, v = _roots_and_velocities(poly, x, k)
+    ab = np.argsort(np.abs(r - centre[:, None]), axis=1)[:, :2]
+    ra, rb = np.take_along_axis(r, ab, axis=1).T
+    va, vb = np.take_along_axis(v, ab, axis=1).T
     with np.errstate(invalid="ignore"):
-        return r[a] - r[b], v[a] - v[b], 0.5 * (r[a] + r[b])
+        return ra - rb, va - vb, 0.5 * (ra + rb), 0.5 * (va + vb)
 
 
-def _closest_approach(poly, x0, x1, d0, dv0, d1, dv1, centre0, centre1) -> float:
-    """Secant on ``D' = 2 d dv = 0`` between ``x0`` and ``x1``; the real speed of the closest approach."""
-    lo, hi = x0, x1
-    slope_c = (centre1 - centre0) / (x1 - x0)
-    with np.errstate(invalid="ignore", over="ignore"):
+def _closest_approaches(poly, lo, hi, d0, dv0, d1, dv1, c0, c1, k):
+    """Secant on ``D' = 2 d dv = 0`` in every interval ``[lo_i, hi_i]`` at once (complex secant, real
+    part kept, clipped to the interval).
+
+    Returns the speed ``x`` of each pair's closest approach and the local
+    model there: ``D = d^2``, ``D'``, ``D''`` (the last secant slope), the
+    pair's mean ``c`` and ``c'``.
+    """
+    n = lo.size
+    h = hi - lo
+    slope_c = (c1 - c0) / h
+    centre = lambda x, i: c0[i] + slope_c[i] * (x - lo[i])  # noqa: E731
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        x0, x1 = lo.copy(), hi.copy()
         f0, f1 = 2 * d0 * dv0, 2 * d1 * dv1
-    if not np.isfinite(f0):  # an exact double root at the grid point: start just inside
-        x0 = lo + 0.1 * (hi - lo)
-        d0, dv0, _ = _closest_pair(poly, x0, centre0 + slope_c * (x0 - lo))
-        f0 = 2 * d0 * dv0
-    if not np.isfinite(f1):
-        x1 = hi - 0.1 * (hi - lo)
-        d1, dv1, _ = _closest_pair(poly, x1, centre0 + slope_c * (x1 - lo))
-        f1 = 2 * d1 * dv1
-    best = x0 if abs(d0) < abs(d1) else x1
-    best_d = min(abs(d0), abs(d1))
-    for _ in range(_SECANT_STEPS):
-        if not (np.isfinite(f0) and np.isfinite(f1)) or f1 == f0:
-            break
-        x = x1 - f1 * (x1 - x0) / (f1 - f0)
-        x = float(min(max(np.real(x), lo), hi))
-        if abs(x - x1) <= 1e-15 * max(1.0, abs(x)):
-            break
-        d, dv, _ = _closest_pair(poly, x, centre0 + slope_c * (x - lo))
-        if abs(d) < best_d:
-            best, best_d = x, abs(d)
-        x0, f0, x1, f1 = x1, f1, x, 2 * d * dv
-    return best
+        # an exact double root at a grid point: start just inside
+        for bad, x, f, d, dv, frac in ((~np.isfinite(f0), x0, f0, d0, dv0, 0.1),
+                                       (~np.isfinite(f1), x1, f1, d1, dv1, 0.9)):
+            if bad.any():
+                x[bad] = lo[bad] + frac * h[bad]
+                dd, ddv, _, _ = _pair_data(poly, x[bad], centre(x[bad], bad), k)
+                d[bad], dv[bad], f[bad] = dd, ddv, 2 * dd * ddv
+        first = np.abs(d0) < np.abs(d1)
+        best = np.where(first, x0, x1)
+        best_d, best_dv = np.where(first, d0, d1), np.where(first, dv0, dv1)
+        best_c, best_cv = np.where(first, c0, c1), np.full(n, slope_c)
+        curv = (f1 - f0) / (x1 - x0)
+        active = np.ones(n, dtype=bool)
+        for _ in range(_SECANT_STEPS):
+            active &= np.isfinite(f0) & np.isfinite(f1) & (f1 != f0)
+            if not active.any():
+                break
+            x = np.where(active, x1 - f1 * (x1 - x0) / np.where(active, f1 - f0, 1.0), x1)
+            x = np.clip(np.real(x), lo, hi)
+            active &= np.abs(x - x1) > 1e-15 * np.maximum(1.0, np.abs(x))
+            idx = np.flatnonzero(active)
+            if not idx.size:
+                break
+            d, dv, c, cv = _pair_data(poly, x[idx], centre(x[idx], idx), k)
+            f = 2 * d * dv
+            curv[idx] = np.where(x[idx] != x1[idx], (f - f1[idx]) / (x[idx] - x1[idx]), curv[idx])
+            better = np.abs(d) <= np.abs(best_d[idx])
+            b = idx[better]
+            best[b], best_d[b], best_dv[b], best_c[b], best_cv[b] = x[b], d[better], dv[better], c[better], cv[better]
+            x0[idx], f0[idx] = x1[idx], f1[idx]
+            x1[idx], f1[idx] = x[idx], f
+    return best, best_d**2, 2 * best_d * best_dv, curv, best_c, best_cv
+
+
+def _model_peaks(x, h, D, D1, D2, c, cv, lo, hi) -> np.ndarray:
+    """Speed of the largest growth of the pair ``c(u) +- sqrt(D(u)) / 2`` near each closest approach.
+
+    ``c(u) = c + c' u`` and ``D(u) = D + D' u + D'' u^2 / 2`` (``u = omega - x``),
+    searched at offsets ``u = 0, +-h 2^-k`` (``k = 0, 1.5, ..., 33``) with no
+    root-finding.
+    """
+    offs = np.concatenate([[0.0], _PROBES, -_PROBES])
+    u = np.clip(x[:, None] + h[:, None] * offs[None, :], lo[:, None], hi[:, None]) - x[:, None]
+    ok = lambda a: np.where(np.isfinite(a), a, 0.0)  # noqa: E731
+    with np.errstate(invalid="ignore", over="ignore"):
+        Du = D[:, None] + ok(D1)[:, None] * u + 0.5 * ok(D2)[:, None] * u**2
+        g = -(c[:, None] + ok(cv)[:, None] * u).imag + 0.5 * np.abs(np.sqrt(Du).imag)
+    g = np.where(np.isfinite(g), g, -np.inf)
+    return x + u[np.arange(x.size), np.argmax(g, axis=1)]
 
 
 def _hermite_peak(y0, y1, s0, s1, h):
@@ -156,36 +209,116 @@ def _hermite_peak(y0, y1, s0, s1, h):
     return best_y, best_t
 
 
-def subgrid_speeds(poly: CharacteristicPolynomial, om: np.ndarray, *, max_features: int = 200) -> np.ndarray:
+def _hump_peaks(poly, lo, hi, w0, w1, v0, v1, tp, k) -> np.ndarray:
+    """Speed of the largest growth of one root in every interval ``[lo_i, hi_i]`` at once.
+
+    Safeguarded secant (regula falsi, Illinois) on the root's growth slope
+    ``-Im w'`` (``w' = -P_omega / P_w``), started at the Hermite peak ``tp``;
+    the root is followed as the one nearest its cubic Hermite prediction.
+    """
+    h = hi - lo
+
+    v0, v1 = np.where(np.isfinite(v0), v0, 0.0), np.where(np.isfinite(v1), v1, 0.0)
+
+    def predict(x, i):  # cubic Hermite of the complex root between the ends
+        t = (x - lo[i]) / h[i]
+        h00, h10, h01, h11 = 2 * t**3 - 3 * t**2 + 1, t**3 - 2 * t**2 + t, -2 * t**3 + 3 * t**2, t**3 - t**2
+        return h00 * w0[i] + h10 * h[i] * v0[i] + h01 * w1[i] + h11 * h[i] * v1[i]
+
+    def slope(x, i):
+        r, v = _roots_and_velocities(poly, x, k)
+        j = np.argmin(np.abs(r - predict(x, i)[:, None]), axis=1)[:, None]
+        y = -np.take_along_axis(r, j, axis=1)[:, 0].imag
+        s = -np.take_along_axis(v, j, axis=1)[:, 0].imag
+        return y, np.where(np.isfinite(s), s, 0.0)
+
+    xm = lo + tp * h
+    ym, sm = slope(xm, np.arange(lo.size))
+    best, best_y = xm.copy(), ym.copy()
+    s_lo, s_hi = -v0.imag, -v1.imag  # finite: hump intervals have finite end slopes
+    # bracket the zero of the slope: [a, b] with s(a) > 0 > s(b)
+    a = np.where(sm > 0, xm, lo)
+    b = np.where(sm > 0, hi, xm)
+    sa = np.where(sm > 0, sm, s_lo)
+    sb = np.where(sm > 0, s_hi, sm)
+    active = (sa > 0) & (sb < 0) & np.isfinite(sa) & np.isfinite(sb)
+    side = np.zeros(lo.size)
+    for _ in range(_HUMP_STEPS):
+        idx = np.flatnonzero(active)
+        if not idx.size:
+            break
+        x = (a[idx] * sb[idx] - b[idx] * sa[idx]) / (sb[idx] - sa[idx])
+        y, s = slope(x, idx)
+        better = y > best_y[idx]
+        best[idx[better]], best_y[idx[better]] = x[better], y[better]
+        pos = s > 0
+        # Illinois: halve the slope kept at the end that stays
+        ia, ib = idx[pos], idx[~pos]
+        a[ia], sa[ia] = x[pos], s[pos]
+        sb[ia] = np.where(side[ia] == 1, 0.5 * sb[ia], sb[ia])
+        b[ib], sb[ib] = x[~pos], s[~pos]
+        sa[ib] = np.where(side[ib] == -1, 0.5 * sa[ib], sa[ib])
+        side[ia], side[ib] = 1, -1
+        active[idx] &= (b[idx] - a[idx] > 1e-13 * np.maximum(1.0, b[idx])) & (s != 0)
+    return best
+
+
+def subgrid_speeds(poly: CharacteristicPolynomial, om: np.ndarray, *, own: np.ndarray | None = None,
+                   max_features: int = 200) -> np.ndarray:
     """Speeds between the grid points ``om`` where a narrow instability may lie (see module notes).
+
+    All candidate intervals are refined together, a few batched root
+    computations per step.
 
     Parameters
     ----------
     poly : CharacteristicPolynomial
     om : ndarray, shape (N,)
         Increasing speed grid.
+    own : ndarray, shape (N, m), optional
+        :meth:`CharacteristicPolynomial.own_roots` at ``om``, when the caller
+        has them (computed otherwise).
     max_features : int
-        Bound on the near-double-root pairs examined (the work of one call).
+        Bound on the near-double-root pairs and on the humps examined (the
+        work of one call).
 
     Returns
     -------
     ndarray
         Sorted speeds strictly inside ``(om[0], om[-1])``, to be added to the
         grid; each is the growth-rate maximum found near one feature.
-    """
-    from scipy.optimize import minimize_scalar
 
+    Examples
+    --------
+    Undamped, ``A3 = 1e-6``: a range about ``3e-3`` wide near ``omega = 1.64``
+    lies between two points of a grid with spacing ``0.0075``; a sub-grid
+    speed falls inside it.
+
+    >>> import numpy as np
+    >>> from coleman import Rotor
+    >>> from coleman.critical import growth_rate
+    >>> from coleman.polynomial import CharacteristicPolynomial
+    >>> poly = CharacteristicPolynomial(Rotor(A1=0.07, A2=0.22, A3=1e-6, s=1.0))
+    >>> om = np.linspace(0.0, 3.0, 401)
+    >>> bool(growth_rate(poly, om).max() > 1e-7)
+    False
+    >>> bool(growth_rate(poly, subgrid_speeds(poly, om)).max() > 1e-7)
+    True
+    """
     om = np.asarray(om, dtype=float)
     if om.size < 2:
         return np.empty(0)
-    own = poly.own_roots(om)
-    vel = root_velocities(poly, om, own)
+    k = poly.deflation
+    if own is None:
+        own, vel = _roots_and_velocities(poly, om, k)
+    else:
+        vel = root_velocities(poly, om, own)
     h = np.diff(om)
     w0, v0 = own[:-1], vel[:-1]
     pred = w0 + np.where(np.isfinite(v0), v0, 0.0) * h[:, None]
     perm = match_roots(own[1:], pred)
     w1, v1 = np.take_along_axis(own[1:], perm, axis=1), np.take_along_axis(vel[1:], perm, axis=1)
-    found: list[float] = []
+    found: list[np.ndarray] = []
 
     # --- near-double roots: pairs that close in by half within an interval ---------------------
     m = own.shape[1]
@@ -204,21 +337,14 @@ def subgrid_speeds(poly: CharacteristicPolynomial, om: np.ndarray, *, max_featur
     if ii.size > max_features:  # the nearest approaches first
         keep = np.argsort(np.minimum(np.abs(d0), np.abs(d1))[ii, pp])[:max_features]
         ii, pp = ii[keep], pp[keep]
-    centres: list[float] = []
-    for i, p in zip(ii, pp):
-        j, k = J[p], K[p]
-        c0, c1 = 0.5 * (w0[i, j] + w0[i, k]), 0.5 * (w1[i, j] + w1[i, k])
-        x = _closest_approach(poly, om[i], om[i + 1], d0[i, p], dv0[i, p], d1[i, p], dv1[i, p], c0, c1)
-        centres.append(x)
-        found.append(x)
-    if centres:
-        # probe the growth around each closest approach at geometrically shrinking offsets
-        xs = np.asarray(centres)
-        span = np.repeat(h[ii], 1)
-        offs = np.concatenate([[0.0], _PROBES, -_PROBES])
-        probes = np.clip(xs[:, None] + span[:, None] * offs[None, :], om[0], om[-1])
-        g = np.max(-poly.own_roots(probes.ravel()).imag, axis=1).reshape(probes.shape)
-        found.extend(probes[np.arange(len(xs)), np.argmax(g, axis=1)].tolist())
+    if ii.size:
+        jj, kk = J[pp], K[pp]
+        c0, c1 = 0.5 * (w0[ii, jj] + w0[ii, kk]), 0.5 * (w1[ii, jj] + w1[ii, kk])
+        xs, D, D1, D2, c, cv = _closest_approaches(poly, om[ii], om[ii + 1], d0[ii, pp], dv0[ii, pp], d1[ii, pp],
+                                                   dv1[ii, pp], c0, c1, k)
+        found.append(xs)
+        # the growth peak of the pair's local model near each closest approach
+        found.append(_model_peaks(xs, h[ii], D, D1, D2, c, cv, om[ii], om[ii + 1]))
 
     # --- smooth humps of one root's growth rate --------------------------------------------------
     y0, y1 = -w0.imag, -w1.imag
@@ -226,11 +352,13 @@ def subgrid_speeds(poly: CharacteristicPolynomial, om: np.ndarray, *, max_featur
     ok = np.isfinite(s0) & np.isfinite(s1)
     yp, tp = _hermite_peak(y0, y1, np.where(ok, s0, 0.0), np.where(ok, s1, 0.0), hh)
     hump = ok & (yp > np.maximum(y0, y1)) & (2 * yp >= np.minimum(y0, y1)) & (tp > 0) & (tp < 1)
-    g_fn = lambda x: -float(np.max(-poly.own_roots(np.array([x])).imag))  # noqa: E731
-    for i in np.unique(np.nonzero(hump)[0])[:max_features]:
-        res = minimize_scalar(g_fn, bounds=(om[i], om[i + 1]), method="bounded",
-                              options={"xatol": 1e-13 * max(1.0, om[i + 1])})
-        found.append(float(res.x))
+    ih, jh = np.nonzero(hump)
+    if ih.size > max_features:  # the highest predicted peaks first
+        keep = np.argsort(-yp[ih, jh])[:max_features]
+        ih, jh = ih[keep], jh[keep]
+    if ih.size:
+        found.append(_hump_peaks(poly, om[ih], om[ih + 1], w0[ih, jh], w1[ih, jh], v0[ih, jh], v1[ih, jh],
+                                 tp[ih, jh], k))
 
-    out = np.unique(np.asarray(found, dtype=float))
+    out = np.unique(np.concatenate(found)) if found else np.empty(0)
     return out[(out > om[0]) & (out < om[-1])]
