@@ -45,11 +45,12 @@ from ._generated import polynomials as gen
 from .critical import DAMPED_GROWTH_TOL, UNDAMPED_GROWTH_TOL
 from .errors import FloquetRequired, ParameterError
 from .omega_series import omega_tables
+from .hurwitz import right_of
 from .polyroots import accepted, companion_roots, factors_from_roots, match_factors, max_real_part, refine
 from .rotor import Rotor
 
-__all__ = ["PARAMETERS", "RotorBatch", "BatchStability", "as_batch", "stability", "growth_rates",
-           "CHUNK_POINTS"]
+__all__ = ["PARAMETERS", "RotorBatch", "BatchStability", "as_batch", "stability", "growth_rates", "verdicts",
+           "METHODS", "CHUNK_POINTS"]
 
 PARAMETERS = ("A1", "A2", "A3", "s", "mu", "lambda_x", "lambda_y", "lambda_beta", "lambda_a", "blades")
 """Fields of a :class:`RotorBatch`, the nondimensional parameters of :class:`~coleman.rotor.Rotor`."""
@@ -335,6 +336,7 @@ _GEN = {_ISO: gen.isotropic, _ROT1: gen.rotating_1, _ROT2: gen.rotating_2}
 _TABLE_ROTORS = 1024  # rotors per omega_tables call (keeps its arrays small)
 _LANES = 2048  # tracked polynomials per vectorised step
 _MIN_LANES = 256  # below this, rotors' speed grids are split into blocks (each block starts by eigenvalues)
+_VERDICT_POINTS = 8192  # points per Routh-Hurwitz call
 _ITERATIONS = 4  # Bairstow steps from the predicted factors (the last one is the error estimate)
 
 
@@ -572,6 +574,106 @@ def _fill(out, omega, rows, path, skind, k, real, params, chunk_points) -> None:
         out[r, s] = _roots_growth(c, real) if c.shape[-1] > 1 else -np.inf
 
 
+def _unstable_rows(out, omega, rows, path, skind, k, params, tol) -> None:
+    """Verdicts of ``rows`` by the Routh-Hurwitz test at ``Re lambda = tol`` (eigenvalues where unclear)."""
+    T, q, even = _tables(path, skind, k, {n: v[rows] for n, v in params.items()})
+    S = omega.shape[1]
+    step = max(1, _VERDICT_POINTS // S)
+    for c in range(0, rows.size, step):
+        r = rows[c:c + step]
+        x = omega[r] ** 2 if even else omega[r]                    # (n, S)
+        Tc = T[c:c + step]
+        a = Tc[:, :, -1, None] * np.ones_like(x)[:, None, :]      # (n, d + 1, S)
+        for j in range(Tc.shape[2] - 2, -1, -1):
+            a *= x[:, None, :]
+            a += Tc[:, :, j, None]
+        a = a.transpose(1, 0, 2).reshape(a.shape[1], -1)           # (d + 1, n S)
+        a /= a[0]
+        sig = np.repeat(tol[r], S)
+        left, right = right_of(a, sig)
+        res = right.copy()
+        unclear = np.flatnonzero(~left & ~right)
+        if unclear.size:
+            qa = None
+            if q is not None:
+                qc = q[c:c + step]
+                xq = x.astype(complex)
+                qv = qc[:, :, -1, None] * np.ones_like(xq)[:, None, :]
+                for j in range(qc.shape[2] - 2, -1, -1):
+                    qv = qv * xq[:, None, :] + qc[:, :, j, None]
+                qa = qv.transpose(1, 0, 2).reshape(qv.shape[1], -1)[:, unclear]
+            res[unclear] = _eig_points(a[:, unclear], qa)[0] > sig[unclear]
+        out[r] = res.reshape(r.size, S)
+
+
+def verdicts(params, speeds, *, floquet: Callable | None = None) -> np.ndarray:
+    """Stability verdicts only, without roots: ``True`` where a rotor is unstable at a speed.
+
+    Equal to ``stability(params, speeds).unstable`` (growth above
+    :func:`coleman.critical.growth_tolerance`), but decided for the
+    constant-coefficient rotors by a vectorised Routh-Hurwitz test of the
+    real characteristic polynomial in ``lambda = i w`` (eq. 31; eq. 32 times
+    its conjugate on an isotropic pylon; eqs. 33/38 for ``n = 1, 2``) at
+    ``Re lambda = tol`` (:func:`coleman.hurwitz.right_of`).  Points where the
+    test is unclear (a root within rounding of the tolerance, a singular
+    Routh case) are decided by companion eigenvalues instead; a point is never
+    called stable on an unclear test.
+
+    Parameters
+    ----------
+    params : RotorBatch, Rotor, sequence of Rotor, or mapping of arrays
+        The rotors (see :func:`as_batch`).
+    speeds : array_like
+        Rotor speeds ``omega / w_r``, shape ``(S,)`` or ``(R, S)``.
+    floquet : callable, optional
+        As in :func:`stability` (rotors with one or two blades on an
+        anisotropic pylon use the Floquet growth rates).
+
+    Returns
+    -------
+    ndarray of bool, shape (R, S)
+
+    Examples
+    --------
+    >>> from coleman.models import worked_example
+    >>> verdicts([worked_example()], [1.0, 1.7, 2.5]).tolist()
+    [[False, True, False]]
+    """
+    batch = as_batch(params)
+    om = _speeds(speeds, len(batch))
+    R, S = om.shape
+    out = np.zeros((R, S), dtype=bool)
+    fl = batch.floquet
+    if np.any(fl):
+        idx = np.flatnonzero(fl)
+        sub = batch.take(idx)
+        out[idx] = _floquet_growth(sub, om[idx], floquet) > sub.tolerance[:, None]
+    cons = np.flatnonzero(~fl)
+    if cons.size == 0 or S == 0:
+        return out
+    b = batch.take(cons)
+    omc = om[cons]
+    res = np.zeros((cons.size, S), dtype=bool)
+    path, skind = _paths(b), _s_kind(b.s)
+    skind = np.where(path == _FIXED, skind, 0)
+    params_ = {n: getattr(b, n) for n in PARAMETERS if n != "blades"}
+    tol = b.tolerance
+    for pth in np.unique(path):
+        for sk in np.unique(skind[path == pth]):
+            sel = np.flatnonzero((path == pth) & (skind == sk))
+            defl = _deflation(int(pth), int(sk), {n: v[sel] for n, v in params_.items()})
+            for k in np.unique(defl):
+                rows = sel[defl == k]
+                for a in range(0, rows.size, _TABLE_ROTORS):
+                    rr = rows[a:a + _TABLE_ROTORS]
+                    sub = np.zeros((rr.size, S), dtype=bool)
+                    _unstable_rows(sub, omc[rr], np.arange(rr.size), int(pth), int(sk), int(k),
+                                   {n: v[rr] for n, v in params_.items()}, tol[rr])
+                    res[rr] = sub
+    out[cons] = res
+    return out
+
+
 @dataclass(frozen=True, eq=False)
 class BatchStability:
     """Growth rates and verdicts of many rotors at many speeds (from :func:`stability`).
@@ -649,15 +751,68 @@ def _speeds(speeds, R: int) -> np.ndarray:
     return om
 
 
-def _default_floquet() -> Callable:
-    try:
-        from . import floquet  # noqa: F401 -- planned module (another issue); absent until it lands
-    except ImportError:
-        return None
-    return getattr(floquet, "batch_growth", None)
+FLOQUET_SPEEDS = 256
+"""Speeds per call of the Floquet routine (one rotor at a time)."""
 
 
-def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | None = None,
+def floquet_growth(row: Mapping, omega: np.ndarray) -> np.ndarray:
+    """Largest Floquet growth rate of one rotor at each speed (the default ``floquet`` of :func:`stability`).
+
+    Builds the individual-blade rotor
+    :meth:`coleman.floquet.BladedRotor.nondimensional` (units ``w_r = 1``,
+    so speeds are the report's ``omega`` and growth rates ``-Im w``) and
+    takes the largest real part of its Floquet exponents,
+    :func:`coleman.floquet.max_growth`, in chunks of :data:`FLOQUET_SPEEDS`.
+
+    Parameters
+    ----------
+    row : mapping
+        The rotor's parameters (:meth:`RotorBatch.row`).
+    omega : ndarray, shape (S,)
+        Speeds in units of ``w_r``.
+
+    Returns
+    -------
+    ndarray, shape (S,)
+    """
+    from . import floquet as fq
+
+    rotor = fq.BladedRotor.nondimensional(
+        row["A1"], row["A2"], row["A3"], s=row["s"], mu=row["mu"], lambda_x=row["lambda_x"],
+        lambda_y=row["lambda_y"], lambda_beta=row["lambda_beta"], lambda_a=row["lambda_a"], blades=int(row["blades"]))
+    om = np.asarray(omega, dtype=float).ravel()
+    mg = getattr(fq, "max_growth", None)
+    parts = []
+    for a in range(0, om.size, FLOQUET_SPEEDS):
+        w = om[a:a + FLOQUET_SPEEDS]
+        if mg is not None:
+            parts.append(np.asarray(mg(rotor, w), dtype=float))
+        else:  # older coleman.floquet without max_growth
+            parts.append(np.array([fq.floquet_exponents(rotor, float(x)).max_growth for x in w]))
+    return np.concatenate(parts) if parts else np.empty(0)
+
+
+def _floquet_growth(batch: RotorBatch, om: np.ndarray, floquet) -> np.ndarray:
+    """Growth rates of rotors that all need Floquet analysis (see :func:`stability`'s ``floquet``)."""
+    if floquet is False:
+        r = batch.row(0)
+        raise FloquetRequired(
+            f"{len(batch)} rotor(s) have 1 or 2 blades on an anisotropic pylon (first: blades={r['blades']}, "
+            f"s={r['s']:g}, mu={r['mu']:g}, lambda_x={r['lambda_x']:g}, lambda_y={r['lambda_y']:g}); their "
+            "coefficients are periodic and Floquet analysis is needed (floquet=False was given)")
+    fn = floquet_growth if floquet is None or floquet is True else floquet
+    if not callable(fn):
+        raise ParameterError("floquet", floquet, "must be None, True, False or a callable floquet(row, omega)")
+    growth = np.empty(om.shape)
+    for i in range(len(batch)):
+        g = np.asarray(fn(batch.row(i), np.array(om[i])), dtype=float)
+        if g.shape != (om.shape[1],):
+            raise ValueError(f"floquet returned shape {g.shape}, expected ({om.shape[1]},)")
+        growth[i] = g
+    return growth
+
+
+def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | bool | None = None,
               chunk_points: int = CHUNK_POINTS) -> BatchStability:
     """Largest growth rates and stability verdicts of many rotors at many speeds, vectorised.
 
@@ -668,14 +823,18 @@ def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | N
     speeds : array_like
         Rotor speeds ``omega / w_r``: shape ``(S,)`` for the same speeds for
         every rotor, or ``(R, S)`` for each rotor's own.
-    floquet : callable, optional
-        For rotors with one or two blades on an anisotropic pylon:
-        ``floquet(row, omega) -> growth``, with ``row`` the rotor's parameters
-        (:meth:`RotorBatch.row`) and ``omega`` a 1-D array of speeds; returns
-        ``max(-Im w)`` per ``w_r`` (the Floquet exponents' largest real part),
-        one per speed.  Default: ``coleman.floquet.batch_growth`` when the
-        Floquet module provides it; otherwise such rotors raise
-        :class:`~coleman.errors.FloquetRequired`.
+    method : {"bairstow", "eigvals"}
+        Root-finding of the constant-coefficient rotors (:func:`growth_rates`).
+    floquet : None, True, False or callable
+        For rotors with one or two blades on an anisotropic pylon (periodic
+        coefficients).  ``None`` or ``True`` (default): :func:`floquet_growth`
+        (:mod:`coleman.floquet`, one rotor at a time, slow: milliseconds per
+        speed).  ``False``: such rotors raise
+        :class:`~coleman.errors.FloquetRequired`.  A callable
+        ``floquet(row, omega) -> growth``, with ``row`` the rotor's
+        parameters (:meth:`RotorBatch.row`) and ``omega`` a 1-D array of
+        speeds, returns ``max(-Im w)`` per ``w_r`` (the Floquet exponents'
+        largest real part), one per speed.
     chunk_points : int
         Points per vectorised eigenvalue call (memory bound).
 
@@ -686,14 +845,15 @@ def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | N
     Raises
     ------
     FloquetRequired
-        When some rotor needs Floquet analysis and no ``floquet`` is available.
+        When some rotor needs Floquet analysis and ``floquet=False``.
 
     Notes
     -----
     The roots are those of eq. 31 (``n >= 3``), eq. 32 with its mirror
     (isotropic pylon) or eqs. 33/38 (``n = 1, 2``, rotating frame; the growth
-    rate is the same in either frame), computed as in
-    :meth:`coleman.polynomial.CharacteristicPolynomial.roots`.
+    rate is the same in either frame).  ``method="eigvals"`` computes them as
+    :meth:`coleman.polynomial.CharacteristicPolynomial.roots` does;
+    ``"bairstow"`` as described in the module notes.
 
     Examples
     --------
@@ -710,19 +870,7 @@ def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | N
     if constant.size:
         growth[constant] = growth_rates(batch.take(constant), om[constant], method=method, chunk_points=chunk_points)
     if np.any(fl):
-        fn = floquet if floquet is not None else _default_floquet()
         idx = np.flatnonzero(fl)
-        if fn is None:
-            r = batch.row(int(idx[0]))
-            raise FloquetRequired(
-                f"{idx.size} rotor(s) have 1 or 2 blades on an anisotropic pylon (first: index {int(idx[0])}, "
-                f"blades={r['blades']}, s={r['s']:g}, mu={r['mu']:g}, lambda_x={r['lambda_x']:g}, "
-                f"lambda_y={r['lambda_y']:g}); their coefficients are periodic and Floquet analysis is needed "
-                "(pass floquet=...; coleman.floquet is not available)")
-        for i in idx:
-            g = np.asarray(fn(batch.row(int(i)), np.array(om[i])), dtype=float)
-            if g.shape != (om.shape[1],):
-                raise ValueError(f"floquet returned shape {g.shape}, expected ({om.shape[1]},)")
-            growth[i] = g
+        growth[idx] = _floquet_growth(batch.take(idx), om[idx], floquet)
     tol = batch.tolerance
     return BatchStability(batch, np.array(om), growth, growth > tol[:, None], tol, fl)

@@ -92,8 +92,10 @@ def test_worked_example_verdicts_follow_the_reports_range():
 
 def test_one_or_two_blades_on_anisotropic_pylon_need_floquet():
     params = {"A1": [0.07, 0.07], "A2": 0.22, "A3": 0.1, "s": [1.0, 2.0], "blades": [4, 2]}
-    with pytest.raises(FloquetRequired, match="index 1"):
-        stability(params, [1.0, 2.0])
+    with pytest.raises(FloquetRequired, match="blades=2"):
+        stability(params, [1.0, 2.0], floquet=False)
+    with pytest.raises(ParameterError, match="floquet"):
+        stability(params, [1.0, 2.0], floquet="yes")
 
 
 def test_floquet_rows_are_routed_to_the_floquet_callable():
