@@ -45,14 +45,17 @@ from ..errors import ColemanError, ParameterError
 from .model import BladedRotor
 
 __all__ = ["Simulation", "simulate", "initial_state", "MAX_REVOLUTIONS", "MAX_SAMPLES", "MAX_EVALUATIONS",
+           "MAX_EVALUATIONS_PER_REV",
            "DEFAULT_LAG"]
 
 MAX_REVOLUTIONS = 2000
 """Longest simulation, in rotor revolutions."""
 MAX_SAMPLES = 400_000
 """Most output samples (``samples_per_rev`` times revolutions)."""
-MAX_EVALUATIONS = 3_000_000
+MAX_EVALUATIONS = 1_000_000
 """Most right-hand-side evaluations before the integration is abandoned."""
+MAX_EVALUATIONS_PER_REV = 20_000
+"""Most right-hand-side evaluations per revolution (a smooth response needs a few hundred)."""
 DEFAULT_LAG = math.radians(1.0)
 """Default disturbance: blade 0 lagged by 1 degree, everything else at rest."""
 
@@ -460,14 +463,17 @@ def simulate(rotor: BladedRotor, omega: float, duration: float, *, initial=None,
               np.max(np.abs(vel[:2])) / bmean)
     qscale = np.r_[bmean * ang, bmean * ang, np.full(rotor.n, ang)]
     fscale = max(omega, rotor.reference_frequency)
-    atol = rtol * 1e-8 * np.r_[qscale, qscale * fscale]
+    # floor: rounding of the O(1) terms (a balanced rotor's centrifugal forces cancel only to rounding)
+    floor = 1e-15 * np.r_[bmean, bmean, np.ones(rotor.n)]
+    atol = np.maximum(rtol * 1e-8 * np.r_[qscale, qscale * fscale], np.r_[floor, floor * fscale])
 
     rhs = (_linear_rhs if linear else _nonlinear_rhs)(rotor, omega)
     calls = [0]
+    budget = min(MAX_EVALUATIONS, int(MAX_EVALUATIONS_PER_REV * max(revs, 1.0)))
 
     def counted(t, z):
         calls[0] += 1
-        if calls[0] > MAX_EVALUATIONS:
+        if calls[0] > budget:
             raise _TooMuchWork
         return rhs(t, z)
 
@@ -478,8 +484,9 @@ def simulate(rotor: BladedRotor, omega: float, duration: float, *, initial=None,
         try:
             sol = solve_ivp(counted, (0.0, t_eval[-1]), x0, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
         except _TooMuchWork:
-            raise ParameterError("duration", duration, f"needs more than {MAX_EVALUATIONS} right-hand-side "
-                                 "evaluations; shorten it or loosen rtol") from None
+            raise ParameterError("duration", duration, f"needs more than {budget} right-hand-side evaluations "
+                                 f"(limits: {MAX_EVALUATIONS_PER_REV} per revolution, {MAX_EVALUATIONS} in all); "
+                                 "shorten it or loosen rtol") from None
         except FloatingPointError:
             raise ParameterError("duration", duration, "the response overflows (grows without bound); "
                                  "shorten the duration") from None
