@@ -166,6 +166,9 @@ def build_parser() -> argparse.ArgumentParser:
     add_design_parser(sub)
     add_identify_parser(sub)
     add_sweep_parser(sub)
+    from .cli_floquet import add_floquet_parsers
+
+    add_floquet_parsers(sub)
     return ap
 
 
