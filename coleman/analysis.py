@@ -24,10 +24,17 @@ from .subgrid import subgrid_speeds
 from .tracking import track_roots
 
 __all__ = ["stability", "whirl_speeds", "critical_speeds", "unstable_ranges_on_grid", "check_speed_range",
-           "MAX_POINTS"]
+           "MAX_POINTS", "MAX_OMEGA"]
 
 MAX_POINTS = 100_000
 """Largest speed grid a caller may request (bounds the work of one call)."""
+
+MAX_OMEGA = 1000.0
+"""Largest speed accepted, in units of ``w_r`` (bounds the work and the rounding of one call).
+
+Rotors run at a few ``w_r``; eq. 31's coefficients grow like ``omega^8``, and
+far beyond this their rounding is reported as spurious instability (and at
+``1e77`` they overflow)."""
 
 
 def check_speed_range(omega_min: float, omega_max: float, points: int, *, min_points: int = 10,
@@ -37,7 +44,7 @@ def check_speed_range(omega_min: float, omega_max: float, points: int, *, min_po
     Parameters
     ----------
     omega_min, omega_max : float
-        Speeds in units of ``w_r``, finite, ``0 <= omega_min < omega_max``.
+        Speeds in units of ``w_r``, ``0 <= omega_min < omega_max <= MAX_OMEGA``.
     points : int
         Grid size, ``min_points <= points <= max_points``.
     min_points, max_points : int
@@ -46,6 +53,8 @@ def check_speed_range(omega_min: float, omega_max: float, points: int, *, min_po
     for name, v in (("omega_min", omega_min), ("omega_max", omega_max)):
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
             raise ParameterError(name, v, "must be a finite number >= 0")
+        if v > MAX_OMEGA:
+            raise ParameterError(name, v, f"must be <= {MAX_OMEGA:g} (speeds in units of w_r)")
     if omega_max <= omega_min:
         raise ParameterError("omega_max", omega_max, f"must be > omega_min = {omega_min:g}")
     if isinstance(points, bool) or not isinstance(points, int) or not min_points <= points <= max_points:

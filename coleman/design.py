@@ -25,8 +25,8 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .analysis import critical_speeds
-from .errors import ParameterError
-from .rotor import Rotor
+from .errors import ParameterError, check_count
+from .rotor import MAX_PARAMETER, Rotor
 
 __all__ = [
     "Interval",
@@ -200,8 +200,7 @@ def keep_out(rotor, parameter: str, bounds, operating_range, *, samples: int = 6
         raise ParameterError("bounds", bounds, "must be two numbers (lo, hi)") from None
     if not (math.isfinite(b0) and math.isfinite(b1) and b0 < b1):
         raise ParameterError("bounds", bounds, "must be finite with lo < hi")
-    if not 5 <= samples <= 2000:
-        raise ParameterError("samples", samples, "must be in [5, 2000]")
+    samples = check_count("samples", samples, 5, 2000)
 
     def m(v: float) -> float:
         r, _ = make(v)
@@ -382,8 +381,8 @@ def min_damping(rotor, free: str = "lag", operating_range=(0.0, 3.0), *, limit: 
     operating_range : (lo, hi)
         Units of ``w_r`` (nondimensional rotor) or rad/s (physical rotor).
     limit : float
-        Largest damping ratio searched (scanned in 200 steps, then Brent's
-        method on the first stabilising crossing).
+        Largest damping ratio searched, in ``(0, 1e12]`` (scanned in 200
+        steps, then Brent's method on the first stabilising crossing).
 
     Notes
     -----
@@ -395,6 +394,8 @@ def min_damping(rotor, free: str = "lag", operating_range=(0.0, 3.0), *, limit: 
 
     if free not in _FREE:
         raise ParameterError("free", free, "must be 'lag' or 'pylon'")
+    if isinstance(limit, bool) or not isinstance(limit, (int, float)) or not 0 < limit <= MAX_PARAMETER:
+        raise ParameterError("limit", limit, f"must be a number in (0, {MAX_PARAMETER:g}]")
     phys = None
     if hasattr(rotor, "to_rotor"):
         phys, rotor = rotor, rotor.to_rotor()

@@ -7,19 +7,42 @@ line.
 
 from __future__ import annotations
 
-__all__ = ["ColemanError", "ParameterError", "ConfigError", "FloquetRequired"]
+import numbers
+
+__all__ = ["ColemanError", "ParameterError", "ConfigError", "FloquetRequired", "short_repr", "MAX_VALUE_REPR",
+           "check_count"]
 
 
 class ColemanError(Exception):
     """Base class of the package's errors."""
 
 
+MAX_VALUE_REPR = 100
+"""Longest echo of an offending value in a :class:`ParameterError` message (characters)."""
+
+
+def short_repr(value: object, limit: int = MAX_VALUE_REPR) -> str:
+    """``repr(value)``, cut to ``limit`` characters with the length noted (one line, bounded).
+
+    >>> short_repr("9" * 10_000).endswith("99... (10002 characters in all)")
+    True
+    """
+    text = repr(value)
+    if len(text) <= limit:
+        return text
+    return f"{text[: limit - 3]}... ({len(text)} characters in all)"
+
+
 class ParameterError(ColemanError, ValueError):
-    """A parameter value is invalid.  ``str(err)`` starts with the parameter's name."""
+    """A parameter value is invalid.  ``str(err)`` starts with the parameter's name.
+
+    The value is echoed by :func:`short_repr` (at most about
+    :data:`MAX_VALUE_REPR` characters); the full value stays in ``.value``.
+    """
 
     def __init__(self, name: str, value: object, reason: str):
         self.name, self.value, self.reason = name, value, reason
-        super().__init__(f"{name} = {value!r}: {reason}")
+        super().__init__(f"{name} = {short_repr(value)}: {reason}")
 
 
 class ConfigError(ColemanError, ValueError):
@@ -33,3 +56,17 @@ class FloquetRequired(ColemanError, NotImplementedError):
     (Mathieu-type equations); a constant-coefficient determinant does not
     exist and Floquet analysis is needed.
     """
+
+
+def check_count(name: str, value, lo: int, hi: int) -> int:
+    """Validate an integer count (grid points, samples) before any work is done.
+
+    Raises :class:`ParameterError` naming ``name`` unless ``value`` is an
+    integer (not a ``bool``) with ``lo <= value <= hi``.
+
+    >>> check_count("samples", 600, 10, 200_000)
+    600
+    """
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or not lo <= value <= hi:
+        raise ParameterError(name, value, f"must be an integer in [{lo}, {hi}]")
+    return int(value)

@@ -39,7 +39,7 @@ import numbers
 from dataclasses import dataclass, fields
 
 from .errors import ParameterError
-from .rotor import Rotor
+from .rotor import MAX_W_R, Rotor
 
 __all__ = ["PhysicalRotor"]
 
@@ -62,6 +62,52 @@ def _real(name: str, value, *, positive: bool = False, allow_inf: bool = False) 
     if v < 0 or (positive and v == 0):
         raise ParameterError(name, value, "must be > 0" if positive else "must be >= 0")
     return v
+
+
+# the fields each derived quantity depends on (for naming the culprit of an overflow)
+_INERTIA = ("blade_mass", "blade_cg_offset", "blade_radius_of_gyration", "blade_inertia")
+_WR = ("stiffness_x", "pylon_mass_x", "blade_mass")
+_DEPENDS = {
+    "w_r": _WR,
+    "A1": ("hinge_offset",) + _INERTIA,
+    "A2": ("lag_spring",) + _INERTIA + _WR,
+    "A3": ("blades", "pylon_mass_x") + _INERTIA,
+    "s": ("stiffness_y", "stiffness_x"),
+    "mu": ("pylon_mass_y", "pylon_mass_x", "blade_mass"),
+    "lambda_x": ("damping_x",) + _WR,
+    "lambda_y": ("damping_y", "pylon_mass_y") + _WR,
+    "lambda_beta": ("lag_damper",) + _INERTIA + _WR,
+    "lambda_a": ("shaft_damping",) + _WR,
+}
+
+
+class _named:
+    """Context manager: an overflow, underflow or out-of-bounds error while deriving ``quantity`` becomes
+    a :class:`ParameterError` naming the field it depends on that is furthest from 1 in magnitude."""
+
+    def __init__(self, rotor: "PhysicalRotor", quantity: str | None):
+        self.rotor, self.quantity = rotor, quantity
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, err, tb):
+        if kind is None:
+            return False
+        if isinstance(err, ParameterError):  # from Rotor: a nondimensional parameter out of bounds
+            quantity, reason = err.name, f"gives {err.name} = {err.value!r}, which {err.reason}"
+        elif isinstance(err, ArithmeticError):
+            quantity, reason = self.quantity, str(err)
+        else:
+            return False
+        keys = _DEPENDS.get(quantity, tuple(_DEPENDS["A2"]))
+
+        def extremity(key):
+            v = getattr(self.rotor, key)
+            return abs(math.log10(abs(v))) if isinstance(v, (int, float)) and 0 < abs(v) < math.inf else -1.0
+
+        key = max(keys, key=extremity)
+        raise ParameterError(key, getattr(self.rotor, key), reason) from None
 
 
 def _scale_factor(name: str, value) -> float:
@@ -123,7 +169,11 @@ class PhysicalRotor:
             setf("blade_radius_of_gyration", _real("blade_radius_of_gyration", r))
         else:
             i = _real("blade_inertia", inertia, positive=True)
-            i_min = self.blade_mass * self.blade_cg_offset**2
+            i_min = self.blade_mass * (self.blade_cg_offset * self.blade_cg_offset)  # inf, never OverflowError
+            if math.isinf(i_min):
+                key = "blade_mass" if self.blade_mass >= self.blade_cg_offset else "blade_cg_offset"
+                raise ParameterError(key, getattr(self, key), "blade_mass * blade_cg_offset^2 overflows "
+                                     "the floating-point range")
             if i < i_min * (1.0 - _INERTIA_RTOL):
                 raise ParameterError(
                     "blade_inertia", inertia,
@@ -138,14 +188,16 @@ class PhysicalRotor:
         """Blade inertia about the lag hinge, ``I = m_b (b^2 + r^2)`` [kg m^2]."""
         if self.blade_inertia is not None:
             return self.blade_inertia
-        return self.blade_mass * (self.blade_cg_offset**2 + self.blade_radius_of_gyration**2)
+        b, r = self.blade_cg_offset, self.blade_radius_of_gyration
+        return self.blade_mass * (b * b + r * r)  # float products: inf on overflow, never OverflowError
 
     @property
     def radius_of_gyration(self) -> float:
         """Blade radius of gyration about its own centre of mass, ``r`` [m]."""
         if self.blade_radius_of_gyration is not None:
             return self.blade_radius_of_gyration
-        return math.sqrt(max(0.0, self.blade_inertia / self.blade_mass - self.blade_cg_offset**2))
+        b = self.blade_cg_offset
+        return math.sqrt(max(0.0, self.blade_inertia / self.blade_mass - b * b))
 
     @property
     def total_mass_x(self) -> float:
@@ -172,26 +224,46 @@ class PhysicalRotor:
         ``lambda_beta = B_beta / (I w_r)``, ``lambda_a = B_a / (M_x w_r)``,
         with ``w_r`` carried along in rad/s.
 
+        The ratios are formed from ``h^2 = I / m_b = b^2 + r^2`` so that no
+        intermediate overflows where the result is representable.  Values that
+        overflow or underflow anyway (``w_r = 0`` or ``inf``, a parameter beyond
+        :data:`coleman.rotor.MAX_PARAMETER`) raise
+        :class:`~coleman.errors.ParameterError` naming the field of this rotor
+        that is furthest from 1 in magnitude among those the quantity depends on.
+
         Raises :class:`~coleman.errors.FloquetRequired` (from ``Rotor``) for one
         or two blades on an anisotropic pylon.
         """
         n, mb, a, b = self.blades, self.blade_mass, self.hinge_offset, self.blade_cg_offset
-        inertia = self.inertia
         mx, my = self.total_mass_x, self.total_mass_y
-        wr = self.reference_frequency
-        return Rotor(
-            A1=mb * a * b / inertia,
-            A2=self.lag_spring / (inertia * wr**2),
-            A3=n * mb**2 * b**2 / (2.0 * mx * inertia),
-            s=self.stiffness_y / self.stiffness_x,
-            mu=my / mx,
-            lambda_x=self.damping_x / (mx * wr),
-            lambda_y=self.damping_y / (my * wr),
-            lambda_beta=self.lag_damper / (inertia * wr),
-            lambda_a=self.shaft_damping / (mx * wr),
-            blades=n,
-            w_r=wr,
-        )
+        with _named(self, "w_r"):
+            wr = self.reference_frequency
+            if not 0.0 < wr <= MAX_W_R:
+                raise ArithmeticError(f"w_r = sqrt(K_x / M_x) = {wr:.3g} rad/s is out of (0, {MAX_W_R:g}]")
+        with _named(self, "A1"):
+            h = math.sqrt(self.blade_inertia / mb) if self.blade_inertia is not None \
+                else math.hypot(b, self.blade_radius_of_gyration)  # h^2 = I / m_b
+            if not 0.0 < h < math.inf:
+                raise ArithmeticError(f"I / m_b = {h * h:.3g} m^2 is out of the floating-point range")
+            bh = b / h
+            params = dict(
+                A1=(a / h) * bh,
+                A2=(self.lag_spring / mb) / (h * wr) / (h * wr),
+                A3=0.5 * n * (mb / mx) * bh * bh,
+                s=self.stiffness_y / self.stiffness_x,
+                mu=my / mx,
+                lambda_x=self.damping_x / mx / wr,
+                lambda_y=self.damping_y / my / wr,
+                lambda_beta=(self.lag_damper / mb) / h / (h * wr),
+                lambda_a=self.shaft_damping / mx / wr,
+            )
+        for name, value in params.items():
+            with _named(self, name):
+                if math.isnan(value) or (math.isinf(value) and name != "s") or \
+                        (name == "s" and math.isinf(value) and not math.isinf(self.stiffness_y)):
+                    raise ArithmeticError(f"{name} = {value:.3g} is out of the floating-point range")
+        with _named(self, None):
+            return Rotor(**params, blades=n, w_r=wr)
 
     def to_dict(self) -> dict:
         """SI floats keyed by field name; ``stiffness_y = inf`` is written ``"inf"``.

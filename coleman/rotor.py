@@ -26,19 +26,35 @@ from dataclasses import asdict, dataclass, replace
 
 from .errors import FloquetRequired, ParameterError
 
-__all__ = ["Rotor"]
+__all__ = ["Rotor", "MAX_PARAMETER", "MAX_W_R"]
+
+MAX_PARAMETER = 1e12
+"""Largest ``A1``, ``A2``, ``mu``, damping ratio and finite ``s`` accepted (documented bound).
+
+Eq. 31's coefficients are products of up to four of them, so beyond this they
+lose the digits the roots need and, near ``1e77``, overflow; ``s = inf`` is
+the exact rigid limit."""
+
+MAX_W_R = 1e150
+"""Largest reference frequency ``w_r`` [rad/s] accepted: speeds in rpm stay finite."""
 
 
-def _finite(name: str, value: float, *, lo: float = 0.0, allow_inf: bool = False, strict: bool = False) -> float:
+def _finite(name: str, value: float, *, lo: float = 0.0, allow_inf: bool = False, strict: bool = False,
+            hi: float = MAX_PARAMETER) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ParameterError(name, value, "must be a real number")
-    v = float(value)
+    try:
+        v = float(value)
+    except OverflowError:  # an int beyond the float range
+        raise ParameterError(name, value, "is out of the floating-point range") from None
     if math.isnan(v):
         raise ParameterError(name, value, "must not be NaN")
     if math.isinf(v) and not (allow_inf and v > 0):
         raise ParameterError(name, value, "must be finite")
     if v < lo or (strict and v == lo):
         raise ParameterError(name, value, f"must be {'>' if strict else '>='} {lo:g}")
+    if hi < v < math.inf:
+        raise ParameterError(name, value, f"must be <= {hi:g}" + (" (or inf)" if allow_inf else ""))
     return v
 
 
@@ -65,7 +81,13 @@ class Rotor:
         rotating frame (eq. 33, 38).
     w_r : float or None
         Reference frequency ``sqrt(K_x / M_x)`` in rad/s, when known; used only
-        to report speeds in rad/s, Hz and rpm.
+        to report speeds in rad/s, Hz and rpm.  At most :data:`MAX_W_R`.
+
+    Notes
+    -----
+    ``A1``, ``A2``, ``mu``, the damping ratios and a finite ``s`` are at most
+    :data:`MAX_PARAMETER` (``1e12``); larger values raise
+    :class:`~coleman.errors.ParameterError` naming the parameter.
     """
 
     A1: float
@@ -100,7 +122,7 @@ class Rotor:
             raise ParameterError("blades", self.blades, "must be >= 1")
         object.__setattr__(self, "blades", n)
         if self.w_r is not None:
-            object.__setattr__(self, "w_r", _finite("w_r", self.w_r, strict=True))
+            object.__setattr__(self, "w_r", _finite("w_r", self.w_r, strict=True, hi=MAX_W_R))
         if n < 3 and not self.isotropic:
             raise FloquetRequired(
                 f"blades = {n} on an anisotropic pylon (s={self.s:g}, mu={self.mu:g}, "

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._generated import polynomials as gen
-from .errors import ParameterError
+from .errors import ParameterError, check_count
 from .curves import adaptive_points, join_segments, link_points
 from .polynomial import batched_roots
 
@@ -228,8 +228,7 @@ def stability_chart(s: float, A3_values=REPORT_A3, *, x_max: float = 5.0, y_max:
     for a3 in A3_values:
         if not 0 < a3 < 0.5:
             raise ParameterError("A3", a3, "chart contours need 0 < A3 < 0.5")
-    if not (10 <= samples <= 200_000):
-        raise ParameterError("samples", samples, "must be in [10, 200000]")
+    samples = check_count("samples", samples, 10, 200_000)
     w_max = 2.0 + math.sqrt(x_max) + math.sqrt(y_max)
     # the mirror root -w is a root too for s = inf and 0 (full eq. 31): w > 0 suffices there
     w = np.linspace(-w_max, w_max, 2 * samples) if case == "iso" else np.linspace(0, w_max, samples + 1)[1:]
@@ -273,13 +272,14 @@ def two_blade_chart(A3_values=REPORT_A3, *, x_max: float = 1.0, y_max: float = 5
     y_max : float
         Points with ``nu^2 > y_max`` are dropped.
     samples : int
-        Number of ``omega^2`` values.
+        Number of ``omega^2`` values, in ``[2, 1000000]``.
 
     Returns
     -------
     dict
         ``{A3: (omega_squared, nu_squared)}``, two ndarrays per contour.
     """
+    samples = check_count("samples", samples, 2, 1_000_000)
     X = np.linspace(0.0, x_max, samples, endpoint=False)
     out = {}
     for a3 in A3_values:

@@ -18,6 +18,7 @@ from __future__ import annotations
 import contextlib
 import datetime as dt
 import io
+import json
 import math
 import os
 import re
@@ -180,29 +181,40 @@ def test_zero_and_underflowing_masses_are_rejected_or_tiny(tmp_path, value):
 
 
 def test_huge_but_finite_numbers_that_stay_in_range_give_a_result(tmp_path):
-    kind, cfg = load_text(tmp_path, toml(stiffness_x="1e300", lag_spring='"1e300 N*m"', damping_x="1e300"))
+    """K_x = 1e300 N/m (w_r ~ 1e148 rad/s) with a lag spring and damper scaled to match: every
+    nondimensional parameter stays within coleman.rotor.MAX_PARAMETER, so the result is a rotor."""
+    kind, cfg = load_text(tmp_path, toml(stiffness_x="1e300", lag_spring='"1e300 N*m"', damping_x="1e150"))
     assert kind == "ok"
     rotor = cfg.rotor.to_rotor()
     assert rotor.w_r == pytest.approx(math.sqrt(1e300 / cfg.rotor.total_mass_x))
+    assert 0 < rotor.lambda_x < 1 and 0 < rotor.A2 < 10
 
 
-@pytest.mark.xfail(strict=True, raises=ArithmeticError, reason=(
-    "BUG: coleman/physical.py squares SI values with ** (to_rotor: 'mb**2', 'b**2'; inertia and "
-    "__post_init__: 'self.blade_cg_offset**2'), which raises OverflowError for values above ~1.3e154; "
-    "tiny values underflow to w_r = 0 and raise ZeroDivisionError.  Neither is a ColemanError, so "
-    "`coleman stability FILE` prints a traceback (exit 1).  Inputs: blade_mass = 1e308 (to_rotor), "
-    "blade_cg_offset = 1e200 with blade_inertia = 1e300 (OverflowError already in load_rotor), "
-    "stiffness_x = 5e-324 (ZeroDivisionError in to_rotor).  Expected: ParameterError naming the key, "
-    "or a result."))
-@pytest.mark.parametrize("overrides", [
-    dict(blade_mass="1e308"), dict(blade_mass='"1e305 t"'), dict(blade_radius_of_gyration="1e200"),
-    dict(blade_cg_offset="1e200", blade_radius_of_gyration=None, blade_inertia="1e300"),
-    dict(stiffness_x="5e-324"),
+def test_damping_beyond_the_nondimensional_bound_names_the_damper(tmp_path):
+    """damping_x = 1e300 N s/m on that rotor gives lambda_x ~ 1e148 > MAX_PARAMETER = 1e12."""
+    kind, cfg = load_text(tmp_path, toml(stiffness_x="1e300", damping_x="1e300"))
+    assert kind == "ok"
+    assert_error(outcome(cfg.rotor.to_rotor), ParameterError, r"^damping_x = 1e\+300: gives lambda_x = .*<= 1e\+12")
+
+
+@pytest.mark.parametrize("overrides, named", [
+    (dict(blade_mass="1e308"), "blade_mass"), (dict(blade_mass='"1e305 t"'), "blade_mass"),
+    (dict(blade_radius_of_gyration="1e200"), None),
+    (dict(blade_cg_offset="1e200", blade_radius_of_gyration=None, blade_inertia="1e300"), "blade_cg_offset"),
+    (dict(stiffness_x="5e-324"), "stiffness_x"),
 ], ids=["mass-1e308", "mass-1e305-t", "r-1e200", "b-1e200-inertia", "stiffness-5e-324"])
-def test_extreme_magnitudes_give_a_parameter_error_or_a_result(tmp_path, overrides):
+def test_extreme_magnitudes_give_a_parameter_error_or_a_result(tmp_path, overrides, named):
+    """Values near the float limits (squares above 1.3e154 overflow, K_x = 5e-324 makes w_r = 0)
+    give a ParameterError naming the key that was set, or (r = 1e200: A1, A3 ~ 1e-400 -> 0, a
+    representable rotor) a valid Rotor."""
     kind, cfg = load_text(tmp_path, toml(**overrides))
     if kind == "ok":
-        outcome(cfg.rotor.to_rotor)
+        kind, cfg = outcome(cfg.rotor.to_rotor)
+    if named is None:
+        assert kind == "ok" and all(math.isfinite(getattr(cfg, k)) for k in ("A1", "A2", "A3", "mu", "w_r")), cfg
+        assert cfg.w_r > 0
+    else:
+        assert_error((kind, cfg), ParameterError, rf"^{named} = ")
 
 
 @pytest.mark.parametrize("text", ["", "\n\n", "   \t\n", "# only a comment\n", "\r\n"])
@@ -250,15 +262,13 @@ def test_ten_megabyte_files_load_quickly(tmp_path):
     assert kind == "ok" and len(cfg.name) == 10_000_000
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "BUG: ParameterError echoes the whole offending value (errors.py: f'{name} = {value!r}: ...'), so a "
-    "10 MB string for blade_mass gives a 10 MB one-line error on stderr.  units.parse_quantity already "
-    "refuses strings over 200 characters, but the message repeats the value in full; it should be "
-    "truncated (e.g. to ~100 characters)."))
 def test_error_message_for_a_huge_value_is_short(tmp_path):
+    """ParameterError echoes at most ~100 characters of the value (errors.short_repr) and says how long
+    it was; the full value stays in .value."""
     err = assert_error(load_text(tmp_path, toml(blade_mass='"' + "9" * 10_000_000 + ' kg"')), ParameterError,
                        "^blade_mass")
-    assert len(str(err)) < 1000, len(str(err))
+    assert len(str(err)) < 300, len(str(err))
+    assert "(10000005 characters in all)" in str(err), str(err)[:300]
 
 
 @pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs os.mkfifo")
@@ -324,9 +334,9 @@ UNITS = ["kg", "g", "t", "lb", "m", "mm", "km", "ft", "in", "N/m", "kN/m", "lbf/
          "N*m/rad", "N*m", "N*m*s/rad", "ft*lbf*s/rad", "kg*m^2", "lb*ft**2", "rpm", "cpm", "Hz", "rad/s",
          "s^-1", "degC", "percent", "furlong", "kg^2", "1/kg", "m/s", "(kg)", "kg)", "__import__", "µg", "ｋｇ",
          "kg*m/s^2", "N*m/rad/s", "", "kg kg", "m^-1^2", "kg**-0", "eV", "c", "h", "pi*kg"]
-# |x| <= 1e150: larger magnitudes overflow in PhysicalRotor (see the xfail
+# the whole float range (squares that overflow are ParameterErrors now, see
 # test_extreme_magnitudes_give_a_parameter_error_or_a_result); infinities and NaN are kept.
-finite = st.floats(min_value=-1e150, max_value=1e150, allow_nan=False)
+finite = st.floats(allow_nan=False)
 numbers_ = st.one_of(st.integers(-10**6, 10**20), finite, st.sampled_from([math.nan, math.inf, -math.inf, 0.0,
                                                                             -0.0, 5e-324]))
 number_text = st.one_of(finite.map(repr), st.integers(-10**6, 10**6).map(str),
@@ -546,11 +556,6 @@ def test_sample_counts_out_of_range_are_rejected_at_once(fn, kwargs, pattern):
     assert_error(outcome(call, seconds=2), ParameterError, pattern)
 
 
-@pytest.mark.xfail(strict=True, raises=(TypeError, ValueError), reason=(
-    "BUG: sample counts are range-checked but not type-checked, and two_blade_chart is not checked at "
-    "all: stability_chart(1.0, samples=10.5) and keep_out(..., samples=5.5) raise TypeError from "
-    "np.linspace; two_blade_chart(samples=-1) raises numpy's ValueError, two_blade_chart(samples=10**10) "
-    "would try to allocate 80 GB.  Expected ParameterError naming samples."))
 @pytest.mark.parametrize("case", ["chart-10.5", "keep_out-5.5", "two_blade--1", "two_blade-1e10"])
 def test_non_integer_or_unbounded_sample_counts_are_parameter_errors(case):
     from coleman.design import keep_out
@@ -574,11 +579,11 @@ def test_non_integer_or_unbounded_sample_counts_are_parameter_errors(case):
 
         sc.np.linspace = guarded
         try:
-            assert_error(outcome(calls[case], seconds=2), ParameterError, "samples")
+            assert_error(outcome(calls[case], seconds=2), ParameterError, r"^samples = .*must be an integer")
         finally:
             sc.np.linspace = real
     else:
-        assert_error(outcome(calls[case], seconds=2), ParameterError, "samples")
+        assert_error(outcome(calls[case], seconds=2), ParameterError, r"^samples = .*must be an integer")
 
 
 @pytest.mark.parametrize("dpi", [19, 1201, 0, -150, True, 150.0, "150", None])
@@ -598,60 +603,49 @@ def test_cli_chart_limits(tmp_path, argv_tail):
     assert not (tmp_path / "c").exists()
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "BUG: omega_max has no upper bound (analysis._check_range only requires it finite).  At "
-    "omega_max = 1e300 the generated coefficients overflow and numpy raises LinAlgError ('Array must not "
-    "contain infs or NaNs', a ValueError, after RuntimeWarnings), not a ParameterError naming omega_max; "
-    "`coleman stability ... --omega-max 1e300` exits 2 but names no option and prints warnings.  Between, "
-    "rounding at large omega is reported as instability: omega_max = 1e8 gives 54 spurious ranges for "
-    "two blades (20 s), omega_max = 1e20 with s = 2 gives 853 ranges and takes 460 s (see the next test)."))
-@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # overflow on the way to the bug
-@pytest.mark.parametrize("omega_max", [1e300, 1e200])
+@pytest.mark.parametrize("omega_max", [1e300, 1e200, 1e8, 1000.5])
 def test_huge_omega_max_is_a_parameter_error(omega_max):
+    """omega_max is bounded by analysis.MAX_OMEGA = 1000 (beyond it eq. 31's rounding gave spurious
+    ranges, 54 of them at 1e8, and at 1e77 the coefficients overflow)."""
     assert_error(outcome(cm.stability, worked_example(), omega_max=omega_max, seconds=5), ParameterError,
-                 "^omega_max")
+                 "^omega_max = .*<= 1000")
 
 
-@pytest.mark.xfail(strict=True, raises=Timeout, reason=(
-    "BUG (see test_huge_omega_max_is_a_parameter_error): stability(worked_example(s=2), omega_max=1e20) "
-    "runs for ~460 s (853 spurious ranges, each refined) instead of being rejected or bounded."))
 def test_huge_omega_max_is_rejected_quickly():
-    outcome(cm.stability, worked_example(s=2.0), omega_max=1e20, seconds=3)
+    """stability(worked_example(s=2), omega_max=1e20) once ran ~460 s; now it is refused before any work."""
+    assert_error(outcome(cm.stability, worked_example(s=2.0), omega_max=1e20, seconds=3), ParameterError,
+                 "^omega_max")
+    for fn in (cm.analysis.critical_speeds, cm.whirl_speeds):
+        assert_error(outcome(fn, worked_example(), 1e20, seconds=3), ParameterError, "^omega_max")
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "BUG: Rotor accepts any finite A1, A2, lambda, s, but eq. 31's coefficients overflow for huge values: "
-    "stability(Rotor(A1=0.07, A2=1e308, A3=0.1)) raises numpy LinAlgError (not a ColemanError; also "
-    "A1=1e308, lambda_x=lambda_y=1e308, s=1e308).  In the CLI it becomes exit 2 with 'Array must not "
-    "contain infs or NaNs' -- naming no parameter -- plus RuntimeWarning lines on stderr."))
-@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # overflow on the way to the bug
 @pytest.mark.parametrize("changes", [dict(A2=1e308), dict(A1=1e308), dict(lambda_x=1e308, lambda_y=1e308),
-                                     dict(s=1e308)], ids=["A2", "A1", "lambda", "s"])
+                                     dict(s=1e308), dict(mu=1e13), dict(lambda_beta=1e13), dict(lambda_a=1e300)],
+                         ids=["A2", "A1", "lambda", "s", "mu", "lambda_beta", "lambda_a"])
 def test_huge_nondimensional_parameters_are_named(changes):
-    kind, res = outcome(cm.stability, worked_example(**changes), points=20, seconds=10)
-    if kind == "error":
-        assert isinstance(res, ParameterError) and res.name in changes, res
+    """Beyond rotor.MAX_PARAMETER = 1e12 (eq. 31's coefficients multiply up to four of them and overflowed
+    into numpy's LinAlgError), Rotor itself refuses the value, naming it."""
+    err = assert_error(outcome(worked_example, **changes), ParameterError, r"must be <= 1e\+12")
+    assert err.name in changes, err
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "BUG: w_r is only required finite and > 0; with w_r = 1e308 rad/s the rpm of every speed overflows to "
-    "inf and StabilityResult.to_json raises ValueError('Out of range float values are not JSON compliant'); "
-    "`coleman stability --A1 .07 --A2 .22 --A3 .1 --wr '1e308 rad/s' --json` exits 2 with that message, "
-    "which does not name --wr (the table output prints 'inf rpm')."))
+@pytest.mark.parametrize("changes", [dict(A2=1e12), dict(s=1e12), dict(lambda_x=1e12, lambda_y=1e12)],
+                         ids=["A2", "s", "lambda"])
+def test_nondimensional_parameters_at_the_bound_give_a_result(changes):
+    kind, res = outcome(cm.stability, worked_example(**changes), points=20, seconds=20)
+    assert kind == "ok" and all(math.isfinite(r.max_growth) for r in res.unstable_ranges), res
+
+
 def test_huge_reference_frequency_is_named_or_serialised():
-    kind, res = outcome(cm.stability, worked_example(w_r=1e308), points=20)
-    if kind == "ok":
-        res.to_json()
-    else:
-        assert res.name == "w_r"
+    """w_r is bounded by rotor.MAX_W_R = 1e150 rad/s (1e308 made every rpm inf and JSON fail); at the
+    bound, with omega <= MAX_OMEGA, every rpm is finite and the result serialises."""
+    assert_error(outcome(worked_example, w_r=1e308), ParameterError, r"^w_r = 1e\+308: must be <= 1e\+150")
+    kind, res = outcome(cm.stability, worked_example(w_r=1e150), points=20)
+    assert kind == "ok"
+    assert json.loads(res.to_json())
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "BUG: design.min_damping does not validate limit; limit = -1 fails inside the scan with "
-    "\"lambda_beta = np.float64(-0.0025): must be >= 0\", naming a parameter the caller did not give "
-    "(limit = nan gives 'lambda_beta = nan').  Expected ParameterError naming limit."))
-@pytest.mark.filterwarnings("ignore::RuntimeWarning")  # overflow on the way to the bug
-@pytest.mark.parametrize("limit", [-1.0, math.nan, math.inf])
+@pytest.mark.parametrize("limit", [-1.0, 0.0, math.nan, math.inf, 1e13, True, "5"])
 def test_min_damping_limit_is_validated(limit):
     from coleman.design import min_damping
 
@@ -672,7 +666,9 @@ MORE_EVALUATORS = {
     "yaml.load / unsafe_load": r"\byaml\.(unsafe_)?load\b",
     "shelve": r"\bshelve\b",
     "jsonpickle": r"\bjsonpickle\b",
-    "numpy.load / allow_pickle": r"\b(np|numpy)\.load\s*\(|allow_pickle",
+    # np.load(..., allow_pickle=False) cannot build objects (plain arrays only); anything else can
+    "numpy.load without allow_pickle=False": r"\b(np|numpy)\.load\s*\((?![^)\n]*allow_pickle\s*=\s*False)"
+                                             r"|allow_pickle\s*=\s*(?!False)",
     "pandas read_pickle": r"read_pickle",
     "os.system / os.popen": r"\bos\.(system|popen)\b",
     "shell=True": r"shell\s*=\s*True",
@@ -700,7 +696,8 @@ def test_the_extra_patterns_catch_what_they_describe(tmp_path):
     bad = ("x = compile(s, 'f', 'exec')\nm = __import__(name)\nimportlib.import_module(user)\n"
            "yaml.load(f)\nnp.load(f, allow_pickle=True)\nos.system(cmd)\nrun(cmd, shell=True)\n"
            "ureg.parse_expression(text)\nureg(text)\nQuantity('3 kg')\nast.literal_eval(t)\n")
-    ok = "re.compile(p)\nimportlib.import_module('json')\nureg.parse_units(u)\nureg.Quantity(number, units)\n"
+    ok = ("re.compile(p)\nimportlib.import_module('json')\nureg.parse_units(u)\nureg.Quantity(number, units)\n"
+          "np.load(path, allow_pickle=False)\n")
     hits = lambda text: [w for w, p in MORE_EVALUATORS.items() if re.search(p, text)]  # noqa: E731
     assert len(hits(bad)) >= 10, hits(bad)
     assert hits(ok) == [], hits(ok)
