@@ -333,8 +333,8 @@ METHODS = ("bairstow", "eigvals")
 """Root-finding methods of :func:`growth_rates` and :func:`stability` (see the module notes)."""
 
 _GEN = {_ISO: gen.isotropic, _ROT1: gen.rotating_1, _ROT2: gen.rotating_2}
-_TABLE_ROTORS = 1024  # rotors per omega_tables call (keeps its arrays small)
-_LANES = 2048  # tracked polynomials per vectorised step
+_TABLE_ROTORS = 4096  # rotors per omega_tables call and per march
+_LANES = 4096  # tracked polynomials per vectorised step
 _MIN_LANES = 256  # below this, rotors' speed grids are split into blocks (each block starts by eigenvalues)
 _VERDICT_POINTS = 8192  # points per Routh-Hurwitz call
 _ITERATIONS = 4  # Bairstow steps from the predicted factors (the last one is the error estimate)

@@ -9,7 +9,10 @@ import numpy as np
 import pytest
 
 from coleman import CharacteristicPolynomial, FloquetRequired, ParameterError, Rotor
-from coleman.batch import as_batch, stability
+from coleman import batch as batch_module
+from coleman.batch import as_batch, stability, verdicts
+from coleman.hurwitz import right_of
+from coleman.polyroots import accepted, factors_from_roots, refine
 from coleman.critical import growth_tolerance
 from coleman.models import worked_example
 
@@ -32,16 +35,82 @@ def _random_rotors(rng, count):
     return rotors
 
 
-def test_batch_equals_single_rotor_roots_on_random_sets():
+@pytest.mark.parametrize("method", ["bairstow", "eigvals"])
+def test_batch_equals_single_rotor_roots_on_random_sets(method):
     rng = np.random.default_rng(12)
     rotors = _random_rotors(rng, 150)
     om = np.sort(rng.uniform(0.0, 3.5, 37))
-    res = stability(rotors, om)
+    res = stability(rotors, om, method=method)
     for i, r in enumerate(rotors):
         ref = np.max(-CharacteristicPolynomial(r).roots(om).imag, axis=1)
         np.testing.assert_allclose(res.growth[i], ref, rtol=0, atol=1e-12, err_msg=str(r))
         np.testing.assert_array_equal(res.unstable[i], ref > growth_tolerance(r.damped))
     assert res.unstable.any() and not res.unstable.all()
+
+
+def test_bairstow_path_tracks_most_points(monkeypatch):
+    # the acceptance test above would pass vacuously if every point fell back to eigenvalues
+    calls = []
+    eig = batch_module._eig_points
+    monkeypatch.setattr(batch_module, "_eig_points", lambda a, q: calls.append(a.shape[1]) or eig(a, q))
+    rng = np.random.default_rng(12)
+    rotors = _random_rotors(rng, 150)
+    om = np.sort(rng.uniform(0.0, 3.5, 37))
+    stability(rotors, om)
+    assert sum(calls) < 0.25 * om.size * len(rotors)
+
+
+def test_few_rotors_many_unsorted_speeds_split_into_blocks():
+    rng = np.random.default_rng(8)
+    rotors = [r for r in _random_rotors(rng, 12) if r.blades >= 3][:3]
+    om = rng.permutation(np.linspace(0.05, 3.5, 700))
+    res = stability(rotors, om)
+    for i, r in enumerate(rotors):
+        ref = np.max(-CharacteristicPolynomial(r).roots(om).imag, axis=1)
+        np.testing.assert_allclose(res.growth[i], ref, rtol=0, atol=1e-12, err_msg=str(r))
+
+
+def test_verdicts_equal_single_rotor_verdicts_on_random_sets():
+    rng = np.random.default_rng(21)
+    rotors = _random_rotors(rng, 200)
+    om = np.sort(rng.uniform(0.0, 3.5, 41))
+    v = verdicts(rotors, om)
+    for i, r in enumerate(rotors):
+        ref = np.max(-CharacteristicPolynomial(r).roots(om).imag, axis=1) > growth_tolerance(r.damped)
+        np.testing.assert_array_equal(v[i], ref, err_msg=str(r))
+    assert v.any() and not v.all()
+    np.testing.assert_array_equal(verdicts(worked_example(), [1.0, 1.7]), [[False, True]])
+
+
+def test_routh_hurwitz_never_calls_a_root_on_the_axis_left():
+    rng = np.random.default_rng(4)
+    polys, top, planted = [], [], []
+    for _ in range(400):
+        r = rng.normal(-0.3, 0.4, 3) + 1j * rng.normal(0, 1.5, 3)
+        roots = np.concatenate([r, r.conj()])
+        planted.append(rng.random() < 0.3)
+        if planted[-1]:  # a pair exactly on Re = 0.01, or a real root there
+            roots[:2] = (0.01 + 0.7j, 0.01 - 0.7j) if rng.random() < 0.5 else (0.01, -1.0)
+        polys.append(np.poly(roots).real)
+        top.append(roots.real.max())
+    a, top, planted = np.array(polys).T, np.array(top), np.array(planted)
+    left, right = right_of(a, 0.01)
+    assert not np.any(left & (top >= 0.01 - 1e-12))
+    assert not np.any(right & (top <= 0.01 - 1e-9))
+    # clear answers when no root is near the axis (a root on it may leave the test unclear)
+    assert np.all(left[top < 0.01 - 1e-6]) and np.all(right[(top > 0.01 + 1e-6) & ~planted])
+    assert not np.any(left & right) and np.sum(top == 0.01) > 50
+
+
+def test_factorisation_with_a_repeated_factor_is_not_accepted():
+    r = np.array([[-0.1 + 1j, -0.1 - 1j, -0.3 + 2j, -0.3 - 2j, 0.2 + 3j, 0.2 - 3j]])
+    a = np.poly(r[0]).real[:, None]
+    u, v, _ = factors_from_roots(r)
+    steps = refine(a, u, v, None, 2)
+    assert accepted(u, v, None, *steps).all()
+    np.testing.assert_allclose(np.sort(-u[:, 0] / 2), [-0.3, -0.1, 0.2], atol=1e-14)
+    u[2], v[2] = u[0], v[0]  # two factors on the same root pair: the third pair is missing
+    assert not accepted(u, v, None, *refine(a, u, v, None, 2)).any()
 
 
 def test_per_rotor_speeds_and_mapping_input():
@@ -116,6 +185,25 @@ def test_floquet_rows_are_routed_to_the_floquet_callable():
     np.testing.assert_allclose(res.growth[1], floquet(as_batch(params).row(1), om), atol=1e-12)
 
 
+def test_default_floquet_path_matches_independent_reference():
+    import reference_floquet as rf
+
+    params = {"A1": 0.07, "A2": 0.22, "A3": 0.1, "s": [1.5, 0.6], "mu": [1.0, 1.2], "blades": [2, 2],
+              "lambda_beta": 0.02, "lambda_x": [0.0, 0.01], "lambda_y": [0.02, 0.0]}
+    om = np.array([0.8, 1.3])
+    res = stability(params, om)
+    assert res.floquet.tolist() == [True, True]
+    b = as_batch(params)
+    for i in range(2):
+        row = b.row(i)
+        blade = rf.from_nondimensional(row["A1"], row["A2"], row["A3"], s=row["s"], mu=row["mu"],
+                                       lambda_x=row["lambda_x"], lambda_y=row["lambda_y"],
+                                       lambda_beta=row["lambda_beta"], lambda_a=row["lambda_a"], n=row["blades"])
+        ref = [rf.max_growth(blade, w) for w in om]
+        np.testing.assert_allclose(res.growth[i], ref, rtol=0, atol=1e-7, err_msg=str(row))
+    np.testing.assert_array_equal(verdicts(params, om), res.unstable)
+
+
 @pytest.mark.parametrize(("params", "match"), [
     ({"A1": [0.1, 0.1], "A2": 0.2, "A3": [0.1, 0.6]}, r"A3\[1\]"),
     ({"A1": [0.1, -1.0], "A2": 0.2, "A3": 0.1}, r"A1\[1\]"),
@@ -127,6 +215,11 @@ def test_floquet_rows_are_routed_to_the_floquet_callable():
 def test_bad_parameters_are_named(params, match):
     with pytest.raises(ParameterError, match=match):
         stability(params, [1.0])
+
+
+def test_bad_method_is_named():
+    with pytest.raises(ParameterError, match="method"):
+        stability(worked_example(), [1.0], method="lapack")
 
 
 def test_bad_speeds_are_named():
