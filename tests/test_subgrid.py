@@ -1,0 +1,87 @@
+"""coleman.subgrid on its own: speeds between grid points where a range narrower than the grid lies.
+
+Constructed cases with a known narrow range: the undamped worked example with a tiny coupling
+``A3`` (a range between folds B and D of width ~3 sqrt(A3), Fig. 2), on a grid whose spacing is
+far larger than the range.  Each test uses a coarse grid and only the root solver, so it is fast.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from coleman import Rotor
+from coleman.critical import growth_rate, verdict_growth
+from coleman.polynomial import CharacteristicPolynomial
+from coleman.subgrid import match_roots, root_velocities, subgrid_speeds
+
+GRID = np.linspace(0.0, 3.0, 61)  # spacing 0.05
+
+
+def poly(**kw) -> CharacteristicPolynomial:
+    return CharacteristicPolynomial(Rotor(**{"A1": 0.07, "A2": 0.22, "A3": 0.1, "s": 1.0, **kw}))
+
+
+@pytest.mark.parametrize("a3", [1e-6, 1e-8, 1e-10])
+def test_a_range_narrower_than_the_grid_gets_a_speed_inside_it(a3):
+    """Undamped A3 << 1: the range near omega = 1.638734 is ~3 sqrt(A3) wide (3e-3 ... 3e-5), below the
+    grid spacing 0.05; no grid point is unstable, and a sub-grid speed is."""
+    p = poly(A3=a3)
+    assert np.all(verdict_growth(p, GRID) <= 0)
+    extra = subgrid_speeds(p, GRID)
+    assert np.all((extra > GRID[0]) & (extra < GRID[-1])) and np.all(np.diff(extra) > 0)
+    v = verdict_growth(p, extra)
+    inside = extra[v > 0]
+    assert inside.size and np.all(np.abs(inside - 1.638734) < 2 * np.sqrt(a3) + 1e-6), (extra, v)
+    # the speed found is near the range's growth peak, not just anywhere in it
+    dense = np.linspace(1.638734 - 3 * np.sqrt(a3), 1.638734 + 3 * np.sqrt(a3), 20001)
+    assert growth_rate(p, inside).max() >= 0.5 * growth_rate(p, dense).max()
+
+
+def test_a_smooth_growth_hump_between_grid_points_is_maximised():
+    """Damped worked example (lambda_x = 0.02, lambda_beta = 0.05): the growth peak of the self-excited
+    range lies between grid points; the hump speed returned has at least the growth of a dense search."""
+    p = poly(lambda_x=0.02, lambda_y=0.02, lambda_beta=0.05)
+    grid = np.linspace(0.0, 3.0, 31)
+    extra = subgrid_speeds(p, grid)
+    dense = np.linspace(1.5, 2.0, 5001)
+    assert growth_rate(p, extra).max() >= growth_rate(p, dense).max() - 1e-9
+
+
+def test_a_stable_rotor_gets_no_unstable_speed():
+    """No coupling (A3 = 0) and no damping: every root is real at every speed, so whatever sub-grid
+    speeds are proposed (crossing pairs), none is unstable."""
+    p = poly(A3=0.0)
+    extra = subgrid_speeds(p, GRID)
+    assert extra.size == 0 or np.all(verdict_growth(p, extra) <= 0)
+
+
+def test_degenerate_grids():
+    p = poly()
+    assert subgrid_speeds(p, np.array([1.0])).size == 0
+    assert np.all(verdict_growth(p, subgrid_speeds(p, np.array([0.0, 0.5]))) <= 0)
+
+
+def test_max_features_bounds_the_work():
+    p = poly(A3=1e-6, s=2.0, mu=1.5)
+    assert subgrid_speeds(p, GRID, max_features=1).size <= 3  # one pair: approach and model peak; one hump
+
+
+def test_root_velocities_match_finite_differences():
+    p = poly(lambda_x=0.01, lambda_y=0.01, lambda_beta=0.02)
+    om = np.array([0.7, 1.3, 2.4])
+    h = 1e-6
+    r = p.own_roots(om)
+    v = root_velocities(p, om, r)
+    nxt = p.own_roots(om + h)
+    perm = match_roots(nxt, r + v * h)
+    fd = (np.take_along_axis(nxt, perm, axis=1) - r) / h
+    np.testing.assert_allclose(v, fd, rtol=1e-4, atol=1e-6)
+
+
+def test_match_roots_is_a_permutation_even_when_nearest_is_ambiguous():
+    nxt = np.array([[0.0, 1.0, 2.0]])
+    pred = np.array([[0.9, 1.1, 1.9]])  # two predictions nearest to 1.0
+    perm = match_roots(nxt, pred)
+    assert sorted(perm[0]) == [0, 1, 2]
+    assert perm[0, 2] == 2
