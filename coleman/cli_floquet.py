@@ -82,8 +82,6 @@ def _speeds(args, cfg, rotor):
         hi = args.rpm_max * _RPM
     if not lo < hi:
         raise ColemanError(f"speed range {lo / _RPM:g} .. {hi / _RPM:g} rpm: the lower speed must be below the upper")
-    if args.points is not None and cfg.points is not None and args.points != cfg.points:
-        raise ColemanError(f"--points conflicts with points in {args.rotor_file}")
     points = next((p for p in (args.points, cfg.points) if p is not None), DEFAULT_POINTS)
     if not 3 <= points <= MAX_POINTS:
         raise ColemanError(f"points = {points}: must be between 3 and {MAX_POINTS}")
@@ -298,7 +296,8 @@ def add_floquet_parsers(sub) -> None:
                         description="Floquet exponents of the individual-blade equations against rotor speed, the "
                         "unstable ranges (ends by root-finding, in rpm) and, for [[blade]] overrides of the lag "
                         "damper/spring, Coleman's constant-coefficient estimate with the damper spread over all "
-                        "blades.  Speeds from --rpm-min/--rpm-max/--points, else the file's range/points, else "
+                        "blades.  Speeds from --rpm-min/--rpm-max/--points (each overrides the file), else the file's "
+                        "range/points, else "
                         f"0 .. {DEFAULT_SPEED_MAX:g} w_r with {DEFAULT_POINTS} points.")
     fl.add_argument("rotor_file", metavar="ROTOR.toml", help="rotor file, may have [[blade]] tables")
     fl.add_argument("--rpm-min", dest="rpm_min", type=_number("rpm-min"), help="lowest rotor speed [rpm]")
