@@ -9,7 +9,8 @@ with Floquet theory.
 
 from .exponents import METHODS, FloquetExponents, floquet_exponents
 from .model import Blade, BladedRotor
+from .simulate import Simulation, simulate
 from .sweep import FloquetRange, FloquetSweep, floquet_sweep, max_growth
 
 __all__ = ["Blade", "BladedRotor", "FloquetExponents", "floquet_exponents", "METHODS", "FloquetRange",
-           "FloquetSweep", "floquet_sweep", "max_growth"]
+           "FloquetSweep", "floquet_sweep", "max_growth", "Simulation", "simulate"]
