@@ -1,29 +1,35 @@
-"""Benchmark: :func:`coleman.batch.stability` against (a) the single-rotor API in a loop over points
-and (b) batched ``numpy.linalg.eigvals`` on the first-order state matrices.
+"""Benchmark: :func:`coleman.batch.stability` (the default Bairstow path) and :func:`coleman.batch.verdicts`
+(Routh-Hurwitz, no roots) against (a) the single-rotor API in a loop over points and (b) batched
+``numpy.linalg.eigvals`` on the first-order state matrices; also the old companion-eigenvalue path
+(``method="eigvals"``).
 
 Cases (random rotors, ``R`` rotors x ``S`` speeds):
 
-* ``aniso-damped``: ``n = 4``, anisotropic pylon, damped (eq. 31, degree 8, complex);
-* ``aniso-undamped``: the same without damping (real companion matrices);
-* ``iso-damped``: isotropic pylon (eq. 32, degree 4, complex).
+* ``aniso-damped``: ``n = 4``, anisotropic pylon, damped (eq. 31, degree 8);
+* ``aniso-undamped``: the same without damping;
+* ``iso-damped``: isotropic pylon (eq. 32, degree 4 complex; degree 8 real with its conjugate).
 
 (a) calls :func:`coleman.critical.growth_rate` once per rotor-speed point (a
 subset of points, the rate extrapolated).  (b) builds the 8x8 real state
 matrix of the multiblade equations ``[x, y, S, C]`` for every point
 (vectorised) and takes ``max Re(lambda)``; it also serves as an accuracy check
-(``max |difference|`` printed).  Single process, one thread for BLAS is
-recommended: ``OPENBLAS_NUM_THREADS=1 python benchmarks/bench_batch.py``.
+(``max |difference|`` printed, damped cases).  Times are CPU seconds of this
+process (``time.process_time``), so run with one BLAS thread:
+``OPENBLAS_NUM_THREADS=1 python benchmarks/bench_batch.py``.  The load average
+is printed: on a shared machine the ratios (same process, same moment) are
+more meaningful than the absolute rates.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import time
 
 import numpy as np
 
 from coleman import CharacteristicPolynomial, Rotor
-from coleman.batch import as_batch, stability
+from coleman.batch import as_batch, stability, verdicts
 from coleman.critical import growth_rate
 
 
@@ -65,6 +71,12 @@ def state_growth(p: dict, om: np.ndarray) -> np.ndarray:
     return np.max(np.linalg.eigvals(A).real, axis=-1)
 
 
+def _time(fn):
+    t = time.process_time()
+    out = fn()
+    return out, time.process_time() - t
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rotors", type=int, default=2000)
@@ -74,30 +86,32 @@ def main() -> None:
     rng = np.random.default_rng(0)
     om = np.linspace(0.0, 3.0, args.speeds)
     N = args.rotors * args.speeds
-    print(f"{args.rotors} rotors x {args.speeds} speeds = {N} points per case")
-    print(f"{'case':16s} {'batch pts/s':>12s} {'(a) loop pts/s':>15s} {'ratio':>7s} {'(b) state pts/s':>16s} "
-          f"{'ratio':>7s} {'max|batch-(b)|':>15s}")
+    print(f"{args.rotors} rotors x {args.speeds} speeds = {N} points per case; load average "
+          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}; rates in points per CPU second")
+    print(f"{'case':15s} {'bairstow':>9s} {'verdicts':>9s} {'eigvals':>9s} {'(a) loop':>9s} {'(b) state':>9s}"
+          f" {'B/(a)':>6s} {'B/(b)':>6s} {'V/(a)':>6s} {'V/(b)':>6s} {'|B-eig|':>8s} {'|B-(b)|':>8s} {'verdict':>7s}")
     for case in ("aniso-damped", "aniso-undamped", "iso-damped"):
         p = rotors(case, args.rotors, rng)
-        t = time.perf_counter()
-        res = stability(p, om)
-        t_batch = time.perf_counter() - t
+        res, t_b = _time(lambda: stability(p, om))
+        unst, t_v = _time(lambda: verdicts(p, om))
+        old, t_e = _time(lambda: stability(p, om, method="eigvals"))
         b = as_batch(p)
         n_loop = max(1, args.loop_points // args.speeds)
-        t = time.perf_counter()
-        loop = np.array([[growth_rate(CharacteristicPolynomial(Rotor(**b.row(i))), w)[0] for w in om]
-                         for i in range(n_loop)])
-        t_loop = (time.perf_counter() - t) / (n_loop * args.speeds)
-        assert np.array_equal(loop, res.growth[:n_loop])
-        t = time.perf_counter()
-        g_state = state_growth(p, om)
-        t_state = time.perf_counter() - t
-        err = np.max(np.abs(g_state - res.growth)) if case.endswith("-damped") else float("nan")
-        r_batch = N / t_batch
-        print(f"{case:16s} {r_batch:12.3g} {1 / t_loop:15.3g} {r_batch * t_loop:7.1f} {N / t_state:16.3g} "
-              f"{t_state / t_batch:7.2f} {err:15.2g}")
-    print("ratios: batch speed over each baseline's; (b)'s difference is shown for damped rotors only "
-          "(undamped double roots are accurate to ~1e-8 in either method)")
+        loop, t_a = _time(lambda: np.array([[growth_rate(CharacteristicPolynomial(Rotor(**b.row(i))), w)[0]
+                                             for w in om] for i in range(n_loop)]))
+        t_a *= N / (n_loop * args.speeds)
+        assert np.max(np.abs(loop - old.growth[:n_loop])[:, om > 0]) <= 1e-12  # same arithmetic, to rounding
+        g_state, t_s = _time(lambda: state_growth(p, om))
+        err_b = np.max(np.abs(res.growth - old.growth)[:, om > 0])  # omega = 0: double roots, ~1e-11 either way
+        err_s = np.max(np.abs(g_state - res.growth)) if case.endswith("-damped") else float("nan")
+        same = "same" if np.array_equal(unst, res.unstable) and np.array_equal(unst, old.unstable) else "DIFFER"
+        print(f"{case:15s} {N / t_b:9.3g} {N / t_v:9.3g} {N / t_e:9.3g} {N / t_a:9.3g} {N / t_s:9.3g}"
+              f" {t_a / t_b:6.0f} {t_s / t_b:6.1f} {t_a / t_v:6.0f} {t_s / t_v:6.1f} {err_b:8.1e} {err_s:8.1e}"
+              f" {same:>7s}")
+    print("B = stability (Bairstow growth rates), V = verdicts (Routh-Hurwitz); ratios are speed-ups over each "
+          "baseline; |B-eig|: largest growth difference from method='eigvals' (omega > 0); |B-(b)|: from the "
+          "state matrices (damped cases; undamped double roots are accurate to ~1e-8 in any method); verdict: "
+          "stability, verdicts and method='eigvals' agree at every point")
 
 
 if __name__ == "__main__":
