@@ -1,25 +1,40 @@
 """Stability of many rotors at many speeds in one vectorised call.
 
 The constant-coefficient cases (``n >= 3`` blades on any pylon; ``n = 1, 2``
-on an isotropic pylon) follow exactly the steps of
-:class:`~coleman.polynomial.CharacteristicPolynomial` for one rotor, but for
-all points at once and with no Python loop over points:
+on an isotropic pylon) use the characteristic polynomials of
+:mod:`coleman._generated.polynomials` (eq. 31 for ``n >= 3``; eq. 32 on an
+isotropic pylon; the rotating-frame determinants of eqs. 33 and 38 for
+``n = 1, 2``), combined in ``s`` and deflated of structural zero roots as
+:class:`~coleman.polynomial.CharacteristicPolynomial` does, for all points at
+once and with no Python loop over points.  Two root-finding methods
+(:data:`METHODS`):
 
-1. the generated coefficient functions of :mod:`coleman._generated.polynomials`
-   (eq. 31 for ``n >= 3``; eq. 32 on an isotropic pylon; the rotating-frame
-   determinants of eqs. 33 and 38 for ``n = 1, 2``) are evaluated on arrays of
-   parameters and speeds (they broadcast);
-2. ``D = D0 + s D1`` is combined as the single-rotor code does (exact at
-   ``s = 0`` and ``s = inf``, ``D1 + D0 / s`` for ``s > 1``), structural zero
-   roots are deflated and the leading coefficient divided out;
-3. the roots are the eigenvalues of stacked companion matrices (one
-   ``numpy.linalg.eigvals`` call per group of equal degree; real companion
-   matrices for undamped rotors, as for one rotor).
+``method="bairstow"`` (default)
+    1. per rotor, each coefficient as a polynomial in ``omega``
+       (:func:`coleman.omega_series.omega_tables`: the generated code run
+       once over a polynomial ring), so a point costs a short Horner scheme;
+    2. with ``lambda = i w`` the polynomial has real coefficients (eq. 31 and
+       the rotating-frame determinants alternate real and imaginary
+       coefficients; on an isotropic pylon eq. 32 is multiplied by its
+       conjugate, which has the conjugate roots and the same growth rates);
+    3. its quadratic factors are tracked along each rotor's sorted speeds:
+       extrapolated from the previous speeds, refined by Bairstow's method
+       (:func:`coleman.polyroots.refine`) and accepted only when converged to
+       ``d`` distinct roots (:func:`coleman.polyroots.accepted`); the first
+       speed, and any point that fails, is solved by companion eigenvalues.
+       ``g`` is the largest real part of the factors' roots.
+``method="eigvals"``
+    The single-rotor arithmetic: companion eigenvalues of the polynomial in
+    ``w`` at every point (one ``numpy.linalg.eigvals`` call per chunk).
 
-Because every step is the same elementwise arithmetic, the growth rates equal
-the single-rotor ones to rounding (in practice bit for bit).  Points are
-grouped by case (a handful of groups) and processed in chunks of bounded size,
-so memory stays modest.
+Both agree with the single-rotor path to ~1e-13 on random sets (the tests
+require 1e-12); at a double root (``omega = 0``, the ends of undamped
+unstable ranges) every method carries the conditioning error, ~1e-11.
+
+:func:`verdicts` gives the verdicts alone, without roots: a vectorised
+Routh-Hurwitz test (:func:`coleman.hurwitz.right_of`) of the real polynomial
+at ``Re lambda = tol``; points where it is unclear are decided by eigenvalues,
+never called stable.
 
 Growth rate and verdict: ``g = max(-Im w)`` in units of ``w_r`` (Coleman's
 convention, a motion ``e^{i w t}`` grows when ``Im w < 0``); a point is
@@ -28,9 +43,10 @@ unstable when ``g > growth_tolerance(damped)``
 
 One or two blades on an anisotropic pylon have periodic coefficients and need
 Floquet analysis.  :func:`stability` never answers those with a
-constant-coefficient result: it passes them to ``floquet`` (a callable, see
-:func:`stability`), by default :func:`coleman.floquet.max_growth` when that
-module exists, and otherwise raises :class:`~coleman.errors.FloquetRequired`.
+constant-coefficient result: by default it computes their growth rates with
+:func:`floquet_growth` (:mod:`coleman.floquet`, one rotor at a time, chunks of
+speeds); ``floquet=False`` raises :class:`~coleman.errors.FloquetRequired`
+instead, and a callable replaces the Floquet routine.
 """
 
 from __future__ import annotations
@@ -50,7 +66,7 @@ from .polyroots import accepted, companion_roots, factors_from_roots, match_fact
 from .rotor import Rotor
 
 __all__ = ["PARAMETERS", "RotorBatch", "BatchStability", "as_batch", "stability", "growth_rates", "verdicts",
-           "METHODS", "CHUNK_POINTS"]
+           "floquet_growth", "METHODS", "CHUNK_POINTS", "FLOQUET_SPEEDS"]
 
 PARAMETERS = ("A1", "A2", "A3", "s", "mu", "lambda_x", "lambda_y", "lambda_beta", "lambda_a", "blades")
 """Fields of a :class:`RotorBatch`, the nondimensional parameters of :class:`~coleman.rotor.Rotor`."""

@@ -198,6 +198,17 @@ def accepted(u: np.ndarray, v: np.ndarray, t: np.ndarray | None, du: np.ndarray,
     ``(rho_f rho_g)**2``, and so does ``|Q_f(-t)| / rho_f**2`` for the linear
     factor.  Each factor then divides the polynomial (to the step) and the
     ``d`` roots are distinct, so they are all its roots.  NaN fails.
+
+    Parameters
+    ----------
+    u, v : ndarray, shape (F, M)
+        Quadratic factors ``lambda**2 + u lambda + v``.
+    t : ndarray, shape (M,), or None
+        Linear factor ``lambda + t``.
+    du, dv : ndarray, shape (F, M)
+        Last steps of :func:`refine`.
+    dt : ndarray, shape (M,), or None
+        Last step of the linear factor.
     """
     with np.errstate(all="ignore"):
         rho = np.maximum(np.abs(u), np.sqrt(np.abs(v)))
@@ -215,7 +226,15 @@ def accepted(u: np.ndarray, v: np.ndarray, t: np.ndarray | None, du: np.ndarray,
 
 
 def max_real_part(u: np.ndarray, v: np.ndarray, t: np.ndarray | None) -> np.ndarray:
-    """Largest real part of the roots of the factors, shape ``(M,)``."""
+    """Largest real part of the roots of the factors, shape ``(M,)``.
+
+    Parameters
+    ----------
+    u, v : ndarray, shape (F, M)
+        Quadratic factors ``lambda**2 + u lambda + v``.
+    t : ndarray, shape (M,), or None
+        Linear factor ``lambda + t``.
+    """
     with np.errstate(invalid="ignore"):
         disc = u * u - 4.0 * v
         sq = np.sqrt(np.maximum(disc, 0.0))
