@@ -392,6 +392,7 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
         raise FloquetRequired("growth_rates handles constant-coefficient rotors only")
     real = ~batch.damped
     params = {k: getattr(batch, k) for k in PARAMETERS if k != "blades"}
+    tracked: dict = {}  # polynomials of equal shape are marched together, whatever their case
     for pth in np.unique(path):
         for sk in np.unique(skind[path == pth]):
             sel = np.flatnonzero((path == pth) & (skind == sk))
@@ -400,12 +401,22 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
                 if method == "bairstow":
                     rows = sel[defl == k]
                     for a in range(0, rows.size, _TABLE_ROTORS):
-                        _track_rows(out, omega, rows[a:a + _TABLE_ROTORS], int(pth), int(sk), int(k), params)
+                        r = rows[a:a + _TABLE_ROTORS]
+                        T, q, even = _tables(int(pth), int(sk), int(k), {n: v[r] for n, v in params.items()})
+                        key = (T.shape[1:], even, None if q is None else q.shape[1:])
+                        tracked.setdefault(key, []).append((r, T, q))
                     continue
                 for rl in (False, True):
                     rows = sel[(defl == k) & (real[sel] == rl)]
                     if rows.size:
                         _fill(out, omega, rows, int(pth), int(sk), int(k), rl, params, chunk_points)
+    for (_, even, _), parts in tracked.items():
+        rows = np.concatenate([p[0] for p in parts])
+        T = np.concatenate([p[1] for p in parts])
+        q = None if parts[0][2] is None else np.concatenate([p[2] for p in parts])
+        for a in range(0, rows.size, _TABLE_ROTORS):
+            sl = slice(a, a + _TABLE_ROTORS)
+            _track_rows(out, omega, rows[sl], T[sl], None if q is None else q[sl], even)
     return out
 
 
@@ -485,9 +496,8 @@ def _eig_points(a: np.ndarray, q: np.ndarray | None):
     return np.max(rho.real, axis=1), (-2.0 * rho.real).T.copy(), (rho.real**2 + rho.imag**2).T.copy(), None
 
 
-def _track_rows(out, omega, rows, path, skind, k, params) -> None:
-    """Growth rates of ``rows`` at all their speeds by tracked Bairstow factors (eigenvalues where needed)."""
-    T, q, even = _tables(path, skind, k, {n: v[rows] for n, v in params.items()})
+def _track_rows(out, omega, rows, T, q, even) -> None:
+    """Growth rates of ``rows`` (tables ``T``, ``q`` of :func:`_tables`) by tracked Bairstow factors."""
     S = omega.shape[1]
     nr = rows.size
     order = np.argsort(omega[rows], axis=1, kind="stable")
