@@ -888,6 +888,8 @@ def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | b
     >>> res.unstable.tolist()
     [[False, True, False]]
     """
+    if method not in METHODS:
+        raise ParameterError("method", method, f"must be one of {METHODS}")
     batch = as_batch(params)
     om = _speeds(speeds, len(batch))
     fl = batch.floquet
