@@ -163,10 +163,9 @@ def _floquet(args) -> int:
 
         fig = Figure(figsize=(8, 6.5), layout="constrained")
         axes = fig.subplots(2, 1, sharex=True)
-        # the sweep plot scales frequencies *and* growth rates by speed_scale (rad/s -> per minute / 2 pi)
         sweep.plot(axes, speed_scale=1 / _RPM, speed_label="rotor speed [rpm]",
                    frequency_label=r"frequency Im $\lambda / 2\pi$ [cycles/min]",
-                   growth_label=r"growth rate Re $\lambda / 2\pi$ [1/min]")
+                   growth_label=r"growth rate Re $\lambda$ [1/s]")
         _save_figure(fig, plot_path)
         d["plot"] = str(plot_path)
     if args.json:

@@ -117,19 +117,49 @@ def _dissimilar(blades: int, index: int, **blade_changes):
 
 
 def one_damper_inoperative(blades: int = 4, index: int = 0):
-    """Hammond's rotor with ``blades`` blades (3, 4, 5, ...) and the lag damper of blade ``index`` removed."""
+    """Hammond's rotor with ``blades`` blades (3, 4, 5, ...) and the lag damper of blade ``index`` removed.
+
+    Parameters
+    ----------
+    blades : int
+        Number of equal, equally spaced blades.
+    index : int
+        Blade whose damper is inoperative.
+    """
     return _dissimilar(blades, index, lag_damper=0.0)
 
 
 def degraded_damper(k: float, blades: int = 4, index: int = 0):
-    """Hammond's rotor with the lag damping of blade ``index`` scaled by ``k`` (``0 <= k``)."""
+    """Hammond's rotor with the lag damping of blade ``index`` scaled by ``k``.
+
+    Parameters
+    ----------
+    k : float
+        Damper effectiveness, ``>= 0`` (0: inoperative, 1: nominal).
+    blades : int
+        Number of blades.
+    index : int
+        The degraded blade.
+    """
     from .floquet.model import _value
 
     return _dissimilar(blades, index, lag_damper=_value("k", k) * HAMMOND_1974["lag_damper"])
 
 
 def mistuned_lag_spring(lag_spring: float, blades: int = 4, index: int = 0, nominal: float = 0.0):
-    """Hammond's rotor with lag spring ``nominal`` on every blade but ``lag_spring`` on blade ``index`` [N m/rad]."""
+    """Hammond's rotor with a mistuned lag spring on one blade.
+
+    Parameters
+    ----------
+    lag_spring : float
+        Spring of blade ``index`` [N m/rad].
+    blades : int
+        Number of blades.
+    index : int
+        The mistuned blade.
+    nominal : float
+        Spring of the other blades [N m/rad] (Hammond's rotor has none).
+    """
     from .floquet import BladedRotor
 
     rotor = BladedRotor.from_physical(example_helicopter(blades=blades, lag_spring=nominal))
@@ -137,9 +167,19 @@ def mistuned_lag_spring(lag_spring: float, blades: int = 4, index: int = 0, nomi
 
 
 def two_blade_anisotropic(s: float = 2.0, mu: float = 1.0, **changes):
-    """Two blades on an anisotropic pylon (``s = K_y / K_x``), the worked example's other parameters.
+    """Two blades on an anisotropic pylon, with the worked example's other parameters.
 
     Nondimensional (``w_r = 1``); the report stops at this case (p. 22).
+
+    Parameters
+    ----------
+    s : float
+        Stiffness ratio ``K_y / K_x``.
+    mu : float
+        Mass ratio ``M_y / M_x``.
+    **changes
+        Other arguments of :meth:`coleman.floquet.BladedRotor.nondimensional`
+        (``A1``, ``lambda_beta``, ...).
     """
     from .floquet import BladedRotor
 

@@ -184,8 +184,9 @@ def plot_real_imaginary(curves, ax=None):
     return artists
 
 
-def floquet_sweep_plot(sweep, axes=None, *, speed_scale: float = 1.0, speed_label: str = r"rotor speed $\Omega$",
-                       frequency_label: str = r"frequency Im $\lambda$", growth_label: str = r"growth rate Re $\lambda$"):
+def floquet_sweep_plot(sweep, axes=None, *, speed_scale: float = 1.0, growth_scale: float = 1.0,
+                       speed_label: str = r"rotor speed $\Omega$", frequency_label: str = r"frequency Im $\lambda$",
+                       growth_label: str = r"growth rate Re $\lambda$"):
     """Floquet frequencies (physical branch) and growth rates against rotor speed.
 
     Every exponent is a point (Floquet branches are not tracked across
@@ -204,8 +205,8 @@ def floquet_sweep_plot(sweep, axes=None, *, speed_scale: float = 1.0, speed_labe
     ax_f.plot(om[keep & ~bad], lam.imag[keep & ~bad] * speed_scale, ".", ms=2.5, color="k")
     ax_f.plot(om[keep & bad], lam.imag[keep & bad] * speed_scale, ".", ms=3.5, color="tab:red")
     ax_f.plot(sweep.speeds * speed_scale, sweep.speeds * speed_scale, ":", color="0.5", lw=0.8)
-    ax_g.plot(om[~bad], lam.real[~bad] * speed_scale, ".", ms=2.5, color="k")
-    ax_g.plot(om[bad], lam.real[bad] * speed_scale, ".", ms=3.5, color="tab:red")
+    ax_g.plot(om[~bad], lam.real[~bad] * growth_scale, ".", ms=2.5, color="k")
+    ax_g.plot(om[bad], lam.real[bad] * growth_scale, ".", ms=3.5, color="tab:red")
     ax_g.axhline(0.0, color="0.6", lw=0.6)
     lo, hi = sweep.speeds[0], sweep.speeds[-1]
     for r in sweep.unstable_ranges:

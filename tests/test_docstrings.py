@@ -9,7 +9,11 @@ MODULES = ["coleman.analysis", "coleman.critical", "coleman.polynomial", "colema
            "coleman.rotor", "coleman.stability_chart", "coleman.real_imaginary", "coleman.damping",
            "coleman.design", "coleman.sensitivity", "coleman.identify", "coleman.config", "coleman.units",
            "coleman.physical", "coleman.fileio", "coleman.charts", "coleman.models", "coleman.curves",
-           "coleman.ground_check"]
+           "coleman.ground_check", "coleman.floquet.model", "coleman.floquet.exponents",
+           "coleman.floquet.sweep", "coleman.floquet.monodromy", "coleman.floquet.hill",
+           "coleman.floquet.branches", "coleman.floquet.design", "coleman.floquet.simulate",
+           "coleman.floquet.growth_estimate", "coleman.batch", "coleman.uncertainty", "coleman.worst_case",
+           "coleman.monte_carlo", "coleman.sweep"]
 
 
 def _public(mod):

@@ -14,6 +14,7 @@ Checks against things the Floquet code did not produce:
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -21,7 +22,7 @@ import pytest
 import reference_floquet as ref
 from coleman.errors import ParameterError
 from coleman.floquet import Blade, BladedRotor, floquet_exponents, floquet_sweep, max_growth
-from coleman.floquet.design import least_lag_damper, spread_damper_rotor
+from coleman.floquet.design import least_lag_damper, least_pylon_damping, spread_damper_rotor, worst_growth
 from coleman.floquet.hill import hill_exponents
 from coleman.floquet.monodromy import default_steps, expm_batched, monodromy, state_matrix
 from coleman.models import (HAMMOND_1974, example_helicopter, hammond_1974, mistuned_lag_spring, one_damper_inoperative,
@@ -229,20 +230,40 @@ def test_spread_damper_rotor_matches_the_constant_coefficient_analysis():
     assert abs(se[0].start.omega * p.reference_frequency - sw.unstable_ranges[0].start) < 1e-6
 
 
-@pytest.mark.slow
-def test_least_lag_damper_with_one_inoperative_against_the_spread_estimate():
-    """The least damper on the three working blades, and 0.99 / 1.01 of it either side of the boundary."""
-    speeds = np.linspace(15.0, 40.0, 26)
-    rotor = hammond_1974(inoperative=0)
-    res = least_lag_damper(rotor, speeds)
-    from coleman.floquet.design import _with_damper, worst_growth
+def test_least_pylon_damping_with_one_damper_inoperative_against_the_spread_estimate():
+    """Hammond's rotor: least factor on the pylon dampers, and 0.99 / 1.01 of it either side of the boundary.
 
-    assert worst_growth(_with_damper(rotor, 0.99 * res.lag_damper, res.working), speeds)[0] > 0
-    assert worst_growth(_with_damper(rotor, 1.01 * res.lag_damper, res.working), speeds)[0] < 0
-    all_on = least_lag_damper(hammond_1974(), speeds)
-    print(f"least lag damper: all four working {all_on.lag_damper:.1f}, one inoperative {res.lag_damper:.1f} "
-          f"on the other three (spread estimate {all_on.lag_damper * 4 / 3:.1f}) N m s/rad")
-    assert res.lag_damper > all_on.lag_damper * 4 / 3     # spreading is unconservative here too
+    Measured: all four lag dampers working 0.69, one inoperative 2.71, and the
+    constant-coefficient estimate (lost damper spread over all blades) 0.97:
+    the spread estimate under-predicts the pylon damping needed almost 3-fold.
+    """
+    speeds = np.linspace(15.0, 40.0, 11)
+    rotor = hammond_1974(inoperative=0)
+    res = least_pylon_damping(rotor, speeds)
+    spread = least_pylon_damping(spread_damper_rotor(rotor), speeds)
+    nominal = least_pylon_damping(hammond_1974(), speeds)
+    dense = np.linspace(15.0, 40.0, 101)
+    assert worst_growth(replace(rotor, damping_x=0.99 * res.value * rotor.damping_x,
+                                damping_y=0.99 * res.value * rotor.damping_y), dense)[0] > 0
+    assert worst_growth(replace(rotor, damping_x=1.01 * res.value * rotor.damping_x,
+                                damping_y=1.01 * res.value * rotor.damping_y), dense)[0] < 0
+    print(f"least pylon-damping factor: all working {nominal.value:.3f}, one inoperative {res.value:.3f}, "
+          f"spread estimate {spread.value:.3f}")
+    assert nominal.value < spread.value < res.value
+
+
+def test_no_lag_damper_on_the_other_blades_cures_one_inoperative():
+    """With blade 0's damper gone, more damping on blades 1-3 lowers the peak growth only to ~0.09 1/s."""
+    speeds = np.linspace(15.0, 40.0, 11)
+    with pytest.raises(ParameterError, match="does not stabilise"):
+        least_lag_damper(hammond_1974(inoperative=0), speeds)
+    # while with all four working, a lag damper does exist, and it is a real boundary
+    weak = replace(hammond_1974(), damping_x=0.5 * HAMMOND_1974["damping_x"], damping_y=0.5 * HAMMOND_1974["damping_y"])
+    res = least_lag_damper(weak, speeds)
+    dense = np.linspace(15.0, 40.0, 101)
+    for f, sign in ((0.99, 1), (1.01, -1)):
+        rotor = replace(weak, blades=tuple(replace(b, lag_damper=f * res.value) for b in weak.blades))
+        assert sign * worst_growth(rotor, dense)[0] > 0, f
 
 
 def test_hammond_hub_mass_readings():

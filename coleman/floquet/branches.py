@@ -57,16 +57,22 @@ def resolve(lam: np.ndarray, coeffs: np.ndarray, ks: np.ndarray, omega: float,
     harmonic : ndarray (m,) of int
         ``k*``.
     fraction : ndarray (m,)
-        ``E_{k*} / sum_k E_k`` (1 for an unambiguous mode).
+        ``E_{k*} / sum_k E_k`` (1 for an unambiguous mode; ``nan`` for a mode
+        so heavily damped that its periodic part overflows, left on the
+        principal branch).
     """
     s = lam[:, None] + 1j * ks[None, :] * omega
-    quad = np.einsum("mki,ij,mkj->mk", coeffs.conj(), mbar, coeffs).real
-    energy = np.abs(s) ** 2 * np.maximum(quad, 0.0)
-    total = energy.sum(axis=1)
-    best = np.argmax(energy, axis=1)
-    static = total <= 0            # lambda = 0 and only k = 0: nothing moves
+    with np.errstate(over="ignore", invalid="ignore"):
+        quad = np.einsum("mki,ij,mkj->mk", coeffs.conj(), mbar, coeffs).real
+        energy = np.abs(s) ** 2 * np.maximum(quad, 0.0)
+        total = energy.sum(axis=1)
+    # nothing moves (lambda = 0, only k = 0), or the periodic part overflowed
+    # (a mode damped by more than ~e^-700 per period): keep the principal branch
+    unresolved = ~np.isfinite(total) | (total <= 0)
     zero = int(np.argmin(np.abs(ks)))
-    best = np.where(static, zero, best)
-    frac = np.where(static, 1.0, energy[np.arange(len(lam)), best] / np.where(static, 1.0, total))
+    best = np.where(unresolved, zero, np.argmax(np.where(np.isfinite(energy), energy, -1.0), axis=1))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        frac = np.where(unresolved, np.where(total <= 0, 1.0, np.nan),
+                        energy[np.arange(len(lam)), best] / np.where(unresolved, 1.0, total))
     k = ks[best]
     return lam + 1j * k * omega, k.astype(int), frac

@@ -1,12 +1,15 @@
-"""Least lag damper for a rotor without polar symmetry (e.g. one damper inoperative).
+"""Least damping for a rotor without polar symmetry (e.g. one damper inoperative).
 
 The certification case (14 CFR 27.663) asks that the failure of any one means
-of preventing ground resonance does not cause it.  With one damper removed,
-:func:`least_lag_damper` finds the least lag damper ``B_beta`` on the working
-blades for which the largest Floquet growth rate stays below zero at every
-speed of the operating range.  The constant-coefficient estimate spreads the
-remaining damping over all blades, ``B_spread = B (n - n_off) / n``
-(:func:`spread_damper_rotor`); the tests compare the two.
+of preventing ground resonance does not cause it.  :func:`least_lag_damper`
+finds the least lag damper ``B_beta`` on the working blades, and
+:func:`least_pylon_damping` the least factor on the pylon dampers, for which
+the largest Floquet growth rate stays below zero at every speed of the
+operating range (the worst speed is refined between grid points, the
+threshold found by Brent's method).  The constant-coefficient estimate
+spreads the remaining lag damping over all blades,
+``B_spread = B (n - n_off) / n`` (:func:`spread_damper_rotor`); the tests
+compare the two.
 """
 
 from __future__ import annotations
@@ -19,13 +22,23 @@ from ..errors import ParameterError
 from .model import BladedRotor
 from .sweep import _speeds, max_growth
 
-__all__ = ["LeastDamper", "least_lag_damper", "worst_growth", "spread_damper_rotor"]
+__all__ = ["LeastDamper", "least_lag_damper", "least_pylon_damping", "worst_growth", "spread_damper_rotor"]
 
 
 def worst_growth(rotor: BladedRotor, speeds, method: str = "auto") -> tuple[float, float]:
     """``max over omega`` of the largest growth rate: grid, then a bounded search around the grid peak.
 
-    Returns ``(growth, omega)``.
+    Parameters
+    ----------
+    rotor : BladedRotor
+    speeds : array_like
+        Speed grid.
+    method : str
+        As :func:`coleman.floquet.floquet_exponents`.
+
+    Returns
+    -------
+    (growth, omega) : tuple of float
     """
     from scipy.optimize import minimize_scalar
 
@@ -55,20 +68,48 @@ def spread_damper_rotor(rotor: BladedRotor) -> BladedRotor:
     return _with_damper(rotor, mean, tuple(range(rotor.n)))
 
 
+def _with_pylon_damping(rotor: BladedRotor, factor: float) -> BladedRotor:
+    return replace(rotor, damping_x=factor * rotor.damping_x, damping_y=factor * rotor.damping_y)
+
+
 @dataclass(frozen=True)
 class LeastDamper:
-    """Result of :func:`least_lag_damper`.
+    """Result of :func:`least_lag_damper` or :func:`least_pylon_damping`.
 
-    ``lag_damper`` is the least value on the ``working`` blades; at it the
-    worst growth over the speeds is zero, reached at ``omega``.
+    ``value`` is the least lag damper on the ``working`` blades, or the least
+    factor on the pylon dampers (``damping_x`` and ``damping_y`` together);
+    at it the worst growth over the speeds is zero, reached at ``omega``.
     """
 
-    lag_damper: float
+    kind: str
+    value: float
     omega: float
-    working: tuple[int, ...]
+    working: tuple[int, ...] = ()
 
     def to_dict(self) -> dict:
-        return {"lag_damper": self.lag_damper, "omega": self.omega, "working": list(self.working)}
+        """Plain floats and the working blade indices."""
+        return {"kind": self.kind, "value": self.value, "omega": self.omega, "working": list(self.working)}
+
+
+_MAX_DOUBLINGS = 5
+
+
+def _least(worst, hi: float, name: str, rtol: float) -> float:
+    """Least value in ``[0, hi 2^k]`` where ``worst`` changes sign from >= 0 to < 0 (Brent)."""
+    from scipy.optimize import brentq
+
+    start = hi
+    for _ in range(_MAX_DOUBLINGS + 1):
+        if worst(hi) < 0:
+            break
+        hi *= 2
+    else:
+        raise ParameterError(name, f"up to {hi / 2:.6g}",
+                             f"does not stabilise the rotor at every speed (tried {start:.6g} .. {hi / 2:.6g}; "
+                             "the worst growth may not fall with more damping)")
+    if worst(0.0) < 0:
+        return 0.0
+    return float(brentq(worst, 0.0, hi, rtol=rtol, xtol=1e-12 * hi))
 
 
 def least_lag_damper(rotor: BladedRotor, speeds, *, working: tuple[int, ...] | None = None,
@@ -85,7 +126,10 @@ def least_lag_damper(rotor: BladedRotor, speeds, *, working: tuple[int, ...] | N
         Blades whose damper is varied (default: those with a nonzero damper).
     upper : float, optional
         Start of the search for a stable value (default ``4 x`` the largest damper present);
-        doubled up to 20 times.
+        doubled up to 5 times, then :class:`ParameterError` (no lag damper helps:
+        with one damper inoperative this happens, see the tests).
+    method : str
+        As :func:`coleman.floquet.floquet_exponents`.
     rtol : float
         Relative tolerance of the result (Brent's method on the worst growth).
 
@@ -93,8 +137,6 @@ def least_lag_damper(rotor: BladedRotor, speeds, *, working: tuple[int, ...] | N
     -------
     LeastDamper
     """
-    from scipy.optimize import brentq
-
     if working is None:
         working = tuple(k for k, b in enumerate(rotor.blades) if b.lag_damper > 0)
     if not working or any(not 0 <= k < rotor.n for k in working):
@@ -102,14 +144,35 @@ def least_lag_damper(rotor: BladedRotor, speeds, *, working: tuple[int, ...] | N
     s = _speeds(speeds)
     worst = lambda B: worst_growth(_with_damper(rotor, B, working), s, method)[0]  # noqa: E731
     hi = upper if upper is not None else 4 * max(max(b.lag_damper for b in rotor.blades), 1e-12)
-    for _ in range(20):
-        if worst(hi) < 0:
-            break
-        hi *= 2
-    else:
-        raise ParameterError("upper", hi, "no lag damper up to this value stabilises the rotor")
-    lo = 0.0
-    if worst(lo) < 0:
-        return LeastDamper(0.0, float("nan"), tuple(working))
-    B = brentq(worst, lo, hi, rtol=rtol, xtol=1e-12 * hi)
-    return LeastDamper(float(B), worst_growth(_with_damper(rotor, B, working), s, method)[1], tuple(working))
+    B = _least(worst, hi, "lag_damper", rtol)
+    return LeastDamper("lag_damper", B, worst_growth(_with_damper(rotor, B, working), s, method)[1], tuple(working))
+
+
+def least_pylon_damping(rotor: BladedRotor, speeds, *, upper: float = 4.0, method: str = "auto",
+                        rtol: float = 1e-6) -> LeastDamper:
+    """Least factor on the pylon dampers (``B_x``, ``B_y`` together) that keeps the rotor stable.
+
+    Parameters
+    ----------
+    rotor : BladedRotor
+        Needs ``damping_x`` or ``damping_y`` > 0 (their ratio is kept).
+    speeds : array_like
+        Grid over the operating range; the worst speed is refined between grid points.
+    upper : float
+        Start of the search for a stable factor, doubled up to 5 times.
+    method : str
+        As :func:`coleman.floquet.floquet_exponents`.
+    rtol : float
+        Relative tolerance of the factor.
+
+    Returns
+    -------
+    LeastDamper
+        ``value`` is the factor; ``value * rotor.damping_x`` is the least ``B_x``.
+    """
+    if rotor.damping_x <= 0 and rotor.damping_y <= 0:
+        raise ParameterError("damping_x", rotor.damping_x, "and damping_y are zero: nothing to scale")
+    s = _speeds(speeds)
+    worst = lambda k: worst_growth(_with_pylon_damping(rotor, k), s, method)[0]  # noqa: E731
+    k = _least(worst, upper, "pylon damping factor", rtol)
+    return LeastDamper("pylon_damping_factor", k, worst_growth(_with_pylon_damping(rotor, k), s, method)[1])

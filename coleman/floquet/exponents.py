@@ -100,7 +100,7 @@ class FloquetExponents:
             "max_growth": self.max_growth,
             "modes": [
                 {"growth": float(g), "frequency": float(f), "damping_ratio": None if math.isnan(z) else float(z),
-                 "harmonic": int(k), "energy_fraction": float(e)}
+                 "harmonic": int(k), "energy_fraction": None if math.isnan(e) else float(e)}
                 for g, f, z, k, e in zip(self.growth_rates, self.frequencies, self.damping_ratios,
                                          self.harmonic, self.energy_fraction)
             ],
@@ -136,12 +136,18 @@ def _monodromy(rotor: BladedRotor, omega: float, steps: int | None):
     P, hist = monodromy(rotor, omega, steps, history=True)
     mu, vec = np.linalg.eig(P)
     T = 2 * math.pi / omega
-    lam = np.log(mu.astype(complex)) / T
+    # a mode that decays by more than 1e-300 per period underflows to mu = 0:
+    # report the bound log(1e-300) / T for it (it is at least that damped)
+    mu = mu.astype(complex)
+    tiny = np.abs(mu) < 1e-300
+    mu[tiny] = 1e-300
+    lam = np.log(mu) / T
     n_t = hist.shape[0]
     tj = np.arange(n_t) * T / n_t
     N = rotor.dof
     X = np.moveaxis((hist[:, :N, :] @ vec), -1, 0)              # (modes, times, N)
-    p = X * np.exp(-lam[:, None, None] * tj[None, :, None])
+    with np.errstate(over="ignore", invalid="ignore"):
+        p = X * np.exp(-lam[:, None, None] * tj[None, :, None])
     c = np.fft.fft(p, axis=1) / n_t
     ks = np.fft.fftfreq(n_t, 1 / n_t)
     return resolve(lam, c, ks, omega, mean_mass(rotor))

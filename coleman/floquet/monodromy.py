@@ -42,7 +42,16 @@ MAX_STEPS = 200_000
 
 
 def state_matrix(rotor: BladedRotor, t, omega: float) -> np.ndarray:
-    """``A(t)`` of ``X' = A X`` (fixed frame), stacked over the shape of ``t``."""
+    """``A(t)`` of ``X' = A X`` (fixed frame), stacked over the shape of ``t``.
+
+    Parameters
+    ----------
+    rotor : BladedRotor
+    t : array_like
+        Times.
+    omega : float
+        Rotor speed.
+    """
     M, C, K = rotor.fixed_matrices(t, omega)
     N = rotor.dof
     A = np.zeros(M.shape[:-2] + (2 * N, 2 * N))
@@ -52,7 +61,9 @@ def state_matrix(rotor: BladedRotor, t, omega: float) -> np.ndarray:
 
 
 def default_steps(rotor: BladedRotor, omega: float) -> int:
-    """Magnus steps per period: ``h (rho + omega) <= 0.12``, ``rho`` the largest ``|eig A(t)|``.
+    """Magnus steps per period for ``rotor`` at ``omega``: ``h (rho + omega) <= 0.12``.
+
+    ``rho`` is the largest ``|eig A(t)|``.
 
     ``rho`` is sampled at 4 azimuths.  Raises :class:`ParameterError` if more
     than :data:`MAX_STEPS` steps would be needed (``omega`` too small for a
@@ -100,7 +111,16 @@ def _comm(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def step_maps(rotor: BladedRotor, omega: float, steps: int) -> np.ndarray:
-    """The ``steps`` one-step propagators ``exp(Omega_j)`` over one period, stacked."""
+    """The one-step propagators ``exp(Omega_j)`` over one period, stacked.
+
+    Parameters
+    ----------
+    rotor : BladedRotor
+    omega : float
+        Rotor speed > 0.
+    steps : int
+        Steps per period.
+    """
     T = 2 * math.pi / omega
     h = T / steps
     t0 = np.arange(steps) * h

@@ -43,6 +43,7 @@ class FloquetRange:
     omega_at_max: float
 
     def to_dict(self) -> dict:
+        """Plain floats (``None`` for an open end)."""
         return {"start": self.start, "end": self.end, "max_growth": self.max_growth,
                 "omega_at_max": self.omega_at_max}
 
@@ -89,18 +90,29 @@ class FloquetSweep:
             "modes": [e.to_dict()["modes"] for e in self.exponents],
         }
 
-    def plot(self, axes=None, *, speed_scale: float = 1.0, speed_label: str = r"rotor speed $\Omega$",
-             frequency_label: str = r"frequency Im $\lambda$", growth_label: str = r"growth rate Re $\lambda$"):
+    def plot(self, axes=None, *, speed_scale: float = 1.0, growth_scale: float = 1.0,
+             speed_label: str = r"rotor speed $\Omega$", frequency_label: str = r"frequency Im $\lambda$",
+             growth_label: str = r"growth rate Re $\lambda$"):
         """Frequencies and growth rates of every Floquet exponent against rotor speed.
 
-        Unstable ranges are shaded.  ``speed_scale`` multiplies the speeds and
-        frequencies on the axes (e.g. ``60 / (2 pi)`` for rpm from rad/s).
-        Returns the two axes.
+        Parameters
+        ----------
+        axes : pair of matplotlib Axes, optional
+            Frequency and growth panels (new figure if omitted).
+        speed_scale : float
+            Multiplies speeds and frequencies (e.g. ``60 / (2 pi)`` for rpm and
+            cycles per minute from rad/s).
+        growth_scale : float
+            Multiplies growth rates (keep 1 for 1/s).
+        speed_label, frequency_label, growth_label : str
+            Axis labels.
+
+        Unstable ranges are shaded.  Returns the two axes.
         """
         from ..plotting import floquet_sweep_plot
 
-        return floquet_sweep_plot(self, axes, speed_scale=speed_scale, speed_label=speed_label,
-                                  frequency_label=frequency_label, growth_label=growth_label)
+        return floquet_sweep_plot(self, axes, speed_scale=speed_scale, growth_scale=growth_scale,
+                                  speed_label=speed_label, frequency_label=frequency_label, growth_label=growth_label)
 
 
 def _speeds(speeds) -> np.ndarray:
@@ -116,7 +128,16 @@ def _speeds(speeds) -> np.ndarray:
 
 
 def max_growth(rotor: BladedRotor, speeds, method: str = "auto") -> np.ndarray:
-    """Largest Floquet growth rate ``max Re lambda`` at each speed (``-Im w`` in Coleman's terms)."""
+    """Largest Floquet growth rate ``max Re lambda`` at each speed (``-Im w`` in Coleman's terms, eq. 25).
+
+    Parameters
+    ----------
+    rotor : BladedRotor
+    speeds : array_like
+        Rotor speeds >= 0, at most :data:`MAX_SPEEDS`.
+    method : str
+        As :func:`coleman.floquet.floquet_exponents`.
+    """
     return np.array([floquet_exponents(rotor, float(w), method).max_growth for w in _speeds(speeds)])
 
 
