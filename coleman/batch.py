@@ -332,19 +332,6 @@ def _roots_growth(c: np.ndarray, real: bool) -> np.ndarray:
     return np.max(-r.imag, axis=-1)
 
 
-def _roots_growth(c: np.ndarray, real: bool) -> np.ndarray:
-    """Largest ``-Im`` root of each row of ``c`` (unit leading coefficient), companion eigenvalues."""
-    if real:
-        c = c.real
-    d = c.shape[-1] - 1
-    comp = np.zeros(c.shape[:-1] + (d, d), dtype=c.dtype)
-    comp[..., 0, :] = -c[..., 1:] / c[..., :1]
-    idx = np.arange(d - 1)
-    comp[..., idx + 1, idx] = 1.0
-    r = np.linalg.eigvals(comp).astype(complex)
-    return np.max(-r.imag, axis=-1)
-
-
 METHODS = ("bairstow", "eigvals")
 """Root-finding methods of :func:`growth_rates` and :func:`stability` (see the module notes)."""
 

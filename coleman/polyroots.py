@@ -35,7 +35,7 @@ STEP_TOL = 1e-13
 """Largest accepted last Newton step of a factor, relative to its root scale."""
 
 SEPARATION_TOL = 1e-10
-"""Smallest accepted resultant of two factors, relative to ``(rho_f rho_g)**2`` (a relative root separation of about 1e-10)."""
+"""Smallest accepted resultant of two factors, relative to ``(rho_f rho_g)**2`` (root separation ~1e-10)."""
 
 
 def companion_roots(a: np.ndarray) -> np.ndarray:
