@@ -94,11 +94,23 @@ def test_large_s_approaches_exact_inf_limit(s_big):
 
 @pytest.mark.parametrize("s_small", [1e-6, 1e-9])
 def test_small_s_approaches_exact_zero_limit(s_small):
+    """Wide ranges converge to the s = 0 ones; the only extra range is the narrow one above point E.
+
+    That one has width 0.690 s^(3/4) (test_edge_cases.py::test_small_s_approaches_the_exact_s_zero_limit_like_s)
+    and vanishes with s.
+    """
     exact = cm.stability(worked_example(s=0.0))
     near = cm.stability(worked_example(s=s_small))
     tol = 1e3 * s_small ** 0.5
-    assert len(near.unstable_ranges) == len(exact.unstable_ranges)
-    for a, b in zip(near.unstable_ranges, exact.unstable_ranges):
+
+    def width(r):
+        return (r.end.omega if r.end else 3.0) - (r.start.omega if r.start else 0.0)
+
+    narrow = 2 * 0.690 * s_small ** 0.75
+    wide = [r for r in near.unstable_ranges if width(r) > narrow]
+    assert len(near.unstable_ranges) - len(wide) <= 1
+    assert len(wide) == len(exact.unstable_ranges)
+    for a, b in zip(wide, exact.unstable_ranges):
         assert abs(a.start.omega - b.start.omega) <= tol and abs(a.end.omega - b.end.omega) <= tol
 
 
