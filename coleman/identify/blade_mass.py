@@ -169,7 +169,9 @@ def effective_blade_mass(rotor: PhysicalRotor, measured_frequency: float, *, mat
         except ParameterError:  # e.g. A3 >= mu/2 for a light pylon in y
             return math.nan
 
-    grid = np.geomspace(m0 * 1e-6, m0 * 1e6, 49)
+    # coarse over twelve decades, fine within a decade of the nominal mass (where the
+    # pylon root can veer past a lag root, so the frequency need not be monotone)
+    grid = np.unique(np.concatenate([np.geomspace(m0 * 1e-6, m0 * 1e6, 49), np.geomspace(m0 / 10, m0 * 10, 81), [m0]]))
     f = np.array([miss(mb) for mb in grid])
     roots = [float(grid[i]) for i in np.flatnonzero(f == 0)]
     for i in range(grid.size - 1):
