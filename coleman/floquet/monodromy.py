@@ -33,11 +33,14 @@ __all__ = ["state_matrix", "monodromy", "default_steps", "expm_batched", "step_m
 
 _GAUSS = (0.5 - math.sqrt(15) / 10, 0.5, 0.5 + math.sqrt(15) / 10)
 
-# steps per period: h (rho + omega) <= _H_RHO, rho the largest |eigenvalue| of A
-# (growth-rate error about 1e-12 w_r on the reference rotors, the accuracy of
-# solve_ivp RK45 at rtol 1e-10; see benchmarks/bench_floquet.py)
-_H_RHO = 0.12
-_MIN_STEPS = 32
+# steps per period: at least _MIN_STEPS, and h rho <= _H_RHO with rho the
+# largest |eigenvalue| of A.  Measured on the reference rotors (growth-rate
+# error against 1200 steps, in units of w_r): the error is set mainly by the
+# steps per period (the coefficients' variation), about 1e-12 at 96 steps for
+# omega / w_r from 0.5 to 3.3, and by h rho at low speeds -- the accuracy of
+# solve_ivp RK45 at rtol 1e-10 (benchmarks/bench_floquet.py).
+_H_RHO = 0.25
+_MIN_STEPS = 96
 MAX_STEPS = 200_000
 
 
@@ -56,12 +59,34 @@ def state_matrix(rotor: BladedRotor, t, omega: float) -> np.ndarray:
     N = rotor.dof
     A = np.zeros(M.shape[:-2] + (2 * N, 2 * N))
     A[..., :N, N:] = np.eye(N)
-    A[..., N:, :] = -np.linalg.solve(M, np.concatenate([K, C], axis=-1))
+    A[..., N:, :] = -_solve_mass(M, np.concatenate([K, C], axis=-1))
     return A
 
 
+def _solve_mass(M: np.ndarray, R: np.ndarray) -> np.ndarray:
+    """``M^{-1} R`` for the individual-blade mass matrix, by its Schur complement on the hub.
+
+    ``M = [[H, B], [B^T, D]]`` with ``H`` (2 x 2) the hub block, ``D`` the
+    diagonal blade inertias and ``B`` the hub-blade coupling; the 2 x 2 Schur
+    complement ``S = H - B D^{-1} B^T`` is inverted in closed form.  Several
+    times faster than a batched LU for these sizes, and exact in exact
+    arithmetic (``S`` is positive definite since ``M`` is).
+    """
+    H, B, Bt = M[..., :2, :2], M[..., :2, 2:], M[..., 2:, :2]
+    d = np.diagonal(M[..., 2:, 2:], axis1=-2, axis2=-1)              # (..., n)
+    BDi = B / d[..., None, :]
+    S = H - BDi @ Bt
+    det = S[..., 0, 0] * S[..., 1, 1] - S[..., 0, 1] * S[..., 1, 0]
+    Si = np.stack([np.stack([S[..., 1, 1], -S[..., 0, 1]], -1), np.stack([-S[..., 1, 0], S[..., 0, 0]], -1)], -2)
+    Si /= det[..., None, None]
+    Rh, Rb = R[..., :2, :], R[..., 2:, :]
+    uh = Si @ (Rh - BDi @ Rb)
+    ub = (Rb - Bt @ uh) / d[..., :, None]
+    return np.concatenate([uh, ub], axis=-2)
+
+
 def default_steps(rotor: BladedRotor, omega: float) -> int:
-    """Magnus steps per period for ``rotor`` at ``omega``: ``h (rho + omega) <= 0.12``.
+    """Magnus steps per period for ``rotor`` at ``omega``: at least 96, and ``h rho <= 0.25``.
 
     ``rho`` is the largest ``|eig A(t)|``.
 
@@ -72,34 +97,42 @@ def default_steps(rotor: BladedRotor, omega: float) -> int:
     T = 2 * math.pi / omega
     A = state_matrix(rotor, np.linspace(0, T, 4, endpoint=False), omega)
     rho = float(np.max(np.abs(np.linalg.eigvals(A))))
-    steps = max(_MIN_STEPS, int(math.ceil(T * (rho + omega) / _H_RHO)))
+    steps = max(_MIN_STEPS, int(math.ceil(T * rho / _H_RHO)))
     if steps > MAX_STEPS:
         raise ParameterError("omega", omega, f"is too small for a Floquet analysis ({steps} steps per period "
                              f"needed, limit {MAX_STEPS}); the rotor is constant-coefficient at omega = 0")
     return steps
 
 
-_PADE7 = (17297280.0, 8648640.0, 1995840.0, 277200.0, 25200.0, 1512.0, 56.0, 1.0)
-_THETA7 = 0.95       # 1-norm bound for Pade (7, 7) at unit roundoff (Higham, SIMAX 26, 2005, Table 2.3)
+_PADE = {5: (30240.0, 15120.0, 3360.0, 420.0, 30.0, 1.0),
+         7: (17297280.0, 8648640.0, 1995840.0, 277200.0, 25200.0, 1512.0, 56.0, 1.0)}
+# 1-norm bounds for Pade (m, m) at unit roundoff (Higham, SIAM J. Matrix Anal. Appl. 26, 2005, Table 2.3)
+_THETA = {5: 2.539398330063230e-1, 7: 9.504178996162932e-1}
 
 
 def expm_batched(A: np.ndarray) -> np.ndarray:
-    """``exp`` of a stack of matrices: Pade (7, 7) with one common scaling and squaring.
+    """``exp`` of a stack of matrices: Pade (5, 5) or (7, 7), one common scaling and squaring.
 
-    The Magnus steps have ``||Omega||_1`` of about ``h rho <= 0.25``, so no
-    scaling is normally needed; the whole stack is then two batched matrix
-    products and one batched solve (scipy's ``expm`` loops over the stack).
+    The degree and the number of squarings follow Higham's bounds on the
+    largest 1-norm in the stack.  The balanced Magnus steps have norms of a
+    few tenths, so the whole stack is two or three batched matrix products
+    and one batched solve (scipy's ``expm`` loops over the stack).
     """
     norm = float(np.max(np.abs(A).sum(axis=-2))) if A.size else 0.0
-    sq = max(0, int(math.ceil(math.log2(norm / _THETA7)))) if norm > _THETA7 else 0
+    m = 5 if norm <= _THETA[5] else 7
+    sq = max(0, int(math.ceil(math.log2(norm / _THETA[7])))) if norm > _THETA[7] else 0
     A = A / 2.0**sq
-    b = _PADE7
+    b = _PADE[m]
     eye = np.eye(A.shape[-1])
     A2 = A @ A
     A4 = A2 @ A2
-    A6 = A4 @ A2
-    U = A @ (b[7] * A6 + b[5] * A4 + b[3] * A2 + b[1] * eye)
-    V = b[6] * A6 + b[4] * A4 + b[2] * A2 + b[0] * eye
+    if m == 5:
+        U = A @ (b[5] * A4 + b[3] * A2 + b[1] * eye)
+        V = b[4] * A4 + b[2] * A2 + b[0] * eye
+    else:
+        A6 = A4 @ A2
+        U = A @ (b[7] * A6 + b[5] * A4 + b[3] * A2 + b[1] * eye)
+        V = b[6] * A6 + b[4] * A4 + b[2] * A2 + b[0] * eye
     E = np.linalg.solve(V - U, V + U)
     for _ in range(sq):
         E = E @ E
@@ -125,13 +158,19 @@ def step_maps(rotor: BladedRotor, omega: float, steps: int) -> np.ndarray:
     h = T / steps
     t0 = np.arange(steps) * h
     A1, A2, A3 = state_matrix(rotor, t0[None, :] + np.array(_GAUSS)[:, None] * h, omega)
-    a1 = h * A2
-    a2 = math.sqrt(15) * h / 3 * (A3 - A1)
-    a3 = 10 * h / 3 * (A3 - 2 * A2 + A1)
+    # balance once (a diagonal similarity by powers of 2, exact): displacements,
+    # velocities and mixed units otherwise inflate the norms the exponential sees
+    from scipy.linalg import matrix_balance
+
+    _, (d, _) = matrix_balance(A2.mean(axis=0), permute=False, separate=True)
+    scale = d[None, :] / d[:, None]                 # (D^-1 A D)_ij = A_ij d_j / d_i
+    a1 = h * A2 * scale
+    a2 = math.sqrt(15) * h / 3 * (A3 - A1) * scale
+    a3 = 10 * h / 3 * (A3 - 2 * A2 + A1) * scale
     C1 = _comm(a1, a2)
     C2 = -_comm(a1, 2 * a3 + C1) / 60
     Om = a1 + a3 / 12 + _comm(-20 * a1 - a3 + C1, a2 + C2) / 240
-    return expm_batched(Om)
+    return expm_batched(Om) / scale
 
 
 def monodromy(rotor: BladedRotor, omega: float, steps: int | None = None,
