@@ -463,9 +463,10 @@ class TestVerdictTolerance:
       still reported, with ``UnstableRange.marginal`` (and ``"marginal": true``
       in JSON, "(marginal ...)" in the table) -- a marginal case is never called
       stable.
-    * Consequences checked below: a range that exists only below the tolerance
-      is reported as stable (two xfail tests: neutral modes with A3 = 0, and the
-      pylon-damping-only range that starts at point E).
+    * Consequences checked below: neutral modes that no damper reaches (A3 = 0)
+      are marginal, never stable, and the pylon-damping-only range starts at
+      point E exactly (both were bugs, fixed; the tests now pass as ordinary
+      tests).
     """
 
     def test_tolerances_are_the_documented_constants(self):
@@ -666,7 +667,7 @@ def _apart(*values: float, rel: float = 1e-3) -> bool:
 # coincide exactly (nu(0) = 1, or equal pylon frequencies s / mu = 1 with s != 1), rounding in the
 # multiple root gives growth ~1e-8 .. 1e-4 to the computed roots, so such rotors are excluded here; what
 # that rounding does to the verdict is TestVerdictTolerance's
-# test_multiple_undamped_roots_of_a_damped_rotor_are_not_a_range (xfail, a bug).
+# test_multiple_undamped_roots_of_a_damped_rotor_give_the_same_verdict (fixed by per-root tolerances).
 
 @settings(max_examples=25, deadline=None, derandomize=True)
 @given(A1_=st.floats(0, 0.9), A2_=st.floats(0.01, 2), s=st.floats(0.2, 5), mu=st.floats(0.7, 1.5),

@@ -138,3 +138,27 @@ def test_generated_module_is_fresh():
 
     assert generate.TARGET.read_text() == generate.render(), \
         "coleman/_generated/polynomials.py is stale: run python -m coleman.symbolic.generate"
+
+
+def test_generated_blade_matrices_are_fresh():
+    from coleman.symbolic import generate
+    from coleman.symbolic.generate_blades import render
+
+    assert generate.BLADES_TARGET.read_text() == render(), \
+        "coleman/_generated/blades.py is stale: run python -m coleman.symbolic.generate"
+
+
+def test_linearised_blade_matrices_match_the_hand_derivation():
+    """The sympy individual-blade matrices equal the hand-derived ones of tests/reference_floquet.py."""
+    import reference_floquet as ref
+
+    from coleman.floquet import Blade, BladedRotor
+
+    theirs = ref.from_nondimensional(A1=0.07, A2=0.22, A3=0.1, s=1.7, mu=1.2, lambda_x=0.03, lambda_y=0.05,
+                                     lambda_beta=0.02, lambda_a=0.01, n=3)
+    blades = tuple(Blade(theirs.m_b, theirs.a, theirs.b, theirs.I, theirs.K_beta, theirs.B_beta, 2 * np.pi * k / 3)
+                   for k in range(3))
+    ours = BladedRotor(blades, theirs.m_x, theirs.K_x, theirs.m_y, theirs.K_y, theirs.B_x, theirs.B_y, theirs.B_a)
+    for t in (0.0, 0.37, 2.1):
+        for a, b in zip(ours.fixed_matrices(t, 1.3), ref.system_matrices(theirs, 1.3, t)):
+            assert np.allclose(a, b, rtol=1e-13, atol=1e-13)
