@@ -13,6 +13,7 @@ import io
 import json
 import math
 import re
+import sys
 from pathlib import Path
 
 from .errors import ColemanError
@@ -139,7 +140,7 @@ def _floquet(args) -> int:
     plot_path = _plot_target(args.plot)
     cfg, rotor = _load(args.rotor_file)
     speeds = _speeds(args, cfg, rotor)
-    sweep = floquet_sweep(rotor, speeds, method=args.method)
+    sweep = floquet_sweep(rotor, speeds, method=args.method, progress=not args.no_progress and sys.stderr.isatty())
     g = sweep.max_growth
     k = int(np.argmax(g))
     est, note = _mean_damper_estimate(cfg, speeds)
@@ -307,6 +308,8 @@ def add_floquet_parsers(sub) -> None:
                     help="auto: rotating-frame eigenproblem on an isotropic pylon, else monodromy (default auto)")
     fl.add_argument("--plot", metavar="FILE", help="write growth rates and frequencies vs rpm (.png/.svg/.pdf)")
     fl.add_argument("--json", action="store_true", help="print one JSON object")
+    fl.add_argument("--no-progress", dest="no_progress", action="store_true",
+                    help="no progress bar (none is shown when stderr is not a terminal)")
     fl.set_defaults(func=_floquet)
 
     si = sub.add_parser("simulate", help="time-domain response of the individual-blade equations",

@@ -160,7 +160,7 @@ def _range(g, lo, hi, extent: tuple[float, float], seed: float, tol: float, xtol
     return FloquetRange(start, stop, best_g, best_w)
 
 
-def floquet_sweep(rotor: BladedRotor, speeds, method: str = "auto") -> FloquetSweep:
+def floquet_sweep(rotor: BladedRotor, speeds, method: str = "auto", *, progress: bool = False) -> FloquetSweep:
     """Floquet exponents at each speed and the unstable ranges (ends by Brent's method).
 
     Parameters
@@ -170,6 +170,8 @@ def floquet_sweep(rotor: BladedRotor, speeds, method: str = "auto") -> FloquetSw
         Increasing rotor speeds >= 0 (rad per time unit), at most :data:`MAX_SPEEDS`.
     method : str
         As :func:`coleman.floquet.floquet_exponents`.
+    progress : bool
+        Show a tqdm progress bar over the speeds (on stderr).
 
     Returns
     -------
@@ -180,7 +182,13 @@ def floquet_sweep(rotor: BladedRotor, speeds, method: str = "auto") -> FloquetSw
     s = _speeds(speeds)
     if s.size > 1 and np.any(np.diff(s) <= 0):
         raise ParameterError("speeds", speeds, "must be strictly increasing")
-    exps = [floquet_exponents(rotor, float(w), method) for w in s]
+    if progress:
+        from tqdm import tqdm
+
+        grid = tqdm(s, desc="Floquet", unit="speed", leave=False)
+    else:
+        grid = s
+    exps = [floquet_exponents(rotor, float(w), method) for w in grid]
     gs = np.array([e.max_growth for e in exps])
     w_r = rotor.reference_frequency if rotor.stiffness_x > 0 else 1.0
     tol = GROWTH_TOL * w_r
