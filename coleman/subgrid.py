@@ -168,7 +168,9 @@ def _closest_approaches(poly, lo, hi, d0, dv0, d1, dv1, c0, c1, k):
             best[b], best_d[b], best_dv[b], best_c[b], best_cv[b] = x[b], d[better], dv[better], c[better], cv[better]
             x0[idx], f0[idx] = x1[idx], f1[idx]
             x1[idx], f1[idx] = x[idx], f
-    return best, best_d**2, 2 * best_d * best_dv, curv, best_c, best_cv
+        # NaN for pairs whose data was not finite (they are not refined)
+        out = best, best_d**2, 2 * best_d * best_dv, curv, best_c, best_cv
+    return out
 
 
 def _model_peaks(x, h, D, D1, D2, c, cv, lo, hi) -> np.ndarray:
