@@ -1,5 +1,4 @@
-"""Benchmark: :func:`coleman.batch.stability` (the default Bairstow path, compiled with numba when installed,
-and its numpy march ``method="bairstow-numpy"``) and :func:`coleman.batch.verdicts`
+"""Benchmark: :func:`coleman.batch.stability` (the default Bairstow path) and :func:`coleman.batch.verdicts`
 (Routh-Hurwitz, no roots) against (a) the single-rotor API in a loop over points and (b) batched
 ``numpy.linalg.eigvals`` on the first-order state matrices; also the old companion-eigenvalue path
 (``method="eigvals"``).
@@ -30,7 +29,6 @@ import time
 import numpy as np
 
 from coleman import CharacteristicPolynomial, Rotor
-from coleman import _batch_kernel
 from coleman.batch import as_batch, stability, verdicts
 from coleman.critical import growth_rate
 
@@ -88,19 +86,13 @@ def main() -> None:
     rng = np.random.default_rng(0)
     om = np.linspace(0.0, 3.0, args.speeds)
     N = args.rotors * args.speeds
-    compiled = _batch_kernel.load() is not None
-    if compiled:  # JIT compilation (or loading the on-disk cache) outside the timings
-        stability(rotors("aniso-damped", 4, np.random.default_rng(1)), om[:5])
     print(f"{args.rotors} rotors x {args.speeds} speeds = {N} points per case; load average "
-          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}; rates in points per CPU second; "
-          f"bairstow {'compiled (numba)' if compiled else 'numpy (numba not installed)'}")
-    print(f"{'case':15s} {'bairstow':>9s} {'B-numpy':>9s} {'verdicts':>9s} {'eigvals':>9s} {'(a) loop':>9s}"
-          f" {'(b) state':>9s} {'B/Bnp':>6s} {'B/(a)':>6s} {'B/(b)':>6s} {'V/(a)':>6s} {'V/(b)':>6s} {'|B-eig|':>8s}"
-          f" {'|B-Bnp|':>8s} {'|B-(b)|':>8s} {'verdict':>7s}")
+          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}; rates in points per CPU second")
+    print(f"{'case':15s} {'bairstow':>9s} {'verdicts':>9s} {'eigvals':>9s} {'(a) loop':>9s} {'(b) state':>9s}"
+          f" {'B/(a)':>6s} {'B/(b)':>6s} {'V/(a)':>6s} {'V/(b)':>6s} {'|B-eig|':>8s} {'|B-(b)|':>8s} {'verdict':>7s}")
     for case in ("aniso-damped", "aniso-undamped", "iso-damped"):
         p = rotors(case, args.rotors, rng)
         res, t_b = _time(lambda: stability(p, om))
-        res_np, t_n = _time(lambda: stability(p, om, method="bairstow-numpy"))
         unst, t_v = _time(lambda: verdicts(p, om))
         old, t_e = _time(lambda: stability(p, om, method="eigvals"))
         b = as_batch(p)
@@ -111,18 +103,15 @@ def main() -> None:
         assert np.max(np.abs(loop - old.growth[:n_loop])[:, om > 0]) <= 1e-12  # same arithmetic, to rounding
         g_state, t_s = _time(lambda: state_growth(p, om))
         err_b = np.max(np.abs(res.growth - old.growth)[:, om > 0])  # omega = 0: double roots, ~1e-11 either way
-        err_n = np.max(np.abs(res.growth - res_np.growth)[:, om > 0])
         err_s = np.max(np.abs(g_state - res.growth)) if case.endswith("-damped") else float("nan")
-        same = ("same" if np.array_equal(unst, res.unstable) and np.array_equal(unst, old.unstable)
-                and np.array_equal(unst, res_np.unstable) else "DIFFER")
-        print(f"{case:15s} {N / t_b:9.3g} {N / t_n:9.3g} {N / t_v:9.3g} {N / t_e:9.3g} {N / t_a:9.3g} {N / t_s:9.3g}"
-              f" {t_n / t_b:6.2f} {t_a / t_b:6.0f} {t_s / t_b:6.1f} {t_a / t_v:6.0f} {t_s / t_v:6.1f} {err_b:8.1e}"
-              f" {err_n:8.1e} {err_s:8.1e} {same:>7s}")
-    print("B = stability (Bairstow growth rates, default path), B-numpy = method='bairstow-numpy' (B/Bnp: "
-          "speed-up of B over it), V = verdicts (Routh-Hurwitz); ratios are speed-ups over each baseline; "
-          "|B-eig|, |B-Bnp|: largest growth difference from method='eigvals', 'bairstow-numpy' (omega > 0); "
-          "|B-(b)|: from the state matrices (damped cases; undamped double roots are accurate to ~1e-8 in any "
-          "method); verdict: stability (both Bairstow paths), verdicts and method='eigvals' agree at every point")
+        same = "same" if np.array_equal(unst, res.unstable) and np.array_equal(unst, old.unstable) else "DIFFER"
+        print(f"{case:15s} {N / t_b:9.3g} {N / t_v:9.3g} {N / t_e:9.3g} {N / t_a:9.3g} {N / t_s:9.3g}"
+              f" {t_a / t_b:6.0f} {t_s / t_b:6.1f} {t_a / t_v:6.0f} {t_s / t_v:6.1f} {err_b:8.1e} {err_s:8.1e}"
+              f" {same:>7s}")
+    print("B = stability (Bairstow growth rates), V = verdicts (Routh-Hurwitz); ratios are speed-ups over each "
+          "baseline; |B-eig|: largest growth difference from method='eigvals' (omega > 0); |B-(b)|: from the "
+          "state matrices (damped cases; undamped double roots are accurate to ~1e-8 in any method); verdict: "
+          "stability, verdicts and method='eigvals' agree at every point")
 
 
 if __name__ == "__main__":

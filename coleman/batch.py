@@ -6,7 +6,7 @@ on an isotropic pylon) use the characteristic polynomials of
 isotropic pylon; the rotating-frame determinants of eqs. 33 and 38 for
 ``n = 1, 2``), combined in ``s`` and deflated of structural zero roots as
 :class:`~coleman.polynomial.CharacteristicPolynomial` does, for all points at
-once and with no Python loop over points.  Root-finding methods
+once and with no Python loop over points.  Two root-finding methods
 (:data:`METHODS`):
 
 ``method="bairstow"`` (default)
@@ -23,21 +23,11 @@ once and with no Python loop over points.  Root-finding methods
        ``d`` distinct roots (:func:`coleman.polyroots.accepted`); the first
        speed, and any point that fails, is solved by companion eigenvalues.
        ``g`` is the largest real part of the factors' roots.
-
-    With numba installed (the ``fast`` extra) the march runs compiled
-    (:mod:`coleman._batch_kernel`): per lane and speed, the same prediction,
-    Bairstow steps and acceptance test fused into one loop; a point that
-    fails is retried by Aberth-Ehrlich iterations (from the predicted roots;
-    from a circle at the first speed) polished by Bairstow steps and put
-    through the same acceptance test, and only what still fails goes to
-    eigenvalues.  Without numba the numpy march runs.
-``method="bairstow-numpy"``
-    The numpy march of ``"bairstow"`` whether or not numba is installed.
 ``method="eigvals"``
     The single-rotor arithmetic: companion eigenvalues of the polynomial in
     ``w`` at every point (one ``numpy.linalg.eigvals`` call per chunk).
 
-All agree with the single-rotor path to ~1e-13 on random sets (the tests
+Both agree with the single-rotor path to ~1e-13 on random sets (the tests
 require 1e-12); at a double root (``omega = 0``, the ends of undamped
 unstable ranges) every method carries the conditioning error, ~1e-11.
 
@@ -342,7 +332,7 @@ def _roots_growth(c: np.ndarray, real: bool) -> np.ndarray:
     return np.max(-r.imag, axis=-1)
 
 
-METHODS = ("bairstow", "bairstow-numpy", "eigvals")
+METHODS = ("bairstow", "eigvals")
 """Root-finding methods of :func:`growth_rates` and :func:`stability` (see the module notes)."""
 
 _GEN = {_ISO: gen.isotropic, _ROT1: gen.rotating_1, _ROT2: gen.rotating_2}
@@ -351,11 +341,6 @@ _LANES = 4096  # tracked polynomials per vectorised step
 _MIN_LANES = 256  # below this, rotors' speed grids are split into blocks (each block starts by eigenvalues)
 _VERDICT_POINTS = 8192  # points per Routh-Hurwitz call
 _ITERATIONS = 4  # Bairstow steps from the predicted factors (the last one is the error estimate)
-KERNEL_STATS = np.zeros(4, dtype=np.int64)
-"""Counters of the compiled march (diagnostics): lanes given extra Bairstow steps, Aberth-Ehrlich rescues,
-Aberth iterations, eigenvalue fallbacks."""
-_ITER_COMPILED = 5  # Bairstow steps of the compiled march (measured: fewer lanes need the extra steps)
-_ITER_EXTRA = 3  # further steps for the lanes that fail (compiled march), before the Aberth-Ehrlich rescue
 
 
 def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairstow",
@@ -368,9 +353,8 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
         Rotors with no Floquet case (see :attr:`RotorBatch.floquet`).
     omega : ndarray, shape (R, S)
         Speeds, in units of ``w_r``, per rotor.
-    method : {"bairstow", "bairstow-numpy", "eigvals"}
-        ``"bairstow"`` (default; compiled when numba is installed,
-        ``"bairstow-numpy"`` forces the numpy march): quadratic factors of the real polynomial in
+    method : {"bairstow", "eigvals"}
+        ``"bairstow"`` (default): quadratic factors of the real polynomial in
         ``lambda = i w`` tracked along each rotor's sorted speeds and accepted
         only when converged to distinct roots (:func:`coleman.polyroots.accepted`);
         points that fail are solved by eigenvalues.  ``"eigvals"``: companion eigenvalues at every point,
@@ -401,7 +385,7 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
             sel = np.flatnonzero((path == pth) & (skind == sk))
             defl = _deflation(int(pth), int(sk), {k: v[sel] for k, v in params.items()})
             for k in np.unique(defl):
-                if method != "eigvals":
+                if method == "bairstow":
                     rows = sel[defl == k]
                     for a in range(0, rows.size, _TABLE_ROTORS):
                         r = rows[a:a + _TABLE_ROTORS]
@@ -413,18 +397,13 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
                     rows = sel[(defl == k) & (real[sel] == rl)]
                     if rows.size:
                         _fill(out, omega, rows, int(pth), int(sk), int(k), rl, params, chunk_points)
-    kernel = None
-    if method == "bairstow":
-        from ._batch_kernel import load
-
-        kernel = load()
     for (_, even, _), parts in tracked.items():
         rows = np.concatenate([p[0] for p in parts])
         T = np.concatenate([p[1] for p in parts])
         q = None if parts[0][2] is None else np.concatenate([p[2] for p in parts])
         for a in range(0, rows.size, _TABLE_ROTORS):
             sl = slice(a, a + _TABLE_ROTORS)
-            _track_rows(out, omega, rows[sl], T[sl], None if q is None else q[sl], even, kernel)
+            _track_rows(out, omega, rows[sl], T[sl], None if q is None else q[sl], even)
     return out
 
 
@@ -504,11 +483,8 @@ def _eig_points(a: np.ndarray, q: np.ndarray | None):
     return np.max(rho.real, axis=1), (-2.0 * rho.real).T.copy(), (rho.real**2 + rho.imag**2).T.copy(), None
 
 
-def _track_rows(out, omega, rows, T, q, even, kernel=None) -> None:
-    """Growth rates of ``rows`` (tables ``T``, ``q`` of :func:`_tables`) by tracked Bairstow factors.
-
-    ``kernel``: the compiled step of :mod:`coleman._batch_kernel`, or ``None`` for the numpy march.
-    """
+def _track_rows(out, omega, rows, T, q, even) -> None:
+    """Growth rates of ``rows`` (tables ``T``, ``q`` of :func:`_tables`) by tracked Bairstow factors."""
     S = omega.shape[1]
     nr = rows.size
     order = np.argsort(omega[rows], axis=1, kind="stable")
@@ -523,11 +499,9 @@ def _track_rows(out, omega, rows, T, q, even, kernel=None) -> None:
     for a in range(0, nr * B, _LANES):
         sl = slice(a, a + _LANES)
         lr = lane_rotor[sl]
+        TL = np.ascontiguousarray(T[lr].transpose(2, 1, 0))
         QL = None if q is None else np.ascontiguousarray(q[lr].transpose(2, 1, 0))
-        if kernel is not None:
-            g[sl] = _march_compiled(kernel, np.ascontiguousarray(T[lr]), QL, lane_om[sl], even)
-        else:
-            g[sl] = _march(np.ascontiguousarray(T[lr].transpose(2, 1, 0)), QL, lane_om[sl], even)
+        g[sl] = _march(TL, QL, lane_om[sl], even)
     g = g.reshape(nr, B * L)[:, :S]
     res = np.empty((nr, S))
     np.put_along_axis(res, order, g, axis=1)
@@ -596,54 +570,6 @@ def _march(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool) ->
             if len(hist) > 3:
                 hist.pop(0)
                 xs.pop(0)
-    return g
-
-
-def _march_compiled(step, T: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool) -> np.ndarray:
-    """:func:`_march` with the per-speed work done by the compiled ``step`` (:mod:`coleman._batch_kernel`).
-
-    ``T`` has shape ``(M, d + 1, K)`` (lane-major; the kernel's arrays are
-    lane-major too).  The first speed and the lanes the step rejects are
-    solved by eigenvalues here, as in :func:`_march`.
-    """
-    M, L = om.shape
-    n = T.shape[1]
-    d = n - 1
-    F = d // 2
-    has_t = bool(d % 2)
-    g = np.empty((M, L))
-    hu, hv = np.zeros((3, M, F)), np.zeros((3, M, F))
-    ht, hx = np.zeros((M, 3)), np.zeros((M, 3))
-    a = np.empty((M, n))
-    u, v, t = np.empty((M, F)), np.empty((M, F)), np.zeros(M)
-    up, vp = np.empty((M, F)), np.empty((M, F))
-    gj = np.empty(M)
-    ok = np.empty(M, dtype=np.bool_)
-    nh = 0
-    with np.errstate(all="ignore"):
-        for j in range(L):
-            xo = np.ascontiguousarray(om[:, j])
-            x = xo * xo if even else xo
-            # first speed: Aberth-Ehrlich from a circle; later ones: predicted factors, Bairstow, Aberth
-            step(T, x, xo, hu, hv, ht, hx, nh, a, u, v, t, up, vp, gj, ok, has_t, _ITER_COMPILED if j else 0,
-                 _ITER_EXTRA if j else 0, True, KERNEL_STATS)
-            bad = np.flatnonzero(~ok)
-            if bad.size:
-                KERNEL_STATS[3] += bad.size
-                qa = None if QL is None else _horner(QL[:, :, bad], x[bad].astype(complex))
-                gb, ub, vb, tb = _eig_points(np.ascontiguousarray(a[bad].T), qa)
-                if j:
-                    ub, vb = match_factors(ub, vb, up[bad].T, vp[bad].T)
-                gj[bad], u[bad], v[bad] = gb, ub.T, vb.T
-                if has_t:
-                    t[bad] = tb
-            g[:, j] = gj
-            if nh == 3:
-                hu[:2], hv[:2] = hu[1:].copy(), hv[1:].copy()
-                ht[:, :2], hx[:, :2] = ht[:, 1:].copy(), hx[:, 1:].copy()
-                nh = 2
-            hu[nh], hv[nh], ht[:, nh], hx[:, nh] = u, v, t, xo
-            nh += 1
     return g
 
 
@@ -910,7 +836,7 @@ def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | b
     speeds : array_like
         Rotor speeds ``omega / w_r``: shape ``(S,)`` for the same speeds for
         every rotor, or ``(R, S)`` for each rotor's own.
-    method : {"bairstow", "bairstow-numpy", "eigvals"}
+    method : {"bairstow", "eigvals"}
         Root-finding of the constant-coefficient rotors (:func:`growth_rates`).
     floquet : None, True, False or callable
         For rotors with one or two blades on an anisotropic pylon (periodic

@@ -35,7 +35,7 @@ def _random_rotors(rng, count):
     return rotors
 
 
-@pytest.mark.parametrize("method", ["bairstow", "bairstow-numpy", "eigvals"])
+@pytest.mark.parametrize("method", ["bairstow", "eigvals"])
 def test_batch_equals_single_rotor_roots_on_random_sets(method):
     rng = np.random.default_rng(12)
     rotors = _random_rotors(rng, 150)
@@ -48,49 +48,16 @@ def test_batch_equals_single_rotor_roots_on_random_sets(method):
     assert res.unstable.any() and not res.unstable.all()
 
 
-@pytest.mark.parametrize("method", ["bairstow", "bairstow-numpy"])
-def test_bairstow_path_tracks_most_points(monkeypatch, method):
-    # the acceptance test above would pass vacuously if every point fell back to eigenvalues;
-    # the compiled march retries rejected points by Aberth-Ehrlich iterations before eigenvalues
-    from coleman import _batch_kernel
-
-    share = 0.1 if method == "bairstow" and _batch_kernel.load() is not None else 0.25
+def test_bairstow_path_tracks_most_points(monkeypatch):
+    # the acceptance test above would pass vacuously if every point fell back to eigenvalues
     calls = []
     eig = batch_module._eig_points
     monkeypatch.setattr(batch_module, "_eig_points", lambda a, q: calls.append(a.shape[1]) or eig(a, q))
     rng = np.random.default_rng(12)
     rotors = _random_rotors(rng, 150)
     om = np.sort(rng.uniform(0.0, 3.5, 37))
-    stability(rotors, om, method=method)
-    assert sum(calls) < share * om.size * len(rotors)
-
-
-def test_compiled_march_is_used_when_numba_is_installed(monkeypatch):
-    from coleman import _batch_kernel
-
-    if _batch_kernel.load() is None:
-        pytest.skip("numba is not installed")
-    seen = []
-    march = batch_module._march_compiled
-    monkeypatch.setattr(batch_module, "_march_compiled", lambda *a: seen.append(1) or march(*a))
-    rotors = [worked_example(), worked_example(lambda_beta=0.02, s=0.7)]
-    om = np.linspace(0.0, 3.0, 25)
-    res = stability(rotors, om)
-    assert seen
-    np.testing.assert_allclose(res.growth, stability(rotors, om, method="eigvals").growth, rtol=0, atol=1e-12)
-
-
-def test_bairstow_without_numba_runs_the_numpy_march(monkeypatch):
-    from coleman import _batch_kernel
-
-    monkeypatch.setattr(_batch_kernel, "_STEP", False)  # as when numba cannot be imported
-    assert _batch_kernel.load() is None
-    monkeypatch.setattr(batch_module, "_march_compiled", None)  # would raise if called
-    rng = np.random.default_rng(7)
-    rotors = [r for r in _random_rotors(rng, 30) if r.blades >= 3]
-    om = np.linspace(0.05, 3.0, 11)
-    res = stability(rotors, om)
-    np.testing.assert_array_equal(res.growth, stability(rotors, om, method="bairstow-numpy").growth)
+    stability(rotors, om)
+    assert sum(calls) < 0.25 * om.size * len(rotors)
 
 
 def test_few_rotors_many_unsorted_speeds_split_into_blocks():
