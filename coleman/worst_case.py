@@ -29,7 +29,7 @@ import numpy as np
 from .critical import growth_tolerance, maximise_growth
 from .errors import ParameterError
 from .physical import PhysicalRotor
-from .uncertainty import UncertaintySpec, nondimensional, physical_growth
+from .uncertainty import UncertaintySpec, physical_growth
 from .units import to_rpm
 
 __all__ = ["WorstCase", "worst_case"]
