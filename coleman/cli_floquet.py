@@ -9,7 +9,6 @@ for ``floquet``; for ``simulate`` at most
 
 from __future__ import annotations
 
-import io
 import json
 import math
 import re
@@ -17,6 +16,8 @@ import sys
 from pathlib import Path
 
 from .errors import ColemanError
+from .fileio import plot_path as _plot_path
+from .fileio import write_figure as _write_figure
 
 __all__ = ["add_floquet_parsers", "MAX_POINTS", "DEFAULT_POINTS"]
 
@@ -24,7 +25,6 @@ MAX_POINTS = 2000
 DEFAULT_POINTS = 201
 DEFAULT_SPEED_MAX = 3.0          # in units of w_r, as ``coleman stability``
 _RPM = 2 * math.pi / 60
-_PLOT_FORMATS = ("png", "svg", "pdf")
 
 
 def _number(name: str, positive: bool = False):
@@ -47,26 +47,6 @@ def _load(path: str):
 
     cfg = load_rotor(path, per_blade=True)
     return cfg, cfg.bladed_rotor()
-
-
-def _plot_target(path: str | None) -> Path | None:
-    if path is None:
-        return None
-    p = Path(path)
-    fmt = p.suffix.lower().lstrip(".")
-    if fmt not in _PLOT_FORMATS:
-        raise ColemanError(f"plot = {path!r}: give a file ending in {', '.join('.' + f for f in _PLOT_FORMATS)}")
-    if not p.parent.is_dir():
-        raise ColemanError(f"plot = {path!r}: folder {str(p.parent)!r} does not exist")
-    return p
-
-
-def _save_figure(fig, path: Path) -> None:
-    from .fileio import atomic_write
-
-    buf = io.BytesIO()
-    fig.savefig(buf, format=path.suffix.lower().lstrip("."), dpi=120)
-    atomic_write(path, buf.getvalue())
 
 
 # ----------------------------------------------------------------- floquet
@@ -137,7 +117,7 @@ def _floquet(args) -> int:
 
     from .floquet import floquet_sweep
 
-    plot_path = _plot_target(args.plot)
+    plot_path = None if args.plot is None else _plot_path(args.plot)
     cfg, rotor = _load(args.rotor_file)
     speeds = _speeds(args, cfg, rotor)
     sweep = floquet_sweep(rotor, speeds, method=args.method, progress=not args.no_progress and sys.stderr.isatty())
@@ -167,7 +147,7 @@ def _floquet(args) -> int:
         sweep.plot(axes, speed_scale=1 / _RPM, speed_label="rotor speed [rpm]",
                    frequency_label=r"frequency Im $\lambda / 2\pi$ [cycles/min]",
                    growth_label=r"growth rate Re $\lambda$ [1/s]")
-        _save_figure(fig, plot_path)
+        _write_figure(fig, plot_path)
         d["plot"] = str(plot_path)
     if args.json:
         print(json.dumps(d, indent=2, allow_nan=False))
@@ -251,7 +231,7 @@ def _simulate(args) -> int:
 
     fig = Figure(figsize=(11, 4.5), layout="constrained")
     sim.plot(axes=fig.subplots(1, 2, width_ratios=[1, 1.6]), length_unit="m")
-    _save_figure(fig, out / "simulation.png")
+    _write_figure(fig, out / "simulation.png")
     written.append(str(out / "simulation.png"))
     if args.frames:
         for i, png in enumerate(sim.frames(args.frames)):

@@ -19,17 +19,15 @@ from __future__ import annotations
 import argparse
 import json
 import math
-from io import BytesIO
-from pathlib import Path
 
 from .errors import ColemanError, ConfigError
+from .fileio import plot_path, write_figure
 
 __all__ = ["add_identify_parser", "format_added_mass", "format_decay"]
 
 ADDED_MASS_COLUMNS = ("added_mass", "frequency")
 DECAY_COLUMNS = ("time", "displacement")
 _UNITS = ("rad/s", "Hz", "rpm", "cpm")
-_PLOT_FORMATS = ("png", "svg", "pdf")
 
 
 def _positive(name: str):
@@ -124,22 +122,13 @@ def format_decay(fit) -> str:
 
 
 def _write_plot(fit, out: str) -> None:
-    path = Path(out)
-    fmt = path.suffix.lower().lstrip(".")
-    if fmt not in _PLOT_FORMATS:
-        raise ColemanError(f"plot = {out!r}: the file name must end in {', '.join('.' + f for f in _PLOT_FORMATS)}")
-    if not path.parent.is_dir():
-        raise ColemanError(f"plot = {out!r}: folder {str(path.parent)!r} does not exist")
+    path = plot_path(out)
     from matplotlib.figure import Figure
-
-    from .fileio import atomic_write
 
     fig = Figure(figsize=(7, 5))
     fit.plot(ax=fig.subplots())
     fig.tight_layout()
-    buf = BytesIO()
-    fig.savefig(buf, format=fmt, dpi=150)
-    atomic_write(path, buf.getvalue())
+    write_figure(fig, path, dpi=150)
 
 
 def _emit(fit, args, table: str) -> int:

@@ -91,17 +91,10 @@ def _summary_text(d: dict) -> str:
     return "\n".join(lines)
 
 
-def _png(fig) -> bytes:
-    import io
-
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=120, bbox_inches="tight")
-    return buf.getvalue()
-
 
 def _sweep(args) -> int:
     from .config import load_rotor
-    from .fileio import atomic_write, ensure_dir
+    from .fileio import atomic_write, ensure_dir, write_figure
     from .monte_carlo import monte_carlo
     from .uncertainty import load_uncertainty
     from .units import to_rpm
@@ -155,7 +148,7 @@ def _sweep(args) -> int:
             wc.plot(ax=ax)
             figs.append(("worst_case.png", fig))
         for name, fig in figs:
-            atomic_write(out / name, _png(fig))
+            write_figure(fig, out / name, dpi=120, bbox_inches="tight")
             plt.close(fig)
             files.append(name)
     files.append("summary.json")
