@@ -193,7 +193,7 @@ def floquet_sweep(rotor: BladedRotor, speeds, method: str = "auto", *, progress:
     w_r = rotor.reference_frequency if rotor.stiffness_x > 0 else 1.0
     tol = GROWTH_TOL * w_r
     xtol = 1e-10 * w_r
-    cache: dict[float, float] = {}
+    cache: dict[float, float] = dict(zip(s.tolist(), gs.tolist()))   # Brent starts at grid speeds
 
     def g(w: float) -> float:
         if w not in cache:
