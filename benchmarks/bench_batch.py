@@ -89,7 +89,8 @@ def main() -> None:
     print(f"{args.rotors} rotors x {args.speeds} speeds = {N} points per case; load average "
           f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}; rates in points per CPU second")
     print(f"{'case':15s} {'bairstow':>9s} {'verdicts':>9s} {'eigvals':>9s} {'(a) loop':>9s} {'(b) state':>9s}"
-          f" {'B/(a)':>6s} {'B/(b)':>6s} {'V/(a)':>6s} {'V/(b)':>6s} {'|B-eig|':>8s} {'|B-(b)|':>8s} {'verdict':>7s}")
+          f" {'B/(a)':>6s} {'B/(b)':>6s} {'V/(a)':>6s} {'V/(b)':>6s} {'|B-eig|':>8s} {'|B-(b)|':>8s} {'verdict':>7s}"
+          f" {'eig %':>6s} {'fallback %':>10s} {'aberth %':>8s}")
     for case in ("aniso-damped", "aniso-undamped", "iso-damped"):
         p = rotors(case, args.rotors, rng)
         res, t_b = _time(lambda: stability(p, om))
@@ -107,11 +108,15 @@ def main() -> None:
         same = "same" if np.array_equal(unst, res.unstable) and np.array_equal(unst, old.unstable) else "DIFFER"
         print(f"{case:15s} {N / t_b:9.3g} {N / t_v:9.3g} {N / t_e:9.3g} {N / t_a:9.3g} {N / t_s:9.3g}"
               f" {t_a / t_b:6.0f} {t_s / t_b:6.1f} {t_a / t_v:6.0f} {t_s / t_v:6.1f} {err_b:8.1e} {err_s:8.1e}"
-              f" {same:>7s}")
+              f" {same:>7s} {100 * res.solved_by['eigenvalues'] / N:6.2f}"
+              f" {100 * (res.solved_by['eigenvalues'] - args.rotors) / (N - args.rotors):10.2f}"
+              f" {100 * res.solved_by['aberth'] / N:8.2f}")
     print("B = stability (Bairstow growth rates), V = verdicts (Routh-Hurwitz); ratios are speed-ups over each "
           "baseline; |B-eig|: largest growth difference from method='eigvals' (omega > 0); |B-(b)|: from the "
           "state matrices (damped cases; undamped double roots are accurate to ~1e-8 in any method); verdict: "
-          "stability, verdicts and method='eigvals' agree at every point")
+          "stability, verdicts and method='eigvals' agree at every point; eig %: points solved by companion "
+          "eigenvalues (each rotor's first speed and the fallbacks), fallback %: the fallbacks among the other "
+          "points, aberth %: points rescued by the Aberth-Ehrlich method after Bairstow's failed")
 
 
 if __name__ == "__main__":

@@ -89,6 +89,84 @@ def fixed_frame(omega, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a
     return (_np.stack([_zero + (A3**2 - _x0 + _x1), _zero + (1j*(A3*_x4 + _x0*lambda_beta + _x10 + _x2 + _x3 - _x5 - _x7 - _x8 - _x9 - lambda_a)), _zero + (A1*A3*_x13*mu + A2*A3*mu + 2*A3*lambda_a*lambda_beta + A3*lambda_beta*lambda_x + A3*lambda_beta*lambda_y*mu - _x0*_x13 - _x1 - _x11 - _x12 - _x14 - _x15 - _x27 - _x5*_x6 - _x6*_x8), _zero + (1j*(-A1*_x29 - A1*_x30 - A2*_x10 - A2*_x3 + _x12*_x6 + _x14*_x6 + _x15*_x6 + _x16*_x5 + _x16*_x8 + _x18*_x5 + _x18*_x8 + _x20*_x5 + _x20*_x8 + 6*_x22*lambda_a - _x23*_x4 - _x25*_x4 + _x28 + _x29 + _x30 + _x31*_x5 + _x31*_x8 + _x32 + _x38 + _x7 + _x9)), _zero + (_x11*_x31 + _x12*_x16 + _x12*_x18 + _x12*_x20 + _x12*_x31 + _x13*_x41 + _x14*_x16 + _x14*_x18 + _x14*_x20 + _x14*_x31 + _x15*_x16 + _x15*_x18 + _x15*_x20 + _x15*_x31 + _x2*_x36 + _x27 + _x39 + _x40 + _x42*_x5 + _x42*_x8 + _x43*_x5 + _x43*_x8 + _x44*_x5 + _x44*_x8 + _x53), _zero + (1j*(2*A1*_x46*lambda_a*mu + 2*A1*_x46*lambda_x*mu + 2*A2*_x13*lambda_a*mu + 2*A2*_x13*lambda_x*mu - _x12*_x42 - _x12*_x43 - _x12*_x44 - _x14*_x42 - _x14*_x43 - _x14*_x44 - _x15*_x42 - _x15*_x43 - _x15*_x44 - _x28*_x58 - _x38 - _x45*_x5 - _x45*_x8 - _x46*_x5 - _x46*_x8 - _x5*_x56 - _x5*_x57 - _x5*_x60 - _x54 - 4*_x55*lambda_beta - _x56*_x8 - _x57*_x8 - _x60*_x8 - _x65)), _zero + (2*A1*_x46*lambda_a*lambda_x + 2*A1*_x46*lambda_a*lambda_y*mu + 2*A1*_x46*lambda_x*lambda_y*mu + 2*A2*_x13*lambda_a*lambda_x + 2*A2*_x13*lambda_a*lambda_y*mu + 2*A2*_x13*lambda_x*lambda_y*mu - _x11*_x45 - _x11*_x56 - _x12*_x45 - _x12*_x46 - _x12*_x56 - _x12*_x57 - _x12*_x60 - _x14*_x45 - _x14*_x46 - _x14*_x56 - _x14*_x57 - _x14*_x60 - _x15*_x45 - _x15*_x46 - _x15*_x56 - _x15*_x57 - _x15*_x60 - _x20*_x39 - _x40*_x58 - _x41*_x46 - _x53), _zero + (1j*(A1*_x66 + _x13*_x54 + _x65 + _x66)), _zero + (_x55*_x67)], axis=-1), _np.stack([_zero + (A3 - 1), _zero + (1j*(_x32 + _x6 + lambda_x)), _zero + (_x26 + _x68 + _x69 + 1), _zero + (-1j*(_x16*lambda_x + _x18*lambda_x + _x20*lambda_x + _x31*lambda_x + _x37 + _x6 + _x70)), _zero + (-A1*_x71 - A2*_x68 - _x52 - _x67 - _x69 - _x71), _zero + (1j*(_x45*lambda_x - _x49*_x72 + _x56*lambda_x + _x57*lambda_x - _x59*lambda_x + _x60*lambda_x + _x64 + _x70 + _x72)), _zero + (_x67)], axis=-1))
 
 
+def fixed_frame_scalar(omega, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a):
+    """:func:`fixed_frame` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = A3*mu
+    _x1 = -A3 + mu
+    _x2 = A3*lambda_beta
+    _x3 = A3*lambda_x
+    _x4 = 2*lambda_a
+    _x5 = lambda_a*mu
+    _x6 = 2*lambda_beta
+    _x7 = _x6*mu
+    _x8 = lambda_x*mu
+    _x9 = lambda_y*mu
+    _x10 = _x0*lambda_y
+    _x11 = lambda_a**2
+    _x12 = lambda_a*lambda_x
+    _x13 = omega**2
+    _x14 = _x5*lambda_y
+    _x15 = _x8*lambda_y
+    _x16 = lambda_beta**2
+    _x17 = _x16*mu
+    _x18 = 2*A2
+    _x19 = _x18*mu
+    _x20 = 2*_x13
+    _x21 = _x20*mu
+    _x22 = A3*_x13
+    _x23 = A2*A3
+    _x24 = _x6*lambda_a
+    _x25 = A1*_x22
+    _x26 = _x22 - _x23 + _x24 - _x25
+    _x27 = A1*_x21 + _x17 + _x19 + _x21 + _x26 + _x6*_x9
+    _x28 = _x11*_x6
+    _x29 = _x13*_x3
+    _x30 = _x10*_x13
+    _x31 = A1*_x20
+    _x32 = -_x2 + lambda_a
+    _x33 = _x13*_x7
+    _x34 = _x16*lambda_a
+    _x35 = _x18*lambda_a
+    _x36 = _x20*lambda_a
+    _x37 = A1*_x36 + _x34 + _x35 + _x36
+    _x38 = A1*_x33 + A2*_x7 + _x16*_x9 + _x18*_x9 + _x20*_x9 + _x31*_x9 + _x33 + _x37
+    _x39 = _x11*_x16
+    _x40 = _x11*_x18
+    _x41 = 3*_x11
+    _x42 = A2*_x6
+    _x43 = _x13*_x6
+    _x44 = A1*_x43
+    _x45 = A2**2
+    _x46 = omega**4
+    _x47 = _x46*mu
+    _x48 = A1**2
+    _x49 = 2*A1
+    _x50 = _x13*_x19
+    _x51 = _x13*_x24
+    _x52 = A1*_x51 + A2*_x24 + _x51
+    _x53 = A1*_x50 + _x13*_x17 + _x42*_x9 + _x43*_x9 + _x44*_x9 + _x45*mu + _x47*_x48 - _x47*_x49 + _x47 - _x50 + _x52
+    _x54 = A2*_x28
+    _x55 = _x11*_x13
+    _x56 = _x46*_x48
+    _x57 = _x13*_x16
+    _x58 = A1*_x13
+    _x59 = _x13*_x18
+    _x60 = A1*_x59
+    _x61 = _x46*_x9
+    _x62 = _x46*lambda_a
+    _x63 = _x13*_x35
+    _x64 = A1*_x63 + _x13*_x34 + _x45*lambda_a + _x48*_x62 - _x49*_x62 + _x62 - _x63
+    _x65 = _x45*_x9 - _x49*_x61 + _x56*_x9 + _x57*_x9 - _x59*_x9 + _x60*_x9 + _x61 + _x64
+    _x66 = _x28*_x46
+    _x67 = _x45 - _x46*_x49 + _x46 + _x56 + _x57 - _x59 + _x60
+    _x68 = _x6*lambda_x
+    _x69 = _x16 + _x18 + _x20 + _x31
+    _x70 = _x42 + _x43 + _x44
+    _x71 = _x13*_x68
+    _x72 = _x46*lambda_x
+    return ((A3**2 - _x0 + _x1, 1j*(A3*_x4 + _x0*lambda_beta + _x10 + _x2 + _x3 - _x5 - _x7 - _x8 - _x9 - lambda_a), A1*A3*_x13*mu + A2*A3*mu + 2*A3*lambda_a*lambda_beta + A3*lambda_beta*lambda_x + A3*lambda_beta*lambda_y*mu - _x0*_x13 - _x1 - _x11 - _x12 - _x14 - _x15 - _x27 - _x5*_x6 - _x6*_x8, 1j*(-A1*_x29 - A1*_x30 - A2*_x10 - A2*_x3 + _x12*_x6 + _x14*_x6 + _x15*_x6 + _x16*_x5 + _x16*_x8 + _x18*_x5 + _x18*_x8 + _x20*_x5 + _x20*_x8 + 6*_x22*lambda_a - _x23*_x4 - _x25*_x4 + _x28 + _x29 + _x30 + _x31*_x5 + _x31*_x8 + _x32 + _x38 + _x7 + _x9), _x11*_x31 + _x12*_x16 + _x12*_x18 + _x12*_x20 + _x12*_x31 + _x13*_x41 + _x14*_x16 + _x14*_x18 + _x14*_x20 + _x14*_x31 + _x15*_x16 + _x15*_x18 + _x15*_x20 + _x15*_x31 + _x2*_x36 + _x27 + _x39 + _x40 + _x42*_x5 + _x42*_x8 + _x43*_x5 + _x43*_x8 + _x44*_x5 + _x44*_x8 + _x53, 1j*(2*A1*_x46*lambda_a*mu + 2*A1*_x46*lambda_x*mu + 2*A2*_x13*lambda_a*mu + 2*A2*_x13*lambda_x*mu - _x12*_x42 - _x12*_x43 - _x12*_x44 - _x14*_x42 - _x14*_x43 - _x14*_x44 - _x15*_x42 - _x15*_x43 - _x15*_x44 - _x28*_x58 - _x38 - _x45*_x5 - _x45*_x8 - _x46*_x5 - _x46*_x8 - _x5*_x56 - _x5*_x57 - _x5*_x60 - _x54 - 4*_x55*lambda_beta - _x56*_x8 - _x57*_x8 - _x60*_x8 - _x65), 2*A1*_x46*lambda_a*lambda_x + 2*A1*_x46*lambda_a*lambda_y*mu + 2*A1*_x46*lambda_x*lambda_y*mu + 2*A2*_x13*lambda_a*lambda_x + 2*A2*_x13*lambda_a*lambda_y*mu + 2*A2*_x13*lambda_x*lambda_y*mu - _x11*_x45 - _x11*_x56 - _x12*_x45 - _x12*_x46 - _x12*_x56 - _x12*_x57 - _x12*_x60 - _x14*_x45 - _x14*_x46 - _x14*_x56 - _x14*_x57 - _x14*_x60 - _x15*_x45 - _x15*_x46 - _x15*_x56 - _x15*_x57 - _x15*_x60 - _x20*_x39 - _x40*_x58 - _x41*_x46 - _x53, 1j*(A1*_x66 + _x13*_x54 + _x65 + _x66), _x55*_x67,), (A3 - 1, 1j*(_x32 + _x6 + lambda_x), _x26 + _x68 + _x69 + 1, -1j*(_x16*lambda_x + _x18*lambda_x + _x20*lambda_x + _x31*lambda_x + _x37 + _x6 + _x70), -A1*_x71 - A2*_x68 - _x52 - _x67 - _x69 - _x71, 1j*(_x45*lambda_x - _x49*_x72 + _x56*lambda_x + _x57*lambda_x - _x59*lambda_x + _x60*lambda_x + _x64 + _x70 + _x72), _x67,))
+
+
 def fixed_frame_domega(omega, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a):
     """``d/d omega`` of :func:`fixed_frame`.
 
@@ -166,6 +244,79 @@ def fixed_frame_domega(omega, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, l
     return (_np.stack([_zero + (0), _zero + (0), _zero + (_x6*(A1*A3*mu - _x0 - _x5)), _zero + (_x18*(6*A3*lambda_a + A3*lambda_x + _x0*lambda_y + _x1*_x10 + _x1*_x11 + _x17 - _x3*_x9 - _x3*lambda_x - _x3*lambda_y*mu + _x7 + _x8)), _zero + (_x6*(A3*_x23 + _x10*_x13 + _x10*_x14 + _x11*_x14 + _x11*_x9 + _x15*_x8 + 3*_x19 + _x21 + _x22 + _x24 + _x25 + _x26 + _x27 + _x39 + _x5)), _zero + (_x18*(4*A1*_x31*lambda_a*mu + 4*A1*_x31*lambda_x*mu + 2*A2*lambda_a*mu + 2*A2*lambda_x*mu - _x10*_x30 - _x10*_x36 - _x11*_x30 - _x15*_x22 - _x15*_x27 - _x17 - _x21*lambda_beta - _x23*lambda_x - _x24*lambda_y - _x26*lambda_y - _x37*_x44 - _x37*_x45 - _x41 - _x42 - _x43 - _x44 - _x45 - _x52)), _zero + (_x6*(4*A1*_x31*lambda_a*lambda_x + 4*A1*_x31*lambda_a*lambda_y*mu + 4*A1*_x31*lambda_x*lambda_y*mu - A2*_x21 + 2*A2*lambda_a*lambda_x + 2*A2*lambda_a*lambda_y*mu + 2*A2*lambda_x*lambda_y*mu - _x10*_x46 - _x11*_x46 - _x11*_x49 - 2*_x19*_x28 - _x19*_x56 - _x37*_x54 - _x37*_x57 - _x37*_x58 - _x39 - _x42*lambda_y - _x43*lambda_y - _x48*lambda_x - 6*_x53 - _x54 - _x57 - _x58)), _zero + (_x18*(4*_x15*_x53 + _x31*_x41 + _x40*_x59 + _x52)), _zero + (_x19*_x6*(-6*A1*_x60 + A1*_x62 + A2**2 + _x28*_x55 + _x37*_x61 + _x61 - _x62))], axis=-1), _np.stack([_zero + (0), _zero + (0), _zero + (_x6*(_x4 + _x63)), _zero + (-4*1j*omega*(_x10 + _x11 + _x15 + lambda_a + lambda_beta + lambda_x)), _zero + (_x6*(-_x38 - _x63 - _x64*lambda_x - _x65*lambda_x - _x67)), _zero + (_x18*(-_x11*_x33 + _x28*lambda_x + _x51 + _x55*lambda_x + _x56*lambda_x - _x59*lambda_x + _x64 + _x65 + _x66*lambda_x)), _zero + (_x6*_x67)], axis=-1))
 
 
+def fixed_frame_domega_scalar(omega, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a):
+    """:func:`fixed_frame_domega` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = A3*mu
+    _x1 = 2*mu
+    _x2 = A1*_x1
+    _x3 = A1*A3
+    _x4 = A3 - _x3
+    _x5 = _x1 + _x2 + _x4
+    _x6 = 2*omega
+    _x7 = _x1*lambda_a
+    _x8 = _x1*lambda_x
+    _x9 = 2*lambda_a
+    _x10 = A1*lambda_a
+    _x11 = A1*lambda_x
+    _x12 = A1*_x9
+    _x13 = _x1*lambda_beta
+    _x14 = _x1*lambda_y
+    _x15 = A1*lambda_beta
+    _x16 = _x2*lambda_y
+    _x17 = _x1*_x15 + _x12 + _x13 + _x14 + _x16 + _x9
+    _x18 = 1j*_x6
+    _x19 = lambda_a**2
+    _x20 = 2*A1
+    _x21 = _x19*_x20
+    _x22 = _x9*lambda_x
+    _x23 = _x9*lambda_beta
+    _x24 = _x7*lambda_beta
+    _x25 = _x7*lambda_y
+    _x26 = _x13*lambda_x
+    _x27 = _x8*lambda_y
+    _x28 = lambda_beta**2
+    _x29 = _x28*mu
+    _x30 = A2*_x1
+    _x31 = omega**2
+    _x32 = _x1*_x31
+    _x33 = 4*_x31
+    _x34 = A1*_x33
+    _x35 = _x34*mu
+    _x36 = _x13*lambda_y
+    _x37 = A1**2
+    _x38 = _x15*_x9 + _x23
+    _x39 = A2*_x2 + _x14*_x15 + _x29 - _x30 + _x32*_x37 + _x32 - _x35 + _x36 + _x38
+    _x40 = _x19*lambda_beta
+    _x41 = 4*_x40
+    _x42 = _x29*lambda_a
+    _x43 = _x29*lambda_x
+    _x44 = _x31*_x7
+    _x45 = _x31*_x8
+    _x46 = A2*_x14
+    _x47 = _x14*_x31
+    _x48 = _x28*lambda_a
+    _x49 = A2*_x9
+    _x50 = _x31*_x9
+    _x51 = A2*_x12 - _x10*_x33 + _x37*_x50 + _x48 - _x49 + _x50
+    _x52 = A2*_x16 + _x29*lambda_y - _x35*lambda_y + _x37*_x47 - _x46 + _x47 + _x51
+    _x53 = _x19*_x31
+    _x54 = _x22*_x31
+    _x55 = 2*_x31
+    _x56 = _x37*_x55
+    _x57 = _x25*_x31
+    _x58 = _x27*_x31
+    _x59 = 2*A2
+    _x60 = omega**4
+    _x61 = 3*_x60
+    _x62 = A2*_x33
+    _x63 = _x20 + 2
+    _x64 = 2*lambda_beta
+    _x65 = _x20*lambda_beta
+    _x66 = A2*_x20
+    _x67 = _x28 - _x34 + _x55 + _x56 - _x59 + _x66
+    return ((0, 0, _x6*(A1*A3*mu - _x0 - _x5), _x18*(6*A3*lambda_a + A3*lambda_x + _x0*lambda_y + _x1*_x10 + _x1*_x11 + _x17 - _x3*_x9 - _x3*lambda_x - _x3*lambda_y*mu + _x7 + _x8), _x6*(A3*_x23 + _x10*_x13 + _x10*_x14 + _x11*_x14 + _x11*_x9 + _x15*_x8 + 3*_x19 + _x21 + _x22 + _x24 + _x25 + _x26 + _x27 + _x39 + _x5), _x18*(4*A1*_x31*lambda_a*mu + 4*A1*_x31*lambda_x*mu + 2*A2*lambda_a*mu + 2*A2*lambda_x*mu - _x10*_x30 - _x10*_x36 - _x11*_x30 - _x15*_x22 - _x15*_x27 - _x17 - _x21*lambda_beta - _x23*lambda_x - _x24*lambda_y - _x26*lambda_y - _x37*_x44 - _x37*_x45 - _x41 - _x42 - _x43 - _x44 - _x45 - _x52), _x6*(4*A1*_x31*lambda_a*lambda_x + 4*A1*_x31*lambda_a*lambda_y*mu + 4*A1*_x31*lambda_x*lambda_y*mu - A2*_x21 + 2*A2*lambda_a*lambda_x + 2*A2*lambda_a*lambda_y*mu + 2*A2*lambda_x*lambda_y*mu - _x10*_x46 - _x11*_x46 - _x11*_x49 - 2*_x19*_x28 - _x19*_x56 - _x37*_x54 - _x37*_x57 - _x37*_x58 - _x39 - _x42*lambda_y - _x43*lambda_y - _x48*lambda_x - 6*_x53 - _x54 - _x57 - _x58), _x18*(4*_x15*_x53 + _x31*_x41 + _x40*_x59 + _x52), _x19*_x6*(-6*A1*_x60 + A1*_x62 + A2**2 + _x28*_x55 + _x37*_x61 + _x61 - _x62),), (0, 0, _x6*(_x4 + _x63), -4*1j*omega*(_x10 + _x11 + _x15 + lambda_a + lambda_beta + lambda_x), _x6*(-_x38 - _x63 - _x64*lambda_x - _x65*lambda_x - _x67), _x18*(-_x11*_x33 + _x28*lambda_x + _x51 + _x55*lambda_x + _x56*lambda_x - _x59*lambda_x + _x64 + _x65 + _x66*lambda_x), _x6*_x67,))
+
+
 def shaft_critical(A1, A2, A3, mu):
     """Undamped eq. 31 at ``w_f = omega``, as polynomials in ``omega`` (D0, D1).
 
@@ -184,6 +335,22 @@ def shaft_critical(A1, A2, A3, mu):
     _x9 = A2**2
     _x10 = 4*A1
     return (_np.stack([_zero + (A3**2 + _x1 - _x3 - _x4*mu + _x5*mu + _x6), _zero + (0), _zero + (-A2*_x2 + A2*_x8*mu - _x1 + _x3 + _x4 - _x5 + _x7*mu + _x7), _zero + (0), _zero + (A2*(A2*mu - A3 - _x8*mu + 4*mu)), _zero + (0), _zero + (-_x9*mu), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (-_x0 + _x10 - _x6), _zero + (0), _zero + (-A2*_x8 + 4*A2 + _x0 - _x10 - _x7), _zero + (0), _zero + (A2*(2*A1 - A2 - 4)), _zero + (0), _zero + (_x9)], axis=-1))
+
+
+def shaft_critical_scalar(A1, A2, A3, mu):
+    """:func:`shaft_critical` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = A1**2
+    _x1 = _x0*mu
+    _x2 = 4*mu
+    _x3 = A1*_x2
+    _x4 = 2*A3
+    _x5 = A1*A3
+    _x6 = -_x4 + _x5
+    _x7 = A2*A3
+    _x8 = 2*A1
+    _x9 = A2**2
+    _x10 = 4*A1
+    return ((A3**2 + _x1 - _x3 - _x4*mu + _x5*mu + _x6, 0, -A2*_x2 + A2*_x8*mu - _x1 + _x3 + _x4 - _x5 + _x7*mu + _x7, 0, A2*(A2*mu - A3 - _x8*mu + 4*mu), 0, -_x9*mu, 0, 0,), (-_x0 + _x10 - _x6, 0, -A2*_x8 + 4*A2 + _x0 - _x10 - _x7, 0, A2*(2*A1 - A2 - 4), 0, _x9,))
 
 
 def isotropic(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
@@ -207,6 +374,23 @@ def isotropic(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
     return (_np.stack([_zero + (1 - A3), _zero + (-_x0 - _x1 - _x4), _zero + (-A2 - _x5 - _x6 + _x7 - _x8 + _x9 + 3*1j*lambda_a*omega + 2*1j*lambda_x*omega - 1), _zero + (A2*_x1 - 3*_x0*_x7 + _x0*_x8 - _x1*_x7 + _x1*_x8 + _x10 + _x2*_x5 + _x4 + _x6*omega), _zero + (-A1*_x0*_x11 + A2 - _x10*omega + 1j*_x11*lambda_a - _x5*_x7 - _x7 + _x8 - _x9)], axis=-1),)
 
 
+def isotropic_scalar(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
+    """:func:`isotropic` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = 1j*lambda_a
+    _x1 = 1j*lambda_x
+    _x2 = 2*omega
+    _x3 = 1j*lambda_beta
+    _x4 = _x2 + _x3
+    _x5 = lambda_a*lambda_beta
+    _x6 = lambda_beta*lambda_x
+    _x7 = omega**2
+    _x8 = A1*_x7
+    _x9 = _x3*omega
+    _x10 = A2*_x0
+    _x11 = omega**3
+    return ((1 - A3, -_x0 - _x1 - _x4, -A2 - _x5 - _x6 + _x7 - _x8 + _x9 + 3*1j*lambda_a*omega + 2*1j*lambda_x*omega - 1, A2*_x1 - 3*_x0*_x7 + _x0*_x8 - _x1*_x7 + _x1*_x8 + _x10 + _x2*_x5 + _x4 + _x6*omega, -A1*_x0*_x11 + A2 - _x10*omega + 1j*_x11*lambda_a - _x5*_x7 - _x7 + _x8 - _x9,),)
+
+
 def isotropic_domega(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
     """``d/d omega`` of :func:`isotropic`.
 
@@ -224,6 +408,19 @@ def isotropic_domega(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
     return (_np.stack([_zero + (0), _zero + (-2), _zero + (2*_x0 + _x2 + _x5), _zero + (-_x0*_x3 + _x0*_x4 + _x1*_x4 - 6*_x1*omega + 2*_x6 + lambda_beta*lambda_x + 2), _zero + (-A1*_x2*_x7 - A2*_x1 - _x3*_x6 - _x5 + 3*1j*_x7*lambda_a)], axis=-1),)
 
 
+def isotropic_domega_scalar(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
+    """:func:`isotropic_domega` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = 1j*lambda_x
+    _x1 = 1j*lambda_a
+    _x2 = 3*_x1
+    _x3 = 2*omega
+    _x4 = A1*_x3
+    _x5 = _x3 - _x4 + 1j*lambda_beta
+    _x6 = lambda_a*lambda_beta
+    _x7 = omega**2
+    return ((0, -2, 2*_x0 + _x2 + _x5, -_x0*_x3 + _x0*_x4 + _x1*_x4 - 6*_x1*omega + 2*_x6 + lambda_beta*lambda_x + 2, -A1*_x2*_x7 - A2*_x1 - _x3*_x6 - _x5 + 3*1j*_x7*lambda_a,),)
+
+
 def point_e_isotropic(A1, A2, A3):
     """Undamped eq. 32 at ``w_f = 0`` as a polynomial in ``omega``.
 
@@ -231,6 +428,11 @@ def point_e_isotropic(A1, A2, A3):
     """
     _zero = _np.zeros(_np.broadcast(A1, A2, A3).shape, dtype=complex)
     return (_np.stack([_zero + (A1 - 1), _zero + (0), _zero + (A2)], axis=-1),)
+
+
+def point_e_isotropic_scalar(A1, A2, A3):
+    """:func:`point_e_isotropic` at one point (Python numbers in, tuples of Python numbers out)."""
+    return ((A1 - 1, 0, A2,),)
 
 
 def shaft_critical_isotropic(A1, A2, A3):
@@ -242,6 +444,11 @@ def shaft_critical_isotropic(A1, A2, A3):
     return (_np.stack([_zero + (-A1 - A3), _zero + (0), _zero + (A1 - A2), _zero + (0), _zero + (A2)], axis=-1),)
 
 
+def shaft_critical_isotropic_scalar(A1, A2, A3):
+    """:func:`shaft_critical_isotropic` at one point (Python numbers in, tuples of Python numbers out)."""
+    return ((-A1 - A3, 0, A1 - A2, 0, A2,),)
+
+
 def point_e(A1, A2, A3, mu):
     """Undamped eq. 31 at ``w_f = 0``, as polynomials in ``omega`` (D0, D1).
 
@@ -249,6 +456,11 @@ def point_e(A1, A2, A3, mu):
     """
     _zero = _np.zeros(_np.broadcast(A1, A2, A3, mu).shape, dtype=complex)
     return (_np.stack([_zero + (0)], axis=-1), _np.stack([_zero + (A1**2 - 2*A1 + 1), _zero + (0), _zero + (2*A2*(A1 - 1)), _zero + (0), _zero + (A2**2)], axis=-1))
+
+
+def point_e_scalar(A1, A2, A3, mu):
+    """:func:`point_e` at one point (Python numbers in, tuples of Python numbers out)."""
+    return ((0,), (A1**2 - 2*A1 + 1, 0, 2*A2*(A1 - 1), 0, A2**2,))
 
 
 def rotating_1(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
@@ -289,6 +501,40 @@ def rotating_1(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
     return (_np.stack([_zero + (_x0 - 1), _zero + (1j*(-_x0*lambda_x - _x1 + _x4 + lambda_beta)), _zero + (-_x0*_x7 - _x0 + _x11 + _x14 + _x5 + _x6 + _x8 + _x9 + 2), _zero + (1j*(-_x12*lambda_x - _x15 - _x16 - 4*_x17*lambda_x - _x18*lambda_a - _x21 - _x3*_x7 - _x4 - _x5*lambda_beta + 2*_x7*lambda_a - 2*lambda_beta)), _zero + (-A1*_x8 - A2*_x5 - A2*_x9 - 2*A2 - _x10*_x5 - _x10*_x6 - _x10*_x9 - _x13*_x7 - _x14 - _x18 - _x22 - _x23 - _x25 - _x26 - _x27 - _x6*_x7 + 2*_x7*lambda_a*lambda_beta + 2*_x7 - 1), _zero + (1j*(6*A3*_x22*lambda_x - _x1*_x22 + _x15*_x7 - _x16 - _x19*_x7 - _x2*_x24 + _x20*_x7 + _x21 + _x22*lambda_beta + _x24*_x3 + lambda_beta)), _zero + (A1*_x28 + A2*_x22 + _x0*_x28 + _x11 + _x23*_x7 + _x24*_x6 - _x25 - _x26 - _x27)], axis=-1),)
 
 
+def rotating_1_scalar(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
+    """:func:`rotating_1` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = 2*A3
+    _x1 = _x0*lambda_a
+    _x2 = 2*lambda_a
+    _x3 = 2*lambda_x
+    _x4 = _x2 + _x3
+    _x5 = lambda_a**2
+    _x6 = lambda_x**2
+    _x7 = omega**2
+    _x8 = 2*_x7
+    _x9 = _x2*lambda_x
+    _x10 = A1*_x7
+    _x11 = A2 + _x10
+    _x12 = _x2*lambda_beta
+    _x13 = _x3*lambda_beta
+    _x14 = _x12 + _x13
+    _x15 = _x6*lambda_beta
+    _x16 = _x8*lambda_beta
+    _x17 = A3*_x7
+    _x18 = 12*_x17
+    _x19 = A2*_x2
+    _x20 = A2*_x3
+    _x21 = _x10*_x2 + _x10*_x3 + _x19 + _x20
+    _x22 = omega**4
+    _x23 = A2*_x6
+    _x24 = A1*_x22
+    _x25 = 2*_x24
+    _x26 = A2*_x8
+    _x27 = _x0*_x22
+    _x28 = omega**6
+    return ((_x0 - 1, 1j*(-_x0*lambda_x - _x1 + _x4 + lambda_beta), -_x0*_x7 - _x0 + _x11 + _x14 + _x5 + _x6 + _x8 + _x9 + 2, 1j*(-_x12*lambda_x - _x15 - _x16 - 4*_x17*lambda_x - _x18*lambda_a - _x21 - _x3*_x7 - _x4 - _x5*lambda_beta + 2*_x7*lambda_a - 2*lambda_beta), -A1*_x8 - A2*_x5 - A2*_x9 - 2*A2 - _x10*_x5 - _x10*_x6 - _x10*_x9 - _x13*_x7 - _x14 - _x18 - _x22 - _x23 - _x25 - _x26 - _x27 - _x6*_x7 + 2*_x7*lambda_a*lambda_beta + 2*_x7 - 1, 1j*(6*A3*_x22*lambda_x - _x1*_x22 + _x15*_x7 - _x16 - _x19*_x7 - _x2*_x24 + _x20*_x7 + _x21 + _x22*lambda_beta + _x24*_x3 + lambda_beta), A1*_x28 + A2*_x22 + _x0*_x28 + _x11 + _x23*_x7 + _x24*_x6 - _x25 - _x26 - _x27,),)
+
+
 def rotating_1_domega(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
     """``d/d omega`` of :func:`rotating_1`.
 
@@ -315,6 +561,28 @@ def rotating_1_domega(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
     return (_np.stack([_zero + (0), _zero + (0), _zero + (_x1*(A1 - _x0 + 2)), _zero + (4*1j*omega*(-_x0*lambda_x - _x2 - _x3 - _x4*lambda_a + lambda_a - lambda_beta - lambda_x)), _zero + (_x1*(-A1*_x8 - A1*lambda_a**2 - _x11 - _x12*lambda_x - _x14 - _x15 - _x5 - _x6 - _x7 - _x8 - _x9*lambda_x + 2*lambda_a*lambda_beta + 2)), _zero + (1j*_x1*(_x10*_x7*lambda_x + _x11*lambda_beta + _x12 - _x13*_x2 + _x13*_x3 - _x15*lambda_a + 2*_x3 - _x6*lambda_a + _x6*lambda_x + _x8*lambda_beta - _x9)), _zero + (_x1*(3*A1*_x16 + A1 + A2*_x8 + _x10*_x5*_x8 + _x10*_x6 - _x14 - _x15 + _x16*_x4 - _x6))], axis=-1),)
 
 
+def rotating_1_domega_scalar(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
+    """:func:`rotating_1_domega` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = 2*A3
+    _x1 = 2*omega
+    _x2 = A1*lambda_a
+    _x3 = A1*lambda_x
+    _x4 = 6*A3
+    _x5 = 2*A1
+    _x6 = 2*A2
+    _x7 = 12*A3
+    _x8 = lambda_x**2
+    _x9 = 2*lambda_beta
+    _x10 = omega**2
+    _x11 = 2*_x10
+    _x12 = 2*_x2
+    _x13 = 4*_x10
+    _x14 = A1*_x13
+    _x15 = A3*_x13
+    _x16 = omega**4
+    return ((0, 0, _x1*(A1 - _x0 + 2), 4*1j*omega*(-_x0*lambda_x - _x2 - _x3 - _x4*lambda_a + lambda_a - lambda_beta - lambda_x), _x1*(-A1*_x8 - A1*lambda_a**2 - _x11 - _x12*lambda_x - _x14 - _x15 - _x5 - _x6 - _x7 - _x8 - _x9*lambda_x + 2*lambda_a*lambda_beta + 2), 1j*_x1*(_x10*_x7*lambda_x + _x11*lambda_beta + _x12 - _x13*_x2 + _x13*_x3 - _x15*lambda_a + 2*_x3 - _x6*lambda_a + _x6*lambda_x + _x8*lambda_beta - _x9), _x1*(3*A1*_x16 + A1 + A2*_x8 + _x10*_x5*_x8 + _x10*_x6 - _x14 - _x15 + _x16*_x4 - _x6),),)
+
+
 def shaft_critical_1(A1, A2, A3):
     """Undamped 1-blade determinant at ``w_a = 0`` as a polynomial in ``omega`` (eq. 38).
 
@@ -323,6 +591,12 @@ def shaft_critical_1(A1, A2, A3):
     _zero = _np.zeros(_np.broadcast(A1, A2, A3).shape, dtype=complex)
     _x0 = 2*A3
     return (_np.stack([_zero + (A1 + _x0), _zero + (0), _zero + (-2*A1 + A2 - _x0), _zero + (0), _zero + (A1 - 2*A2), _zero + (0), _zero + (A2)], axis=-1),)
+
+
+def shaft_critical_1_scalar(A1, A2, A3):
+    """:func:`shaft_critical_1` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = 2*A3
+    return ((A1 + _x0, 0, -2*A1 + A2 - _x0, 0, A1 - 2*A2, 0, A2,),)
 
 
 def rotating_2(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
@@ -413,6 +687,90 @@ def rotating_2(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
     return (_np.stack([_zero + (1 - _x0), _zero + (_x4*(_x1 + _x2 + _x3 - lambda_a - lambda_beta - lambda_x)), _zero + (2*A3*_x7 + 2*A3*lambda_a*lambda_beta + 2*A3*lambda_beta*lambda_x + _x0 - _x10 - _x14 - _x17 - _x5 - _x6 - _x8 - 2), _zero + (_x4*(_x0*_x21 - _x1*_x27 + _x18*_x9 + _x18 + _x19 - _x2 + _x20 + _x21 - _x22 - _x23 - _x24 - _x25 + 6*_x26 - _x27*_x3 + _x29 + _x34 + _x8*lambda_beta + lambda_a + lambda_x)), _zero + (_x11*_x5 + _x11*_x8 + 2*_x11 + _x13*_x5 + _x13*_x6 - _x15*_x7 + _x17 + _x2*_x49 + 12*_x26*lambda_beta + 4*_x27 + _x30*_x47 + _x35 + _x36*_x7 + _x36*_x9 + _x36 + _x37 + _x38 + _x39 + _x40 + _x41 + 4*_x42 + _x44 - _x45 - _x46 + _x48 + _x49*_x50 + _x54 + _x56 - _x8 + 1), _zero + (_x4*(2*A1*_x35*lambda_a + 2*A2*_x7*lambda_a + A3*_x35*lambda_a - 6*_x1*_x42 + _x11*_x7*lambda_a - _x15*_x21 - _x19*_x27 - _x20*_x27 - _x20*_x7 - 6*_x23*_x7 - 6*_x25 - _x28*_x5 - _x28*_x6 - _x31*_x7 - _x34 - _x35*_x64 - _x42*_x47 - _x46*lambda_x - _x57 - _x58*_x9 - _x58 - _x59 - _x60*_x9 - _x60 - _x61 - _x62 - _x63 - _x66 + 2*_x7*lambda_beta - lambda_beta)), _zero + (4*A1*_x35*lambda_a*lambda_beta + 4*A1*_x35 - 4*A1*_x57*lambda_x - A1*_x68 - A1*_x74 - A2*_x44 + 4*A2*_x7*lambda_a*lambda_beta + 4*A2*_x7 + 2*A3*_x35*lambda_a*lambda_beta + 2*A3*_x35 - _x10*_x53 - _x11*_x35 + 2*_x11*_x7 - _x12*_x35 - _x14 - _x21*_x36*_x50 - _x21*_x55 - _x27*_x36 - _x27*_x39 - _x37*_x7 - _x42*_x43 - 2*_x42*_x6 - _x47*_x65 - _x5*_x51 - _x5*_x53 - _x51*_x6 - 2*_x51 - _x53*_x6 - 2*_x53 - _x56 - 6*_x59*lambda_x - _x69 - _x70 - _x71 - _x72 - _x73 - _x74 - _x75), _zero + (_x4*(-_x1*_x76 + _x2*_x67 + _x20*_x42 + _x21*_x51 - _x22*_x51 - _x23*_x35 + 3*_x24*_x35 + _x28*_x35 + _x28*_x38 + _x29 - _x32*_x42 + _x33*_x42 - _x59 - _x61 - _x62 + _x64*_x76 + _x66 + _x76*lambda_beta - _x77*lambda_a + _x77*lambda_x)), _zero + (A1*_x0*_x78 + _x12*_x76 + _x15*_x67 + _x35*_x51 + _x38*_x51 + _x40*_x42 + _x52*_x78 + _x54 + _x6*_x77 - _x70 - _x71 - _x72 - _x73 - _x75)], axis=-1),)
 
 
+def rotating_2_scalar(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
+    """:func:`rotating_2` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = 2*A3
+    _x1 = A3*lambda_a
+    _x2 = A3*lambda_beta
+    _x3 = A3*lambda_x
+    _x4 = 2*1j
+    _x5 = lambda_a**2
+    _x6 = lambda_x**2
+    _x7 = omega**2
+    _x8 = 2*_x7
+    _x9 = lambda_a*lambda_x
+    _x10 = 2*_x9
+    _x11 = lambda_beta**2
+    _x12 = 2*A2
+    _x13 = A1*_x8
+    _x14 = _x11 + _x12 + _x13
+    _x15 = A2*_x0
+    _x16 = 4*lambda_beta
+    _x17 = -A1*_x0*_x7 - _x15 + _x16*lambda_a + _x16*lambda_x
+    _x18 = 2*lambda_beta
+    _x19 = _x5*lambda_beta
+    _x20 = _x6*lambda_beta
+    _x21 = _x7*lambda_x
+    _x22 = _x7*lambda_a
+    _x23 = A2*_x1
+    _x24 = A2*_x3
+    _x25 = _x2*_x7
+    _x26 = _x1*_x7
+    _x27 = A1*_x7
+    _x28 = A2*lambda_beta
+    _x29 = _x27*lambda_beta + _x28
+    _x30 = _x11*lambda_a
+    _x31 = _x11*lambda_x
+    _x32 = _x12*lambda_a
+    _x33 = _x12*lambda_x
+    _x34 = _x13*lambda_a + _x13*lambda_x + _x30 + _x31 + _x32 + _x33
+    _x35 = omega**4
+    _x36 = 4*A2
+    _x37 = _x11*_x6
+    _x38 = _x6*_x7
+    _x39 = _x12*_x5
+    _x40 = _x12*_x6
+    _x41 = _x0*_x35
+    _x42 = A1*_x35
+    _x43 = 12*A3
+    _x44 = _x43*_x7
+    _x45 = _x16*_x22
+    _x46 = A1*_x41
+    _x47 = 2*lambda_x
+    _x48 = _x16*_x21
+    _x49 = 4*_x21
+    _x50 = A1*lambda_a
+    _x51 = A2**2
+    _x52 = A1**2
+    _x53 = _x35*_x52
+    _x54 = _x12*_x27 + _x51 + _x53
+    _x55 = 4*_x28
+    _x56 = A1*_x45 + A1*_x48 + _x55*lambda_a + _x55*lambda_x
+    _x57 = _x35*lambda_beta
+    _x58 = _x12*lambda_beta
+    _x59 = _x2*_x35
+    _x60 = _x13*lambda_beta
+    _x61 = _x18*_x42
+    _x62 = _x58*_x7
+    _x63 = _x12*_x21
+    _x64 = 3*_x3
+    _x65 = _x51*lambda_a
+    _x66 = A1*_x12*_x22 + A1*_x63 + _x51*lambda_x + _x53*lambda_a + _x53*lambda_x + _x65
+    _x67 = omega**6
+    _x68 = 2*_x67
+    _x69 = _x0*_x67
+    _x70 = _x52*_x68
+    _x71 = _x51*_x8
+    _x72 = A1*_x69
+    _x73 = _x15*_x35
+    _x74 = _x12*_x38
+    _x75 = _x36*_x42
+    _x76 = A1*_x67
+    _x77 = _x52*_x67
+    _x78 = omega**8
+    return ((1 - _x0, _x4*(_x1 + _x2 + _x3 - lambda_a - lambda_beta - lambda_x), 2*A3*_x7 + 2*A3*lambda_a*lambda_beta + 2*A3*lambda_beta*lambda_x + _x0 - _x10 - _x14 - _x17 - _x5 - _x6 - _x8 - 2, _x4*(_x0*_x21 - _x1*_x27 + _x18*_x9 + _x18 + _x19 - _x2 + _x20 + _x21 - _x22 - _x23 - _x24 - _x25 + 6*_x26 - _x27*_x3 + _x29 + _x34 + _x8*lambda_beta + lambda_a + lambda_x), _x11*_x5 + _x11*_x8 + 2*_x11 + _x13*_x5 + _x13*_x6 - _x15*_x7 + _x17 + _x2*_x49 + 12*_x26*lambda_beta + 4*_x27 + _x30*_x47 + _x35 + _x36*_x7 + _x36*_x9 + _x36 + _x37 + _x38 + _x39 + _x40 + _x41 + 4*_x42 + _x44 - _x45 - _x46 + _x48 + _x49*_x50 + _x54 + _x56 - _x8 + 1, _x4*(2*A1*_x35*lambda_a + 2*A2*_x7*lambda_a + A3*_x35*lambda_a - 6*_x1*_x42 + _x11*_x7*lambda_a - _x15*_x21 - _x19*_x27 - _x20*_x27 - _x20*_x7 - 6*_x23*_x7 - 6*_x25 - _x28*_x5 - _x28*_x6 - _x31*_x7 - _x34 - _x35*_x64 - _x42*_x47 - _x46*lambda_x - _x57 - _x58*_x9 - _x58 - _x59 - _x60*_x9 - _x60 - _x61 - _x62 - _x63 - _x66 + 2*_x7*lambda_beta - lambda_beta), 4*A1*_x35*lambda_a*lambda_beta + 4*A1*_x35 - 4*A1*_x57*lambda_x - A1*_x68 - A1*_x74 - A2*_x44 + 4*A2*_x7*lambda_a*lambda_beta + 4*A2*_x7 + 2*A3*_x35*lambda_a*lambda_beta + 2*A3*_x35 - _x10*_x53 - _x11*_x35 + 2*_x11*_x7 - _x12*_x35 - _x14 - _x21*_x36*_x50 - _x21*_x55 - _x27*_x36 - _x27*_x39 - _x37*_x7 - _x42*_x43 - 2*_x42*_x6 - _x47*_x65 - _x5*_x51 - _x5*_x53 - _x51*_x6 - 2*_x51 - _x53*_x6 - 2*_x53 - _x56 - 6*_x59*lambda_x - _x69 - _x70 - _x71 - _x72 - _x73 - _x74 - _x75, _x4*(-_x1*_x76 + _x2*_x67 + _x20*_x42 + _x21*_x51 - _x22*_x51 - _x23*_x35 + 3*_x24*_x35 + _x28*_x35 + _x28*_x38 + _x29 - _x32*_x42 + _x33*_x42 - _x59 - _x61 - _x62 + _x64*_x76 + _x66 + _x76*lambda_beta - _x77*lambda_a + _x77*lambda_x), A1*_x0*_x78 + _x12*_x76 + _x15*_x67 + _x35*_x51 + _x38*_x51 + _x40*_x42 + _x52*_x78 + _x54 + _x6*_x77 - _x70 - _x71 - _x72 - _x73 - _x75,),)
+
+
 def rotating_2_domega(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
     """``d/d omega`` of :func:`rotating_2`.
 
@@ -489,6 +847,78 @@ def rotating_2_domega(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
     return (_np.stack([_zero + (0), _zero + (0), _zero + (_x1*(-A1 + A3 + _x0 - 1)), _zero + (_x15*(-_x10 + _x14 + _x2 + _x3 - _x4 + _x6 + _x8 - _x9 - lambda_a + lambda_x)), _zero + (_x37*(-A2*_x5 + A3*_x26 - _x0*_x26 - 2*_x0 + _x11*_x16 + _x11*_x25 + _x16 + _x18 + _x20 + _x21 + _x22 + _x23 - _x24*lambda_a + _x24*lambda_x + _x28 + _x29*lambda_a + 4*_x30 + _x34 + _x36 + 12*_x4*lambda_a - 2)), _zero + (_x15*(4*A1*_x19*lambda_a - A2*_x6 - A2*_x8 + 2*A2*lambda_a + 2*A3*_x19*lambda_a - _x10*_x26 - _x14 - _x16*_x3 + _x17*lambda_a - _x17*lambda_x - _x19*_x29 - _x25*_x3 - _x38 - _x39*_x47 - _x39 - 6*_x4 - _x40 - _x41*lambda_x - _x42 - _x43 - _x44 - _x46 - _x48*_x9 - _x49 + 2*lambda_beta)), _zero + (_x37*(8*A1*_x19*lambda_a*lambda_beta + 8*A1*_x19 - A2*_x23 + 4*A2*lambda_a*lambda_beta + 4*A2 + 4*A3*_x19*lambda_a*lambda_beta + 4*A3*_x19 - 24*_x0*_x19 - _x11 - _x16*_x17 - _x16*_x19*_x21 - _x16*_x31 - _x16*_x33 - _x16*_x41 + 2*_x17 - _x18*_x19 - _x22*lambda_beta*lambda_x - _x25*_x31 - _x25*_x33 - _x27*_x3*lambda_x - _x30*_x48 - _x36 - _x47*_x52 - _x47*_x54 - _x51 - _x52 - _x53 - _x54 - _x57 - _x58 - _x59 - _x60 - _x61 - _x62)), _zero + (_x15*(-A2*A3*_x20*lambda_a + A2*_x38 + A2*_x46 + 9*_x10*_x55 + _x16*_x19*_x39 + _x19*_x40 + _x3*_x63 + _x3 + _x4*_x63 - _x40 - _x43 - _x44 + _x45*_x52 + _x49 - _x50*lambda_a + _x50*lambda_x - _x63*_x9 - _x64*lambda_a + _x64*lambda_x - _x65*lambda_a)), _zero + (_x37*(A2*_x57 + A2*_x58 + 8*_x0*_x66 + _x16*_x50 + _x16*_x64 + _x16*_x65 + _x20*_x50 + 4*_x32*_x66 + _x34 - _x51 - _x59 - _x60 - _x61 - _x62))], axis=-1),)
 
 
+def rotating_2_domega_scalar(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
+    """:func:`rotating_2_domega` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = A1*A3
+    _x1 = 4*omega
+    _x2 = 2*lambda_beta
+    _x3 = A1*lambda_beta
+    _x4 = A3*lambda_beta
+    _x5 = 2*A3
+    _x6 = _x5*lambda_x
+    _x7 = 6*A3
+    _x8 = _x7*lambda_a
+    _x9 = _x0*lambda_a
+    _x10 = _x0*lambda_x
+    _x11 = 2*A1
+    _x12 = _x11*lambda_a
+    _x13 = _x11*lambda_x
+    _x14 = _x12 + _x13
+    _x15 = 1j*_x1
+    _x16 = lambda_x**2
+    _x17 = lambda_beta**2
+    _x18 = 2*_x17
+    _x19 = omega**2
+    _x20 = 2*_x19
+    _x21 = 4*A1
+    _x22 = 4*A2
+    _x23 = 12*A3
+    _x24 = 4*lambda_beta
+    _x25 = lambda_a**2
+    _x26 = 4*_x19
+    _x27 = 8*_x19
+    _x28 = A1*_x27
+    _x29 = _x21*lambda_x
+    _x30 = _x4*lambda_x
+    _x31 = A2*_x11
+    _x32 = A1**2
+    _x33 = _x20*_x32
+    _x34 = _x31 + _x33
+    _x35 = 4*_x3
+    _x36 = _x35*lambda_a + _x35*lambda_x
+    _x37 = 2*omega
+    _x38 = _x16*lambda_beta
+    _x39 = A1*_x2
+    _x40 = A2*_x2
+    _x41 = 2*A2
+    _x42 = _x19*_x2
+    _x43 = A3*_x42
+    _x44 = _x26*_x3
+    _x45 = _x19*lambda_x
+    _x46 = _x45*_x7
+    _x47 = lambda_a*lambda_x
+    _x48 = 12*_x19
+    _x49 = A2*_x12 + A2*_x13 + _x33*lambda_a + _x33*lambda_x
+    _x50 = A2**2
+    _x51 = 2*_x50
+    _x52 = A2*_x21
+    _x53 = _x19*_x22
+    _x54 = _x26*_x32
+    _x55 = omega**4
+    _x56 = 6*_x55
+    _x57 = A1*_x56
+    _x58 = _x55*_x7
+    _x59 = _x32*_x56
+    _x60 = A3*_x53
+    _x61 = _x0*_x56
+    _x62 = A2*_x28
+    _x63 = 3*_x55
+    _x64 = _x32*_x63
+    _x65 = _x19*_x52
+    _x66 = omega**6
+    return ((0, 0, _x1*(-A1 + A3 + _x0 - 1), _x15*(-_x10 + _x14 + _x2 + _x3 - _x4 + _x6 + _x8 - _x9 - lambda_a + lambda_x), _x37*(-A2*_x5 + A3*_x26 - _x0*_x26 - 2*_x0 + _x11*_x16 + _x11*_x25 + _x16 + _x18 + _x20 + _x21 + _x22 + _x23 - _x24*lambda_a + _x24*lambda_x + _x28 + _x29*lambda_a + 4*_x30 + _x34 + _x36 + 12*_x4*lambda_a - 2), _x15*(4*A1*_x19*lambda_a - A2*_x6 - A2*_x8 + 2*A2*lambda_a + 2*A3*_x19*lambda_a - _x10*_x26 - _x14 - _x16*_x3 + _x17*lambda_a - _x17*lambda_x - _x19*_x29 - _x25*_x3 - _x38 - _x39*_x47 - _x39 - 6*_x4 - _x40 - _x41*lambda_x - _x42 - _x43 - _x44 - _x46 - _x48*_x9 - _x49 + 2*lambda_beta), _x37*(8*A1*_x19*lambda_a*lambda_beta + 8*A1*_x19 - A2*_x23 + 4*A2*lambda_a*lambda_beta + 4*A2 + 4*A3*_x19*lambda_a*lambda_beta + 4*A3*_x19 - 24*_x0*_x19 - _x11 - _x16*_x17 - _x16*_x19*_x21 - _x16*_x31 - _x16*_x33 - _x16*_x41 + 2*_x17 - _x18*_x19 - _x22*lambda_beta*lambda_x - _x25*_x31 - _x25*_x33 - _x27*_x3*lambda_x - _x30*_x48 - _x36 - _x47*_x52 - _x47*_x54 - _x51 - _x52 - _x53 - _x54 - _x57 - _x58 - _x59 - _x60 - _x61 - _x62), _x15*(-A2*A3*_x20*lambda_a + A2*_x38 + A2*_x46 + 9*_x10*_x55 + _x16*_x19*_x39 + _x19*_x40 + _x3*_x63 + _x3 + _x4*_x63 - _x40 - _x43 - _x44 + _x45*_x52 + _x49 - _x50*lambda_a + _x50*lambda_x - _x63*_x9 - _x64*lambda_a + _x64*lambda_x - _x65*lambda_a), _x37*(A2*_x57 + A2*_x58 + 8*_x0*_x66 + _x16*_x50 + _x16*_x64 + _x16*_x65 + _x20*_x50 + 4*_x32*_x66 + _x34 - _x51 - _x59 - _x60 - _x61 - _x62),),)
+
+
 def shaft_critical_2(A1, A2, A3):
     """Undamped 2-blade determinant at ``w_a = 0`` as a polynomial in ``omega`` (eq. 38).
 
@@ -499,6 +929,14 @@ def shaft_critical_2(A1, A2, A3):
     _x1 = A1**2
     _x2 = A2**2
     return (_np.stack([_zero + (A1*(A1 + _x0)), _zero + (0), _zero + (2*A1*A2 - 2*A1*A3 + 2*A2*A3 - 2*_x1), _zero + (0), _zero + (-4*A1*A2 - A2*_x0 + _x1 + _x2), _zero + (0), _zero + (2*A2*(A1 - A2)), _zero + (0), _zero + (_x2)], axis=-1),)
+
+
+def shaft_critical_2_scalar(A1, A2, A3):
+    """:func:`shaft_critical_2` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = 2*A3
+    _x1 = A1**2
+    _x2 = A2**2
+    return ((A1*(A1 + _x0), 0, 2*A1*A2 - 2*A1*A3 + 2*A2*A3 - 2*_x1, 0, -4*A1*A2 - A2*_x0 + _x1 + _x2, 0, 2*A2*(A1 - A2), 0, _x2,),)
 
 
 def isotropic_dparams(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
@@ -518,6 +956,21 @@ def isotropic_dparams(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
     _x8 = _x5 - _x6 + _x7
     _x9 = lambda_a*omega
     return (_np.stack([_zero + (0), _zero + (0), _zero + (-_x0), _zero + (_x0*_x2), _zero + (_x0*_x3)], axis=-1), _np.stack([_zero + (0), _zero + (0), _zero + (-1), _zero + (_x2), _zero + (_x3)], axis=-1), _np.stack([_zero + (-1), _zero + (0), _zero + (0), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (_x4), _zero + (-lambda_beta + 2*1j*omega), _zero + (_x8), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (_x4), _zero + (-_x1 + 1j*omega), _zero + (2*_x9 + lambda_x*omega + 1j), _zero + (-omega*(_x9 + 1j))], axis=-1), _np.stack([_zero + (0), _zero + (_x4), _zero + (-lambda_beta + 3*1j*omega), _zero + (2*_x5 - 3*_x6 + _x7), _zero + (-_x8*omega)], axis=-1))
+
+
+def isotropic_dparams_scalar(omega, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
+    """:func:`isotropic_dparams` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = omega**2
+    _x1 = lambda_a + lambda_x
+    _x2 = 1j*_x1
+    _x3 = -1j*lambda_a*omega + 1
+    _x4 = -1j
+    _x5 = lambda_beta*omega
+    _x6 = 1j*_x0
+    _x7 = A1*_x6 + 1j*A2
+    _x8 = _x5 - _x6 + _x7
+    _x9 = lambda_a*omega
+    return ((0, 0, -_x0, _x0*_x2, _x0*_x3,), (0, 0, -1, _x2, _x3,), (-1, 0, 0, 0, 0,), (0, _x4, -lambda_beta + 2*1j*omega, _x8, 0,), (0, _x4, -_x1 + 1j*omega, 2*_x9 + lambda_x*omega + 1j, -omega*(_x9 + 1j),), (0, _x4, -lambda_beta + 3*1j*omega, 2*_x5 - 3*_x6 + _x7, -_x8*omega,))
 
 
 def fixed_frame_dparams(omega, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a):
@@ -668,6 +1121,150 @@ def fixed_frame_dparams(omega, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, 
     return (_np.stack([_zero + (0), _zero + (0), _zero + (_x0*_x3), _zero + (_x0*_x8), _zero + (_x0*_x22), _zero + (_x42*_x44), _zero + (_x43*_x52), _zero + (_x44*_x53), _zero + (_x55*_x57)], axis=-1), _np.stack([_zero + (0), _zero + (0), _zero + (_x0*_x58), _zero + (-_x44*_x60), _zero + (_x43*_x62), _zero + (_x44*_x66), _zero + (_x43*_x55)], axis=-1), _np.stack([_zero + (0), _zero + (0), _zero + (_x3), _zero + (_x8), _zero + (_x22), _zero + (_x42*_x67), _zero + (2*_x52), _zero + (_x53*_x67), _zero + (_x55*_x68)], axis=-1), _np.stack([_zero + (0), _zero + (0), _zero + (_x58), _zero + (-_x60*_x67), _zero + (2*_x62), _zero + (_x66*_x67), _zero + (2*_x55)], axis=-1), _np.stack([_zero + (_x69), _zero + (1j*(_x40 + _x70 + lambda_beta)), _zero + (_x14 + _x19 + _x46 + _x49 + _x55 + 1), _zero + (1j*(6*_x0*lambda_a - _x32 - _x65 - _x73)), _zero + (-_x55 + _x75), _zero + (0), _zero + (0), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (1), _zero + (-1j*lambda_beta), _zero + (-_x55), _zero + (0), _zero + (0), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (-_x76), _zero + (1j*(A3*lambda_y - _x79 - lambda_y)), _zero + (A3*lambda_beta*lambda_y - _x18 - _x20 - _x80 - _x89), _zero + (1j*(-A2*_x90 + _x0*_x90 + _x104 - _x11*_x90 + _x83*lambda_y + _x91 + _x99 + lambda_y)), _zero + (_x105 + _x113 + _x114 + _x18*_x85 + _x20*_x85 + _x20*_x86 + _x72*lambda_y + _x80 + _x92*lambda_y + _x94*lambda_y + _x95*lambda_y), _zero + (1j*(2*A1*_x56*lambda_y + 2*A2*_x0*lambda_y - A2*_x91 - _x0*_x100 - _x101*_x11 - _x101*_x19 - _x102*_x19 - _x103*_x19 - _x104 - _x107*lambda_y - _x109*lambda_y - _x11*_x91 - _x119 - _x56*lambda_y - _x75*lambda_y)), _zero + (2*A1*_x56*lambda_a*lambda_y + 2*A1*_x56*lambda_x*lambda_y + 2*A2*_x0*lambda_a*lambda_y + 2*A2*_x0*lambda_x*lambda_y - _x100*_x23 - _x100*_x63 - _x103*_x47 - _x105*_x11 - _x107*_x18 - _x107*_x20 - _x109*_x18 - _x109*_x20 - _x111 - _x114 - _x18*_x56 - _x20*_x56), _zero + (_x120*lambda_y), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (0), _zero + (0), _zero + (0), _zero + (0), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (1j*(A3 - mu)), _zero + (-_x121 - _x77 - lambda_a), _zero + (1j*(_x123 + _x82)), _zero + (_x125 + _x93), _zero + (1j*(-_x106 - _x126)), _zero + (-_x117 - _x127), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (1j), _zero + (_x78), _zero + (_x128), _zero + (_x130), _zero + (_x120), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (_x131*_x76), _zero + (-_x79*mu), _zero + (_x131*_x89), _zero + (_x99*mu), _zero + (-_x113*_x131), _zero + (-_x119*mu), _zero + (_x120*mu), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (0), _zero + (0), _zero + (0), _zero + (0), _zero + (0), _zero + (0)], axis=-1), _np.stack([_zero + (0), _zero + (1j*_x3), _zero + (-_x7), _zero + (1j*(_x122 + _x21)), _zero + (2*A3*_x23 + 2*_x133 + 2*_x36 + 2*_x38 + 2*_x41), _zero + (-_x67*(_x0*_x49 + _x134 + _x23*_x28 + _x23*_x39 + _x23*lambda_x + _x28*_x63 + _x37 + _x39*_x63 + _x45 + _x51 + _x68)), _zero + (-2*_x133 - 2*_x16*_x74 - 2*_x19*_x23 - 2*_x23*_x49 - 2*_x49*_x63), _zero + (_x44*(_x0*_x15 + _x50)), _zero + (_x57*lambda_beta)], axis=-1), _np.stack([_zero + (0), _zero + (1j*_x58), _zero + (2*_x60), _zero + (-_x67*(_x129 + _x61)), _zero + (-2*_x132 - 2*_x63 - 2*_x64 - 2*_x74), _zero + (_x67*(_x0*_x19 + _x129 + _x134)), _zero + (_x96)], axis=-1), _np.stack([_zero + (0), _zero + (1j*_x69), _zero + (2*A3*lambda_beta - _x121 - _x70 - _x78), _zero + (1j*(-A2*_x135 - _x11*_x135 + _x123 + _x136 + 6*_x81 + _x88)), _zero + (_x125 + _x135*_x74 + _x137 + _x138 + 6*_x23 + _x4*_x85 + _x98), _zero + (1j*(-_x112 - _x126 - 8*_x134 - _x137*lambda_beta - _x138*lambda_beta)), _zero + (-A2*_x138 - _x107*_x4 - _x109*_x4 - 6*_x115 - 4*_x116 - _x118 - _x127), _zero + (1j*(4*A2*_x134 + _x108*_x136 + _x111 + _x136*_x56)), _zero + (_x111*_x92)], axis=-1), _np.stack([_zero + (0), _zero + (1j), _zero + (_x78), _zero + (_x128), _zero + (_x130), _zero + (_x120), _zero + (0)], axis=-1))
 
 
+def fixed_frame_dparams_scalar(omega, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a):
+    """:func:`fixed_frame_dparams` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = omega**2
+    _x1 = 2*mu
+    _x2 = A3*mu
+    _x3 = A3 - _x1 + _x2
+    _x4 = 2*lambda_a
+    _x5 = _x1*lambda_beta
+    _x6 = _x1*lambda_y
+    _x7 = -A3*_x4 - A3*lambda_x + _x1*lambda_a + _x1*lambda_x - _x2*lambda_y + _x4 + _x5 + _x6
+    _x8 = 1j*_x7
+    _x9 = _x0*_x1
+    _x10 = A2*_x1
+    _x11 = A1*_x0
+    _x12 = _x5*lambda_y
+    _x13 = _x1*_x11 + _x10 + _x12
+    _x14 = _x4*lambda_beta
+    _x15 = lambda_a**2
+    _x16 = 2*_x15
+    _x17 = lambda_a*lambda_beta
+    _x18 = lambda_a*lambda_y
+    _x19 = lambda_beta*lambda_x
+    _x20 = lambda_x*lambda_y
+    _x21 = -A3 + _x1*_x17 + _x1*_x18 + _x1*_x19 + _x1*_x20 + _x1 + _x14 + _x16 + _x4*lambda_x
+    _x22 = _x13 + _x21 - _x9
+    _x23 = _x0*lambda_a
+    _x24 = A2*lambda_a
+    _x25 = A1*_x23
+    _x26 = _x24 + _x25
+    _x27 = -_x23 + _x26
+    _x28 = lambda_y*mu
+    _x29 = A2*_x28
+    _x30 = _x0*_x28
+    _x31 = _x11*_x28
+    _x32 = _x29 - _x30 + _x31
+    _x33 = _x27 + _x32
+    _x34 = _x15*lambda_beta
+    _x35 = A2*mu
+    _x36 = _x23*mu
+    _x37 = _x0*mu
+    _x38 = _x37*lambda_x
+    _x39 = lambda_beta*mu
+    _x40 = _x28 + _x39
+    _x41 = A1*_x36 + A1*_x38 + _x17*lambda_x + _x18*_x39 + _x20*_x39 + _x24*mu + _x34 + _x35*lambda_x + _x40 + lambda_a
+    _x42 = _x0*lambda_a*mu + _x0*lambda_x*mu - _x33 - _x41
+    _x43 = 2*_x0
+    _x44 = 1j*_x43
+    _x45 = A1*_x37 + _x35
+    _x46 = -_x37 + _x45
+    _x47 = A2*lambda_x
+    _x48 = _x11*lambda_x
+    _x49 = _x39*lambda_y
+    _x50 = A2*_x15 + _x11*_x15 + _x17 + _x49
+    _x51 = _x24*_x28 + _x24*lambda_x + _x25*_x28 + _x25*lambda_x + _x28*_x47 + _x28*_x48 + _x50
+    _x52 = _x0*lambda_a*lambda_x + _x0*lambda_a*lambda_y*mu + _x0*lambda_x*lambda_y*mu - _x46 - _x51
+    _x53 = _x0*_x34 + _x33
+    _x54 = A2 + _x11
+    _x55 = -_x0 + _x54
+    _x56 = omega**4
+    _x57 = _x16*_x56
+    _x58 = 2 - A3
+    _x59 = lambda_a + lambda_x
+    _x60 = _x59 + lambda_beta
+    _x61 = _x17 + _x19 + 1
+    _x62 = -_x55 - _x61
+    _x63 = _x0*lambda_x
+    _x64 = _x47 + _x48 + lambda_beta
+    _x65 = -_x63 + _x64
+    _x66 = _x27 + _x65
+    _x67 = 2*1j
+    _x68 = _x0*_x16
+    _x69 = 2*A3 - mu - 1
+    _x70 = _x4 + lambda_x
+    _x71 = A2*_x4
+    _x72 = _x11*_x4
+    _x73 = _x71 + _x72
+    _x74 = _x0*lambda_beta
+    _x75 = _x4*_x74
+    _x76 = A3 - 1
+    _x77 = -A3*lambda_beta
+    _x78 = 2*lambda_beta
+    _x79 = _x59 + _x77 + _x78
+    _x80 = _x78*lambda_y
+    _x81 = A3*_x0
+    _x82 = -A2*A3 - A3*_x11 + _x14 + _x81
+    _x83 = 2*_x19
+    _x84 = 2*A2
+    _x85 = lambda_beta**2
+    _x86 = 2*_x11
+    _x87 = _x43 + _x84 + _x85 + _x86
+    _x88 = _x83 + _x87 + 1
+    _x89 = _x82 + _x88
+    _x90 = A3*lambda_y
+    _x91 = _x14*lambda_y
+    _x92 = _x0*_x4
+    _x93 = _x73 + _x85*lambda_a + _x92
+    _x94 = 2*_x47
+    _x95 = 2*_x63
+    _x96 = _x0*_x78
+    _x97 = A2*_x78 + _x11*_x78 + _x96
+    _x98 = 2*_x48 + _x78 + _x85*lambda_x + _x94 + _x95 + _x97
+    _x99 = _x93 + _x98
+    _x100 = _x85*lambda_y
+    _x101 = _x84*lambda_y
+    _x102 = _x43*lambda_y
+    _x103 = _x86*lambda_y
+    _x104 = _x100 + _x101 + _x102 + _x103
+    _x105 = _x71*lambda_y
+    _x106 = A2*_x14 + _x11*_x14 + _x75
+    _x107 = A2**2
+    _x108 = A1*_x56
+    _x109 = A1**2*_x56
+    _x110 = _x0*_x85
+    _x111 = -_x0*_x84 + _x107 - 2*_x108 + _x109 + _x11*_x84 + _x110 + _x56
+    _x112 = _x111 + _x19*_x43 + _x19*_x84 + _x19*_x86 + _x87
+    _x113 = _x106 + _x112
+    _x114 = A2*_x80 + _x0*_x80 + _x11*_x80
+    _x115 = _x56*lambda_a
+    _x116 = _x23*_x85
+    _x117 = -2*A1*_x56*lambda_a - 2*A2*_x0*lambda_a + _x107*lambda_a + _x109*lambda_a + _x11*_x71 + _x115 + _x116
+    _x118 = -2*A1*_x56*lambda_x - 2*A2*_x0*lambda_x + _x107*lambda_x + _x109*lambda_x + _x47*_x86 + _x56*lambda_x + _x63*_x85 + _x97
+    _x119 = _x117 + _x118
+    _x120 = 1j*_x111
+    _x121 = _x28 + _x5
+    _x122 = _x13 + _x9
+    _x123 = _x122 + _x85*mu
+    _x124 = A2*_x6
+    _x125 = A2*_x5 + _x0*_x6 + _x1*_x74 + _x11*_x5 + _x11*_x6 + _x124 + _x28*_x85
+    _x126 = -2*A1*_x56*mu - 2*A2*_x0*mu + A2*_x12 + _x10*_x11 + _x107*mu + _x109*mu + _x11*_x12 + _x37*_x85 + _x56*mu + _x6*_x74
+    _x127 = -2*A1*_x56*lambda_y*mu - 2*A2*_x0*lambda_y*mu + _x107*_x28 + _x109*_x28 + _x11*_x124 + _x110*_x28 + _x28*_x56
+    _x128 = -1j*_x87
+    _x129 = _x0 + _x54
+    _x130 = -_x129*_x78
+    _x131 = 1j*mu
+    _x132 = _x23 + _x26
+    _x133 = _x0*_x39 + _x132 + _x29 + _x30 + _x31
+    _x134 = _x23*lambda_beta
+    _x135 = 2*A3
+    _x136 = 4*_x17
+    _x137 = 4*_x24
+    _x138 = 4*_x25
+    return ((0, 0, _x0*_x3, _x0*_x8, _x0*_x22, _x42*_x44, _x43*_x52, _x44*_x53, _x55*_x57,), (0, 0, _x0*_x58, -_x44*_x60, _x43*_x62, _x44*_x66, _x43*_x55,), (0, 0, _x3, _x8, _x22, _x42*_x67, 2*_x52, _x53*_x67, _x55*_x68,), (0, 0, _x58, -_x60*_x67, 2*_x62, _x66*_x67, 2*_x55,), (_x69, 1j*(_x40 + _x70 + lambda_beta), _x14 + _x19 + _x46 + _x49 + _x55 + 1, 1j*(6*_x0*lambda_a - _x32 - _x65 - _x73), -_x55 + _x75, 0, 0, 0, 0,), (1, -1j*lambda_beta, -_x55, 0, 0, 0, 0,), (-_x76, 1j*(A3*lambda_y - _x79 - lambda_y), A3*lambda_beta*lambda_y - _x18 - _x20 - _x80 - _x89, 1j*(-A2*_x90 + _x0*_x90 + _x104 - _x11*_x90 + _x83*lambda_y + _x91 + _x99 + lambda_y), _x105 + _x113 + _x114 + _x18*_x85 + _x20*_x85 + _x20*_x86 + _x72*lambda_y + _x80 + _x92*lambda_y + _x94*lambda_y + _x95*lambda_y, 1j*(2*A1*_x56*lambda_y + 2*A2*_x0*lambda_y - A2*_x91 - _x0*_x100 - _x101*_x11 - _x101*_x19 - _x102*_x19 - _x103*_x19 - _x104 - _x107*lambda_y - _x109*lambda_y - _x11*_x91 - _x119 - _x56*lambda_y - _x75*lambda_y), 2*A1*_x56*lambda_a*lambda_y + 2*A1*_x56*lambda_x*lambda_y + 2*A2*_x0*lambda_a*lambda_y + 2*A2*_x0*lambda_x*lambda_y - _x100*_x23 - _x100*_x63 - _x103*_x47 - _x105*_x11 - _x107*_x18 - _x107*_x20 - _x109*_x18 - _x109*_x20 - _x111 - _x114 - _x18*_x56 - _x20*_x56, _x120*lambda_y, 0,), (0, 0, 0, 0, 0, 0, 0,), (0, 1j*(A3 - mu), -_x121 - _x77 - lambda_a, 1j*(_x123 + _x82), _x125 + _x93, 1j*(-_x106 - _x126), -_x117 - _x127, 0, 0,), (0, 1j, _x78, _x128, _x130, _x120, 0,), (0, _x131*_x76, -_x79*mu, _x131*_x89, _x99*mu, -_x113*_x131, -_x119*mu, _x120*mu, 0,), (0, 0, 0, 0, 0, 0, 0,), (0, 1j*_x3, -_x7, 1j*(_x122 + _x21), 2*A3*_x23 + 2*_x133 + 2*_x36 + 2*_x38 + 2*_x41, -_x67*(_x0*_x49 + _x134 + _x23*_x28 + _x23*_x39 + _x23*lambda_x + _x28*_x63 + _x37 + _x39*_x63 + _x45 + _x51 + _x68), -2*_x133 - 2*_x16*_x74 - 2*_x19*_x23 - 2*_x23*_x49 - 2*_x49*_x63, _x44*(_x0*_x15 + _x50), _x57*lambda_beta,), (0, 1j*_x58, 2*_x60, -_x67*(_x129 + _x61), -2*_x132 - 2*_x63 - 2*_x64 - 2*_x74, _x67*(_x0*_x19 + _x129 + _x134), _x96,), (0, 1j*_x69, 2*A3*lambda_beta - _x121 - _x70 - _x78, 1j*(-A2*_x135 - _x11*_x135 + _x123 + _x136 + 6*_x81 + _x88), _x125 + _x135*_x74 + _x137 + _x138 + 6*_x23 + _x4*_x85 + _x98, 1j*(-_x112 - _x126 - 8*_x134 - _x137*lambda_beta - _x138*lambda_beta), -A2*_x138 - _x107*_x4 - _x109*_x4 - 6*_x115 - 4*_x116 - _x118 - _x127, 1j*(4*A2*_x134 + _x108*_x136 + _x111 + _x136*_x56), _x111*_x92,), (0, 1j, _x78, _x128, _x130, _x120, 0,))
+
+
 def isotropic_omega(w, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
     """Coefficients of :func:`isotropic` as polynomials in ``omega`` for given ``w`` (Coleman's real and imaginary equations, Figs. 7-9).
 
@@ -684,6 +1281,20 @@ def isotropic_omega(w, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
     _x7 = 1j*lambda_x
     _x8 = w**4
     return (_np.stack([_zero + (_x0*(1 - A1)), _zero + (-A1*_x3 + 1j*A1*lambda_a*w + 1j*A1*lambda_x*w + A1 - 3*_x0*w - _x1 - 1j*_x2 + _x3 - 1), _zero + (-A2*_x0 + 3*_x0*_x3 + _x1*_x4 + _x2*lambda_beta + _x3*_x5 + 2*_x3*_x7 + _x4 - _x5 - 2*_x6), _zero + (-A2*_x3 + 1j*A2*lambda_a*w + 1j*A2*lambda_x*w + A2 - A3*_x8 - _x0*_x6 - _x1*_x3 - _x3*lambda_beta*lambda_x - _x3 - _x5*_x6 - _x6*_x7 + _x8 + 1j*lambda_beta*w)], axis=-1),)
+
+
+def isotropic_omega_scalar(w, A1, A2, A3, lambda_x, lambda_beta, lambda_a):
+    """:func:`isotropic_omega` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = 1j*lambda_a
+    _x1 = lambda_a*lambda_beta
+    _x2 = lambda_x*w
+    _x3 = w**2
+    _x4 = 2*w
+    _x5 = 1j*lambda_beta
+    _x6 = w**3
+    _x7 = 1j*lambda_x
+    _x8 = w**4
+    return ((_x0*(1 - A1), -A1*_x3 + 1j*A1*lambda_a*w + 1j*A1*lambda_x*w + A1 - 3*_x0*w - _x1 - 1j*_x2 + _x3 - 1, -A2*_x0 + 3*_x0*_x3 + _x1*_x4 + _x2*lambda_beta + _x3*_x5 + 2*_x3*_x7 + _x4 - _x5 - 2*_x6, -A2*_x3 + 1j*A2*lambda_a*w + 1j*A2*lambda_x*w + A2 - A3*_x8 - _x0*_x6 - _x1*_x3 - _x3*lambda_beta*lambda_x - _x3 - _x5*_x6 - _x6*_x7 + _x8 + 1j*lambda_beta*w,),)
 
 
 def fixed_frame_omega(w, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a):
@@ -813,6 +1424,129 @@ def fixed_frame_omega(w, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda
     return (_np.stack([_zero + (_x0*_x3), _zero + (0), _zero + (2*A1*A2*_x0 + 2*1j*A1*_x0*lambda_beta*w + 2*1j*A1*_x11*lambda_a*mu + 2*1j*A1*_x11*lambda_x*mu + 2*A1*_x4*lambda_a*lambda_x + 2*A1*_x4*lambda_a*lambda_y*mu + 2*A1*_x4*lambda_x*lambda_y*mu + 2*A1*_x4*mu - _x0*_x17 + _x0*_x7 + 2*1j*_x0*lambda_beta*w - _x1*_x31 - _x10*_x4 - _x13*_x2 - _x13 - _x14*_x17 - _x15 - _x16 - _x18*_x2 - _x18 - _x2*_x21 - _x2*_x23 + _x2*_x6*mu + 1j*_x2*lambda_a*w + 1j*_x2*lambda_y*mu*w - _x21 - _x23 - _x25 - _x26 - _x28 - _x29*lambda_a - _x29*lambda_x - _x35 - _x5 + _x6*mu - _x9 + 1j*lambda_a*w + 1j*lambda_y*mu*w), _zero + (0), _zero + (-A1*_x61 - A1*_x82 + _x0*_x57 - _x0*_x71 - _x1*_x18*_x86 - _x1*_x21*_x86 - _x1*_x40 - _x1*_x5*_x86 + _x1*_x56 - _x1*_x66 - _x1*_x80 + _x10*_x6 + _x12*_x75 + _x12*_x87 - _x13*_x69 + _x14*_x57 + _x14*_x59 - _x14*_x63 - _x15*_x69 + _x15*_x8 - _x18*_x69 - _x18*_x7 + _x18*_x8 - _x18*_x89 - _x19*_x68 - _x19*_x85 + _x20*_x75 - _x20*_x83 + _x20*_x87 - _x21*_x69 + _x21*_x8 - _x21*_x89 + _x22*_x75 - _x22*_x83 + _x22*_x87 - _x23*_x69 + _x23*_x8 - 2*_x23 - _x24*_x73 - _x25*_x69 + _x25*_x8 - _x26*_x69 + _x26*_x8 + _x27*_x69 + _x27*_x7 + _x31*_x69 + _x31*_x7 - _x31*_x8 + _x32*_x69 + _x33*_x52 + _x33*_x78 + _x33*_x86 - _x34*_x78 + _x35 + _x36*_x76 + _x36 + _x38 - _x41 + _x42*_x52 + _x42*_x78 + _x42 + _x44*mu + _x44 + _x45 - _x46 - _x47 - _x48 - _x49*_x78 - _x49 - _x5*_x69 - _x50 - _x51*_x54 + _x52*_x57 + _x52*_x59 - _x53 + 2*_x56 + _x58 + _x61 - _x62 + _x64*_x9*w - 4*_x66 - _x67 + _x68*_x74 - _x72 + _x74*_x85 + _x77*lambda_a + _x77*lambda_x + _x79 + 6*_x80 + _x82 - _x84*lambda_a - _x84*lambda_x + _x88*lambda_a + _x88*lambda_x + _x90), _zero + (0), _zero + (w*(A3**2*_x91 - A3*_x91 - A3*_x92 - _x0*_x55 - _x100*_x97 + _x100 - _x102*_x78 - _x102 + _x103*_x14 - _x104*_x73 - _x104*lambda_a - _x104*lambda_x + _x105*_x14 - _x106*_x113 - _x106*_x36 - _x107*_x20 + _x108*lambda_a + _x108*lambda_x - _x109*lambda_a - _x109*lambda_x + _x11*_x54 + _x11*_x76 + _x11*_x9 + _x11*_x96 - _x11*_x97 - _x110*_x12 + _x111*lambda_a + _x111*lambda_x - _x112*_x20 - _x112*_x22 - _x113*_x20*_x8 - _x12*_x39 - _x12*_x40 + 2*_x12*_x43 + _x12*_x45 + _x12*_x50 + _x12*_x59*_x78 + _x12*_x6*_x7 - _x12*_x63 + _x12*_x79 - _x14*_x37*w - _x14*_x55 + _x19*_x37 + _x19*_x89 - _x20*_x40 + _x20*_x43 + _x20*_x45 + _x20*_x50 + _x20*_x79 - _x22*_x40 + _x22*_x45 + _x22*_x47 - _x22*_x48 + _x22*_x50 - _x22*_x58 - _x30*_x8*_x86 - _x36*_x64 + _x37*_x81 - _x38*w - _x4*_x64*_x9 - _x41*_x64 + _x42*_x64 + _x43*_x64 + _x47*_x64 - _x5*_x93 + _x50*_x64 + _x52*_x98 - _x55*_x76 - _x58*_x64 + _x59*_x65 + _x60*_x76 + _x60*_x78 + _x60*_x86*mu + _x60 - _x7*_x74 - _x74*_x76 - _x74*_x8 - _x74 - _x75*_x78 + _x78*_x98 + _x8*_x94 + _x83 + _x86*_x98 + _x92 + _x93 + _x94 + _x95*mu + _x95 - _x96*w + _x98 - _x99))], axis=-1), _np.stack([_zero + (-_x1*_x114 + _x114*_x2 + _x114 - _x17 + _x2*_x27 + _x27 - _x28 + _x3 - _x4 + _x70), _zero + (0), _zero + (2*1j*A1*A2*lambda_a*w + 2*1j*A1*A2*lambda_x*w + 2*A1*A2 + 2*A1*_x6 + 2*1j*A1*lambda_beta*w + A3*_x6 + _x101 - _x114*_x8 - _x115*_x20 - _x116*_x20 - _x116*_x64 - _x117 - _x34 - _x46 - _x49 - _x51*_x78 - _x51 - _x53 + 2*_x6 - _x67 + 1j*_x7*lambda_a*w + 1j*_x7*lambda_x*w + _x7 - _x70*_x78 - _x70 - _x71 - _x72 - _x8 + 2*1j*lambda_beta*w), _zero + (0), _zero + (2*A2*_x6 + 2*1j*A2*lambda_beta*w - _x101*_x52 - _x101*_x78 - _x101 - _x103*_x20 - _x103*_x64 - _x105*_x20 - _x107 - _x110 - _x117 + 1j*_x37*lambda_a*w + 1j*_x37*lambda_x*w + _x37 - _x39 + 1j*_x55*lambda_a + 2*1j*_x55*lambda_beta + 1j*_x55*lambda_x + _x6*_x7 + 2*_x6*lambda_a*lambda_beta + 2*_x6*lambda_beta*lambda_x + _x6 - _x60*_x64 - _x62 - _x90)], axis=-1))
 
 
+def fixed_frame_omega_scalar(w, A1, A2, A3, mu, lambda_x, lambda_y, lambda_beta, lambda_a):
+    """:func:`fixed_frame_omega` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = lambda_a**2
+    _x1 = 2*A1
+    _x2 = A1**2
+    _x3 = -_x1 + _x2 + 1
+    _x4 = w**2
+    _x5 = _x4*mu
+    _x6 = w**4
+    _x7 = lambda_beta**2
+    _x8 = 2*A2
+    _x9 = _x0*_x8
+    _x10 = 3*_x0
+    _x11 = w**3
+    _x12 = 1j*lambda_a
+    _x13 = _x11*_x12
+    _x14 = lambda_a*lambda_x
+    _x15 = _x14*_x4
+    _x16 = _x2*_x5
+    _x17 = _x2*_x4
+    _x18 = _x13*mu
+    _x19 = _x11*mu
+    _x20 = 1j*lambda_x
+    _x21 = _x19*_x20
+    _x22 = 1j*lambda_y
+    _x23 = _x19*_x22
+    _x24 = _x5*lambda_y
+    _x25 = _x24*lambda_a
+    _x26 = _x24*lambda_x
+    _x27 = _x12*w
+    _x28 = _x1*_x27
+    _x29 = _x16*lambda_y
+    _x30 = mu*w
+    _x31 = _x22*_x30
+    _x32 = _x6*mu
+    _x33 = _x1*_x32
+    _x34 = _x1*_x13
+    _x35 = -_x1*_x23 + _x33 - _x34
+    _x36 = A3*_x6
+    _x37 = A2**2
+    _x38 = _x0*_x37
+    _x39 = w**6
+    _x40 = _x39*mu
+    _x41 = 2*_x40
+    _x42 = 2*_x32
+    _x43 = A3*_x39
+    _x44 = A1*_x43
+    _x45 = _x32*_x7
+    _x46 = A1*_x36
+    _x47 = _x43*mu
+    _x48 = _x5*_x7
+    _x49 = 2*_x13
+    _x50 = _x32*_x8
+    _x51 = 2*_x4
+    _x52 = lambda_a*lambda_beta
+    _x53 = _x51*_x52
+    _x54 = _x0*_x7
+    _x55 = w**5
+    _x56 = _x12*_x55
+    _x57 = _x1*_x6
+    _x58 = _x5*_x8
+    _x59 = 2*_x6
+    _x60 = A3*_x55
+    _x61 = _x20*_x60
+    _x62 = _x13*_x7
+    _x63 = _x4*_x7
+    _x64 = 1j*lambda_beta
+    _x65 = _x0*_x64
+    _x66 = _x11*_x65
+    _x67 = _x27*_x8
+    _x68 = 2*_x64
+    _x69 = A2*_x1
+    _x70 = _x1*_x4
+    _x71 = A2*_x70
+    _x72 = _x52*_x70
+    _x73 = 2*lambda_beta
+    _x74 = _x55*mu
+    _x75 = 2*_x74
+    _x76 = 2*_x52
+    _x77 = _x42*lambda_y
+    _x78 = lambda_beta*lambda_x
+    _x79 = _x77*lambda_beta
+    _x80 = _x12*_x60
+    _x81 = _x22*mu
+    _x82 = _x60*_x81
+    _x83 = _x19*_x7
+    _x84 = _x48*lambda_y
+    _x85 = _x1*_x64
+    _x86 = lambda_beta*lambda_y
+    _x87 = _x1*_x74
+    _x88 = _x33*lambda_y
+    _x89 = _x73*lambda_y
+    _x90 = _x13*_x8 - _x43
+    _x91 = w**7
+    _x92 = _x91*mu
+    _x93 = _x12*_x37
+    _x94 = _x12*_x6
+    _x95 = A2*_x60
+    _x96 = _x52*_x8
+    _x97 = A2*A3
+    _x98 = _x19*_x8
+    _x99 = _x30*_x37
+    _x100 = _x22*_x32
+    _x101 = _x4*_x8
+    _x102 = _x101*_x12
+    _x103 = _x11*_x8
+    _x104 = _x74*lambda_y
+    _x105 = _x11*_x7
+    _x106 = _x12*_x8
+    _x107 = A2*_x36
+    _x108 = _x98*lambda_y
+    _x109 = _x99*lambda_y
+    _x110 = _x37*_x4
+    _x111 = _x83*lambda_y
+    _x112 = _x37*_x5
+    _x113 = _x24*lambda_beta
+    _x114 = _x20*w
+    _x115 = 2*_x11
+    _x116 = _x1*_x11
+    _x117 = _x115*_x64 + _x63
+    return ((_x0*_x3, 0, 2*A1*A2*_x0 + 2*1j*A1*_x0*lambda_beta*w + 2*1j*A1*_x11*lambda_a*mu + 2*1j*A1*_x11*lambda_x*mu + 2*A1*_x4*lambda_a*lambda_x + 2*A1*_x4*lambda_a*lambda_y*mu + 2*A1*_x4*lambda_x*lambda_y*mu + 2*A1*_x4*mu - _x0*_x17 + _x0*_x7 + 2*1j*_x0*lambda_beta*w - _x1*_x31 - _x10*_x4 - _x13*_x2 - _x13 - _x14*_x17 - _x15 - _x16 - _x18*_x2 - _x18 - _x2*_x21 - _x2*_x23 + _x2*_x6*mu + 1j*_x2*lambda_a*w + 1j*_x2*lambda_y*mu*w - _x21 - _x23 - _x25 - _x26 - _x28 - _x29*lambda_a - _x29*lambda_x - _x35 - _x5 + _x6*mu - _x9 + 1j*lambda_a*w + 1j*lambda_y*mu*w, 0, -A1*_x61 - A1*_x82 + _x0*_x57 - _x0*_x71 - _x1*_x18*_x86 - _x1*_x21*_x86 - _x1*_x40 - _x1*_x5*_x86 + _x1*_x56 - _x1*_x66 - _x1*_x80 + _x10*_x6 + _x12*_x75 + _x12*_x87 - _x13*_x69 + _x14*_x57 + _x14*_x59 - _x14*_x63 - _x15*_x69 + _x15*_x8 - _x18*_x69 - _x18*_x7 + _x18*_x8 - _x18*_x89 - _x19*_x68 - _x19*_x85 + _x20*_x75 - _x20*_x83 + _x20*_x87 - _x21*_x69 + _x21*_x8 - _x21*_x89 + _x22*_x75 - _x22*_x83 + _x22*_x87 - _x23*_x69 + _x23*_x8 - 2*_x23 - _x24*_x73 - _x25*_x69 + _x25*_x8 - _x26*_x69 + _x26*_x8 + _x27*_x69 + _x27*_x7 + _x31*_x69 + _x31*_x7 - _x31*_x8 + _x32*_x69 + _x33*_x52 + _x33*_x78 + _x33*_x86 - _x34*_x78 + _x35 + _x36*_x76 + _x36 + _x38 - _x41 + _x42*_x52 + _x42*_x78 + _x42 + _x44*mu + _x44 + _x45 - _x46 - _x47 - _x48 - _x49*_x78 - _x49 - _x5*_x69 - _x50 - _x51*_x54 + _x52*_x57 + _x52*_x59 - _x53 + 2*_x56 + _x58 + _x61 - _x62 + _x64*_x9*w - 4*_x66 - _x67 + _x68*_x74 - _x72 + _x74*_x85 + _x77*lambda_a + _x77*lambda_x + _x79 + 6*_x80 + _x82 - _x84*lambda_a - _x84*lambda_x + _x88*lambda_a + _x88*lambda_x + _x90, 0, w*(A3**2*_x91 - A3*_x91 - A3*_x92 - _x0*_x55 - _x100*_x97 + _x100 - _x102*_x78 - _x102 + _x103*_x14 - _x104*_x73 - _x104*lambda_a - _x104*lambda_x + _x105*_x14 - _x106*_x113 - _x106*_x36 - _x107*_x20 + _x108*lambda_a + _x108*lambda_x - _x109*lambda_a - _x109*lambda_x + _x11*_x54 + _x11*_x76 + _x11*_x9 + _x11*_x96 - _x11*_x97 - _x110*_x12 + _x111*lambda_a + _x111*lambda_x - _x112*_x20 - _x112*_x22 - _x113*_x20*_x8 - _x12*_x39 - _x12*_x40 + 2*_x12*_x43 + _x12*_x45 + _x12*_x50 + _x12*_x59*_x78 + _x12*_x6*_x7 - _x12*_x63 + _x12*_x79 - _x14*_x37*w - _x14*_x55 + _x19*_x37 + _x19*_x89 - _x20*_x40 + _x20*_x43 + _x20*_x45 + _x20*_x50 + _x20*_x79 - _x22*_x40 + _x22*_x45 + _x22*_x47 - _x22*_x48 + _x22*_x50 - _x22*_x58 - _x30*_x8*_x86 - _x36*_x64 + _x37*_x81 - _x38*w - _x4*_x64*_x9 - _x41*_x64 + _x42*_x64 + _x43*_x64 + _x47*_x64 - _x5*_x93 + _x50*_x64 + _x52*_x98 - _x55*_x76 - _x58*_x64 + _x59*_x65 + _x60*_x76 + _x60*_x78 + _x60*_x86*mu + _x60 - _x7*_x74 - _x74*_x76 - _x74*_x8 - _x74 - _x75*_x78 + _x78*_x98 + _x8*_x94 + _x83 + _x86*_x98 + _x92 + _x93 + _x94 + _x95*mu + _x95 - _x96*w + _x98 - _x99),), (-_x1*_x114 + _x114*_x2 + _x114 - _x17 + _x2*_x27 + _x27 - _x28 + _x3 - _x4 + _x70, 0, 2*1j*A1*A2*lambda_a*w + 2*1j*A1*A2*lambda_x*w + 2*A1*A2 + 2*A1*_x6 + 2*1j*A1*lambda_beta*w + A3*_x6 + _x101 - _x114*_x8 - _x115*_x20 - _x116*_x20 - _x116*_x64 - _x117 - _x34 - _x46 - _x49 - _x51*_x78 - _x51 - _x53 + 2*_x6 - _x67 + 1j*_x7*lambda_a*w + 1j*_x7*lambda_x*w + _x7 - _x70*_x78 - _x70 - _x71 - _x72 - _x8 + 2*1j*lambda_beta*w, 0, 2*A2*_x6 + 2*1j*A2*lambda_beta*w - _x101*_x52 - _x101*_x78 - _x101 - _x103*_x20 - _x103*_x64 - _x105*_x20 - _x107 - _x110 - _x117 + 1j*_x37*lambda_a*w + 1j*_x37*lambda_x*w + _x37 - _x39 + 1j*_x55*lambda_a + 2*1j*_x55*lambda_beta + 1j*_x55*lambda_x + _x6*_x7 + 2*_x6*lambda_a*lambda_beta + 2*_x6*lambda_beta*lambda_x + _x6 - _x60*_x64 - _x62 - _x90,))
+
+
 def chart_iso_resultant(w, A3):
     """Stability chart (iso): double-root resultant as a polynomial in ``omega`` for given ``w``.
 
@@ -823,6 +1557,14 @@ def chart_iso_resultant(w, A3):
     _x1 = 2*w**2
     _x2 = _x0 - _x1 + 1
     return (_np.stack([_zero + (_x2), _zero + (w*(A3*_x0 - A3*_x1 - _x2))], axis=-1),)
+
+
+def chart_iso_resultant_scalar(w, A3):
+    """:func:`chart_iso_resultant` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = w**4
+    _x1 = 2*w**2
+    _x2 = _x0 - _x1 + 1
+    return ((_x2, w*(A3*_x0 - A3*_x1 - _x2),),)
 
 
 def chart_iso_nu2(w, omega, A3):
@@ -839,6 +1581,16 @@ def chart_iso_nu2(w, omega, A3):
     return (_np.stack([_zero + (0), _zero + (1 - _x0), _zero + (-A3*_x2 + _x0*_x1 - _x0 - _x1 + _x2 - _x4*omega + 2*omega*w)], axis=-1), _np.stack([_zero + (0), _zero + (-2*w), _zero + (-2*A3*_x4 - 6*_x0*omega + 2*_x1*w + 4*_x3 + 2*omega - 2*w)], axis=-1))
 
 
+def chart_iso_nu2_scalar(w, omega, A3):
+    """:func:`chart_iso_nu2` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = w**2
+    _x1 = omega**2
+    _x2 = w**4
+    _x3 = w**3
+    _x4 = 2*_x3
+    return ((0, 1 - _x0, -A3*_x2 + _x0*_x1 - _x0 - _x1 + _x2 - _x4*omega + 2*omega*w,), (0, -2*w, -2*A3*_x4 - 6*_x0*omega + 2*_x1*w + 4*_x3 + 2*omega - 2*w,))
+
+
 def chart_iso_shaft(omega, A3):
     """Stability chart (iso): ``P`` at ``w = omega`` as a polynomial in ``nu^2`` (shaft-critical).
 
@@ -846,6 +1598,11 @@ def chart_iso_shaft(omega, A3):
     """
     _zero = _np.zeros(_np.broadcast(omega, A3).shape, dtype=complex)
     return (_np.stack([_zero + (0), _zero + (1 - omega**2), _zero + (-A3*omega**4)], axis=-1),)
+
+
+def chart_iso_shaft_scalar(omega, A3):
+    """:func:`chart_iso_shaft` at one point (Python numbers in, tuples of Python numbers out)."""
+    return ((0, 1 - omega**2, -A3*omega**4,),)
 
 
 def chart_inf_resultant(w, A3):
@@ -861,6 +1618,17 @@ def chart_inf_resultant(w, A3):
     _x4 = w**6
     _x5 = A3**2
     return (_np.stack([_zero + (16*_x0 - 16*_x2 + 96*_x3 - 64*_x4 + 16), _zero + (0), _zero + (_x2*(4*A3*_x0 - 8*A3*_x1 + 20*A3*_x3 - 16*A3*_x4 - 4*_x0 + 16*_x1 - 2*_x3*_x5 - 24*_x3 + _x4*_x5 + 16*_x4 - 4)), _zero + (0), _zero + (_x0*_x5*(-2*A3*_x1 + A3*_x3 + 2*_x1 - _x3 - 1))], axis=-1),)
+
+
+def chart_inf_resultant_scalar(w, A3):
+    """:func:`chart_inf_resultant` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = w**8
+    _x1 = w**2
+    _x2 = 4*_x1
+    _x3 = w**4
+    _x4 = w**6
+    _x5 = A3**2
+    return ((16*_x0 - 16*_x2 + 96*_x3 - 64*_x4 + 16, 0, _x2*(4*A3*_x0 - 8*A3*_x1 + 20*A3*_x3 - 16*A3*_x4 - 4*_x0 + 16*_x1 - 2*_x3*_x5 - 24*_x3 + _x4*_x5 + 16*_x4 - 4), 0, _x0*_x5*(-2*A3*_x1 + A3*_x3 + 2*_x1 - _x3 - 1),),)
 
 
 def chart_inf_nu2(w, omega, A3):
@@ -883,6 +1651,22 @@ def chart_inf_nu2(w, omega, A3):
     return (_np.stack([_zero + (1 - _x0), _zero + (-_x2 - _x3 + 2*_x4 - _x5 - _x7), _zero + (A3*_x9 - _x0*_x8 + _x1*_x5 + _x2*_x4 + _x4 + _x7 + _x8 - _x9)], axis=-1), _np.stack([_zero + (-_x10), _zero + (4*w*(-A3*_x0 + _x1 + _x3 - 1)), _zero + (_x10*(A3*_x6 + 4*_x0*_x1 - _x2 + _x3 - 3*_x4 + 3*_x5 - _x8))], axis=-1))
 
 
+def chart_inf_nu2_scalar(w, omega, A3):
+    """:func:`chart_inf_nu2` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = w**2
+    _x1 = omega**2
+    _x2 = 2*_x1
+    _x3 = 2*_x0
+    _x4 = w**4
+    _x5 = A3*_x4
+    _x6 = _x1*_x3
+    _x7 = -_x6
+    _x8 = omega**4
+    _x9 = w**6
+    _x10 = 2*w
+    return ((1 - _x0, -_x2 - _x3 + 2*_x4 - _x5 - _x7, A3*_x9 - _x0*_x8 + _x1*_x5 + _x2*_x4 + _x4 + _x7 + _x8 - _x9,), (-_x10, 4*w*(-A3*_x0 + _x1 + _x3 - 1), _x10*(A3*_x6 + 4*_x0*_x1 - _x2 + _x3 - 3*_x4 + 3*_x5 - _x8),))
+
+
 def chart_inf_shaft(omega, A3):
     """Stability chart (inf): ``P`` at ``w = omega`` as a polynomial in ``nu^2`` (shaft-critical).
 
@@ -891,6 +1675,12 @@ def chart_inf_shaft(omega, A3):
     _zero = _np.zeros(_np.broadcast(omega, A3).shape, dtype=complex)
     _x0 = omega**2
     return (_np.stack([_zero + (1 - _x0), _zero + (_x0*(-A3*_x0 + 4*_x0 - 4)), _zero + (2*A3*omega**6)], axis=-1),)
+
+
+def chart_inf_shaft_scalar(omega, A3):
+    """:func:`chart_inf_shaft` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = omega**2
+    return ((1 - _x0, _x0*(-A3*_x0 + 4*_x0 - 4), 2*A3*omega**6,),)
 
 
 def chart_zero_resultant(w, A3):
@@ -911,6 +1701,22 @@ def chart_zero_resultant(w, A3):
     _x9 = 4*_x1
     _x10 = 2*_x1
     return (_np.stack([_zero + (-16*_x0 + 64*_x1 - 96*_x2 + 64*_x3 - 16), _zero + (0), _zero + (_x9*(-8*A3*_x0 + 24*A3*_x1 + 32*A3*_x3 - 4*A3 - 7*_x1*_x7 - 16*_x1 + 24*_x2 - _x4*_x7 - _x4 + _x5*_x7 + _x5 - 44*_x6 + 20*_x8 + 4)), _zero + (0), _zero + (_x8*(A3*_x9 - A3 - _x10*_x7 - _x10 + _x2 - 2*_x6 + _x8 + 1))], axis=-1),)
+
+
+def chart_zero_resultant_scalar(w, A3):
+    """:func:`chart_zero_resultant` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = w**8
+    _x1 = w**2
+    _x2 = w**4
+    _x3 = w**6
+    _x4 = 16*_x3
+    _x5 = 4*_x0
+    _x6 = A3*_x2
+    _x7 = A3**2
+    _x8 = _x2*_x7
+    _x9 = 4*_x1
+    _x10 = 2*_x1
+    return ((-16*_x0 + 64*_x1 - 96*_x2 + 64*_x3 - 16, 0, _x9*(-8*A3*_x0 + 24*A3*_x1 + 32*A3*_x3 - 4*A3 - 7*_x1*_x7 - 16*_x1 + 24*_x2 - _x4*_x7 - _x4 + _x5*_x7 + _x5 - 44*_x6 + 20*_x8 + 4), 0, _x8*(A3*_x9 - A3 - _x10*_x7 - _x10 + _x2 - 2*_x6 + _x8 + 1),),)
 
 
 def chart_zero_nu2(w, omega, A3):
@@ -939,6 +1745,28 @@ def chart_zero_nu2(w, omega, A3):
     return (_np.stack([_zero + (_x0 - 1), _zero + (A3*_x5 + _x2 + _x3 - _x5 - _x6 - _x7), _zero + (-2*A3*_x8 + _x0*_x9 - _x1*_x5 + _x10 + _x11*_x8 + _x12 - _x13*_x5 - _x4 + _x7 + _x8 - _x9)], axis=-1), _np.stack([_zero + (_x14), _zero + (_x14*(4*A3*_x0 - A3 - _x15 - _x2 + 2)), _zero + (_x14*(A3*_x3 - _x1*_x15 - 6*_x10 + _x11*_x16 - 4*_x12 + _x13 + _x16 + _x2 - _x3 + _x9))], axis=-1))
 
 
+def chart_zero_nu2_scalar(w, omega, A3):
+    """:func:`chart_zero_nu2` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = w**2
+    _x1 = omega**2
+    _x2 = 2*_x1
+    _x3 = 2*_x0
+    _x4 = w**4
+    _x5 = 2*_x4
+    _x6 = A3*_x0
+    _x7 = _x1*_x3
+    _x8 = w**6
+    _x9 = omega**4
+    _x10 = A3*_x4
+    _x11 = A3**2
+    _x12 = _x1*_x6
+    _x13 = A3*_x1
+    _x14 = 2*w
+    _x15 = 4*_x0
+    _x16 = 3*_x4
+    return ((_x0 - 1, A3*_x5 + _x2 + _x3 - _x5 - _x6 - _x7, -2*A3*_x8 + _x0*_x9 - _x1*_x5 + _x10 + _x11*_x8 + _x12 - _x13*_x5 - _x4 + _x7 + _x8 - _x9,), (_x14, _x14*(4*A3*_x0 - A3 - _x15 - _x2 + 2), _x14*(A3*_x3 - _x1*_x15 - 6*_x10 + _x11*_x16 - 4*_x12 + _x13 + _x16 + _x2 - _x3 + _x9),))
+
+
 def chart_zero_shaft(omega, A3):
     """Stability chart (zero): ``P`` at ``w = omega`` as a polynomial in ``nu^2`` (shaft-critical).
 
@@ -949,3 +1777,11 @@ def chart_zero_shaft(omega, A3):
     _x1 = -4*_x0
     _x2 = A3*_x0
     return (_np.stack([_zero + (_x0 - 1), _zero + (_x0*(-A3 + _x1 + 2*_x2 + 4)), _zero + (A3*omega**4*(_x1 + _x2 + 2))], axis=-1),)
+
+
+def chart_zero_shaft_scalar(omega, A3):
+    """:func:`chart_zero_shaft` at one point (Python numbers in, tuples of Python numbers out)."""
+    _x0 = omega**2
+    _x1 = -4*_x0
+    _x2 = A3*_x0
+    return ((_x0 - 1, _x0*(-A3 + _x1 + 2*_x2 + 4), A3*omega**4*(_x1 + _x2 + 2),),)

@@ -67,7 +67,7 @@ Floquet rows).  Theory: ``docs/theory.md``, "The characteristic determinant
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
@@ -100,6 +100,11 @@ class BatchStability:
         Verdict tolerance of each rotor.
     floquet : ndarray of bool, shape (R,)
         Rotors answered by the Floquet path.
+    solved_by : dict
+        Points of the constant-coefficient rotors by root-finding method:
+        ``"eigenvalues"`` (companion eigenvalues: each rotor's first speed,
+        and the fallbacks), ``"aberth"`` (rescued by the Aberth-Ehrlich
+        method after Bairstow's failed), ``"bairstow"`` (the rest).
     """
 
     batch: RotorBatch
@@ -108,6 +113,7 @@ class BatchStability:
     unstable: np.ndarray
     tolerance: np.ndarray
     floquet: np.ndarray
+    solved_by: dict = field(default_factory=dict)
 
     @property
     def any_unstable(self) -> np.ndarray:
@@ -202,10 +208,13 @@ def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | b
     fl = batch.floquet
     growth = np.empty(om.shape)
     constant = np.flatnonzero(~fl)
+    counts = {"eigenvalues": 0, "aberth": 0}
     if constant.size:
-        growth[constant] = growth_rates(batch.take(constant), om[constant], method=method, chunk_points=chunk_points)
+        growth[constant] = growth_rates(batch.take(constant), om[constant], method=method, chunk_points=chunk_points,
+                                        counts=counts)
+    counts["bairstow"] = constant.size * om.shape[1] - counts["eigenvalues"] - counts["aberth"]
     if np.any(fl):
         idx = np.flatnonzero(fl)
         growth[idx] = floquet_rows(batch.take(idx), om[idx], floquet)
     tol = batch.tolerance
-    return BatchStability(batch, np.array(om), growth, growth > tol[:, None], tol, fl)
+    return BatchStability(batch, np.array(om), growth, growth > tol[:, None], tol, fl, counts)

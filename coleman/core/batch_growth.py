@@ -6,9 +6,12 @@ in :mod:`coleman.core.batch`): quadratic factors of the real polynomial in
 ``lambda = i w`` (:func:`coleman.core.batch_polynomials.tables`) tracked along
 each rotor's sorted speeds by Bairstow's method
 (:mod:`coleman.core.polyroots`), with companion eigenvalues
-(:func:`coleman.core.polyroots.companion_roots`) at the first speed and
-wherever a factorisation is not accepted; or companion eigenvalues at every
-point.  Theory: ``docs/theory.md``, "The characteristic determinant (eq. 31)"
+(:func:`coleman.core.polyroots.companion_roots`) at the first speed; where a
+factorisation is not accepted, the Aberth-Ehrlich method
+(:func:`coleman.core.polyroots.aberth`) from the predicted factors' roots,
+and companion eigenvalues where that is not accepted either (fewer than
+0.1 % of the points in ``benchmarks/bench_batch.py``); or companion
+eigenvalues at every point.  Theory: ``docs/theory.md``, "The characteristic determinant (eq. 31)"
 and "Frames and sign conventions".
 """
 
@@ -20,8 +23,8 @@ import numpy as np
 
 from ..errors import FloquetRequired, ParameterError
 from .batch_polynomials import FLOQUET, coefficients, groups, horner, parameters, paths, tables
-from .polynomial import deflate
-from .polyroots import accepted, companion_roots, factors_from_roots, match_factors, max_real_part, refine
+from .polynomial import batched_roots, deflate
+from .polyroots import aberth, accepted, companion_roots, factors_from_roots, match_factors, max_real_part, refine
 from .rotor_batch import RotorBatch
 
 __all__ = ["METHODS", "CHUNK_POINTS", "growth_rates", "eig_points"]
@@ -39,7 +42,7 @@ _ITERATIONS = 4  # Bairstow steps from the predicted factors (the last one is th
 
 
 def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairstow",
-                 chunk_points: int = CHUNK_POINTS) -> np.ndarray:
+                 chunk_points: int = CHUNK_POINTS, counts: dict | None = None) -> np.ndarray:
     """Largest growth rate at every rotor and speed, constant-coefficient rotors only.
 
     Parameters
@@ -56,6 +59,12 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
         the single-rotor arithmetic.
     chunk_points : int
         Points per companion-eigenvalue call (``"eigvals"``).
+    counts : dict, optional
+        Adds to ``counts["eigenvalues"]`` the points solved by companion
+        eigenvalues (the first speed of each march, the fallbacks, or every
+        point with ``"eigvals"``) and to ``counts["aberth"]`` those rescued
+        by :func:`coleman.core.polyroots.aberth` after Bairstow's method
+        failed; the other points are Bairstow's.
 
     Returns
     -------
@@ -66,6 +75,9 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
         raise ParameterError("method", method, f"must be one of {METHODS}")
     R, S = omega.shape
     out = np.empty((R, S))
+    counts = {} if counts is None else counts
+    for key in ("eigenvalues", "aberth"):
+        counts.setdefault(key, 0)
     if R == 0 or S == 0:
         return out
     if np.any(paths(batch) == FLOQUET):
@@ -81,17 +93,18 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
                 key = (T.shape[1:], even, None if q is None else q.shape[1:])
                 tracked.setdefault(key, []).append((r, T, q))
             continue
-        for rl in (False, True):
+        for rl in (False, True):  # damped and undamped apart: each solved as a single rotor would be
             sub = rows[real[rows] == rl]
             if sub.size:
-                _fill(out, omega, sub, pth, sk, k, rl, params, chunk_points)
+                _fill(out, omega, sub, pth, sk, k, params, chunk_points)
+                counts["eigenvalues"] += sub.size * S
     for (_, even, _), parts in tracked.items():
         rows = np.concatenate([p[0] for p in parts])
         T = np.concatenate([p[1] for p in parts])
         q = None if parts[0][2] is None else np.concatenate([p[2] for p in parts])
         for a in range(0, rows.size, TABLE_ROTORS):
             sl = slice(a, a + TABLE_ROTORS)
-            _track_rows(out, omega, rows[sl], T[sl], None if q is None else q[sl], even)
+            _track_rows(out, omega, rows[sl], T[sl], None if q is None else q[sl], even, counts)
     return out
 
 
@@ -121,7 +134,7 @@ def eig_points(a: np.ndarray, q: np.ndarray | None):
     return np.max(rho.real, axis=1), (-2.0 * rho.real).T.copy(), (rho.real**2 + rho.imag**2).T.copy(), None
 
 
-def _track_rows(out, omega, rows, T, q, even) -> None:
+def _track_rows(out, omega, rows, T, q, even, counts: dict) -> None:
     """Growth rates of ``rows`` (tables ``T``, ``q`` of :func:`~coleman.core.batch_polynomials.tables`), tracked
     Bairstow factors."""
     S = omega.shape[1]
@@ -140,7 +153,7 @@ def _track_rows(out, omega, rows, T, q, even) -> None:
         lr = lane_rotor[sl]
         TL = np.ascontiguousarray(T[lr].transpose(2, 1, 0))
         QL = None if q is None else np.ascontiguousarray(q[lr].transpose(2, 1, 0))
-        g[sl] = _march(TL, QL, lane_om[sl], even)
+        g[sl] = _march(TL, QL, lane_om[sl], even, counts)
     g = g.reshape(nr, B * L)[:, :S]
     res = np.empty((nr, S))
     np.put_along_axis(res, order, g, axis=1)
@@ -169,8 +182,16 @@ def _extrapolate(hist: list, xs: list, x: np.ndarray):
     return u, v, t
 
 
-def _march(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool) -> np.ndarray:
-    """Growth rates along the speeds ``om`` (shape ``(M, L)``, increasing along each lane)."""
+def _factor_roots(u: np.ndarray, v: np.ndarray, t: np.ndarray | None) -> np.ndarray:
+    """Roots ``(M, d)`` of the factors ``lambda**2 + u lambda + v`` (shape ``(F, M)``) and ``lambda + t``."""
+    sq = np.sqrt((u * u - 4.0 * v).astype(complex))
+    r = [0.5 * (-u + sq), 0.5 * (-u - sq)] + ([] if t is None else [-t[None, :].astype(complex)])
+    return np.concatenate(r, axis=0).T
+
+
+def _march(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool, counts: dict) -> np.ndarray:
+    """Growth rates along the speeds ``om`` (shape ``(M, L)``, increasing along each lane); ``counts`` as for
+    :func:`growth_rates`."""
     M, L = om.shape
     g = np.empty((M, L))
     hist, xs = [], []
@@ -182,6 +203,7 @@ def _march(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool) ->
             qa = None if QL is None else horner(QL, (x * x if even else x).astype(complex))
             if j == 0:
                 g[:, 0], u, v, t = eig_points(a, qa)
+                counts["eigenvalues"] += M
             else:
                 u_p, v_p, t_p = _extrapolate(hist, xs, x)
                 u, v = u_p.copy(), v_p.copy()
@@ -196,8 +218,20 @@ def _march(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool) ->
                     if t is not None:
                         t[bad] = tb
                     bad = bad[~ok]
+                if bad.size:  # Aberth-Ehrlich from the predicted factors' roots
+                    z, ok = aberth(a[:, bad].T, _factor_roots(u_p[:, bad], v_p[:, bad],
+                                                              None if t_p is None else t_p[bad]), real=True)
+                    if ok.any():
+                        good = bad[ok]
+                        ug, vg, tg = factors_from_roots(z[ok])
+                        u[:, good], v[:, good] = match_factors(ug, vg, u_p[:, good], v_p[:, good])
+                        if t is not None:
+                            t[good] = tg
+                    counts["aberth"] += int(ok.sum())
+                    bad = bad[~ok]
                 gj = max_real_part(u, v, t)
                 if bad.size:
+                    counts["eigenvalues"] += bad.size
                     gb, ub, vb, tb = eig_points(a[:, bad], None if qa is None else qa[:, bad])
                     ub, vb = match_factors(ub, vb, u_p[:, bad], v_p[:, bad])
                     gj[bad], u[:, bad], v[:, bad] = gb, ub, vb
@@ -212,7 +246,7 @@ def _march(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool) ->
     return g
 
 
-def _fill(out, omega, rows, path, skind, k, real, params, chunk_points) -> None:
+def _fill(out, omega, rows, path, skind, k, params, chunk_points) -> None:
     """Growth rates of ``rows`` (one group of :func:`~coleman.core.batch_polynomials.groups`) by companion
     eigenvalues at every point, as :meth:`coleman.core.polynomial.CharacteristicPolynomial.roots` computes them."""
     S = omega.shape[1]
@@ -223,6 +257,6 @@ def _fill(out, omega, rows, path, skind, k, real, params, chunk_points) -> None:
         r, s = flat_r[a:a + step], flat_s[a:a + step]
         c = deflate(coefficients(path, skind, omega[r, s], {n: v[r] for n, v in params.items()}), k)
         if c.shape[-1] > 1:
-            out[r, s] = np.max(-companion_roots(c.real if real else c).imag, axis=-1)
+            out[r, s] = np.max(-batched_roots(c).imag, axis=-1)
         else:
             out[r, s] = -np.inf

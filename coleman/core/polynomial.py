@@ -55,18 +55,46 @@ def polyder(c: np.ndarray) -> np.ndarray:
     return c[..., :-1] * np.arange(d, 0, -1)
 
 
+_TURN = np.array([1.0, -1j, -1.0, 1j])
+"""``(-i)**k`` for ``k mod 4``, exact (``(-1j)**k`` in floating point is not)."""
+
+
+def _real_form(c: np.ndarray) -> tuple[np.ndarray, complex]:
+    """``(a, turn)``: real coefficients ``a`` whose roots times ``turn`` are those of ``c``, or ``(c, 1)``.
+
+    Coefficients with no imaginary part (an undamped rotor) are real (``turn = 1``); coefficients
+    ``c_k = i**k r_k`` with real ``r_k`` (eq. 31 and the rotating-frame determinants, damped or
+    not: a real polynomial in ``lambda = i w``, docs/theory.md, "Frames and sign conventions")
+    give the real polynomial ``sum r_k z**(d - k)`` in ``w = i z`` (``turn = 1j``).  Both steps
+    multiply by powers of ``i``, which is exact.
+    """
+    if not np.iscomplexobj(c):
+        return c.astype(float), 1
+    if not np.any(c.imag):
+        return c.real.astype(float), 1
+    r = c * _TURN[np.arange(c.shape[-1]) % 4]
+    if not np.any(r.imag):
+        return r.real, 1j
+    return c.astype(complex), 1
+
+
 def batched_roots(c: np.ndarray) -> np.ndarray:
     """Roots of many polynomials of equal degree at once (companion eigenvalues).
 
     ``c`` has shape ``(N, d + 1)`` with nonzero leading coefficients; returns
-    ``(N, d)`` complex.  Complex coefficients with no imaginary part (an
-    undamped rotor) are solved as real ones, about 3x faster in LAPACK.
+    ``(N, d)`` complex.  Real companion matrices are about 3x faster in LAPACK
+    than complex ones, so polynomials with a real form (:func:`_real_form`)
+    are solved in it; their roots come in exact pairs ``w``, ``-conj(w)``, as
+    the physics has them.
     """
-    c = np.asarray(c)
-    if np.iscomplexobj(c) and not np.any(c.imag):
-        c = c.real
-    return companion_roots(c.astype(complex if np.iscomplexobj(c) else float))
+    a, turn = _real_form(np.asarray(c))
+    r = companion_roots(a)
+    return r if turn == 1 else 1j * r
 
+
+_SCALAR_POINTS = 16
+"""Up to this many speeds, the generated coefficients are evaluated point by point on Python numbers
+(``*_scalar``, ~10 us a point) instead of on arrays (~150 us a call, whatever its size up to ~100)."""
 
 S_BELOW_1, S_ABOVE_1, S_ZERO, S_INF = range(4)
 """Kinds of stiffness ratio for :func:`combine_s`: ``0 < s <= 1``, ``s > 1``, ``s = 0``, ``s = inf``."""
@@ -226,7 +254,13 @@ class CharacteristicPolynomial:
 
     def _generated(self, omega, suffix: str) -> np.ndarray:
         omega = np.asarray(omega, dtype=float)
-        parts = getattr(gen, self._generated_name + suffix)(*self._args(omega))
+        if 0 < omega.size <= _SCALAR_POINTS:  # root-finding steps: the generated code on Python numbers
+            fn = getattr(gen, self._generated_name + suffix + "_scalar")
+            rest = [float(a) for a in self._args(0.0)[1:]]
+            each = [fn(w, *rest) for w in omega.ravel().tolist()]
+            parts = tuple(np.array(p, dtype=complex).reshape(omega.shape + (-1,)) for p in zip(*each))
+        else:
+            parts = getattr(gen, self._generated_name + suffix)(*self._args(omega))
         return self.combine_s(parts) if len(parts) == 2 else parts[0]
 
     def coefficients(self, omega) -> np.ndarray:

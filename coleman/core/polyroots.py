@@ -28,8 +28,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["companion_roots", "factors_from_roots", "refine", "match_factors", "accepted", "max_real_part", "STEP_TOL",
-           "SEPARATION_TOL"]
+__all__ = ["companion_roots", "aberth", "factors_from_roots", "refine", "match_factors", "accepted", "max_real_part",
+           "STEP_TOL", "SEPARATION_TOL"]
 
 STEP_TOL = 1e-13
 """Largest accepted last Newton step of a factor, relative to its root scale."""
@@ -63,6 +63,78 @@ def companion_roots(c: np.ndarray) -> np.ndarray:
     idx = np.arange(d - 1)
     comp[..., idx + 1, idx] = 1.0
     return np.linalg.eigvals(comp).astype(complex)
+
+
+def aberth(c: np.ndarray, z: np.ndarray, iterations: int = 12, *, real: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """All roots of many polynomials polished together from approximations, by the Aberth-Ehrlich method.
+
+    Each step moves every root ``z_j`` by ``N_j / (1 - N_j sum_{k != j} 1 / (z_j - z_k))`` with the Newton
+    correction ``N_j = p(z_j) / p'(z_j)``: Newton's method on ``p(z) / prod_{k != j}(z - z_k)``, which keeps
+    the approximations apart, so converged ones are ``d`` distinct roots, all the roots (cubic convergence
+    to simple roots, linear to multiple ones).  A polynomial is accepted when its last step is below
+    :data:`STEP_TOL` of every root's scale ``1 + |z_j|`` and no two roots are closer than
+    :data:`SEPARATION_TOL` of it; the others (multiple or near-multiple roots, poor starts) are left to
+    :func:`companion_roots` by the caller.  Iterations stop early once every polynomial has converged.
+
+    Parameters
+    ----------
+    c : ndarray, shape (N, d + 1), complex or real
+        Coefficients, highest power first, nonzero leading coefficient.
+    z : ndarray, shape (N, d), complex
+        Approximate roots, in any order (e.g. the roots at a nearby rotor speed).
+    iterations : int
+        Most steps taken.
+    real : bool
+        The coefficients are real: the converged roots are made exact conjugate pairs (and real
+        roots exactly real), as :func:`companion_roots` gives them, by averaging each root with
+        the conjugate of its partner; a polynomial whose roots do not pair up is not accepted.
+
+    Returns
+    -------
+    roots : ndarray, shape (N, d), complex
+    ok : ndarray of bool, shape (N,)
+        Accepted polynomials.
+    """
+    N, d = z.shape
+    c = np.asarray(c)
+    c = (c / c[:, :1])[:, :, None]
+    dc = c[:, :-1] * np.arange(d, 0, -1)[:, None]
+    z = np.array(z, dtype=complex)
+    off = ~np.eye(d, dtype=bool)
+    ok = np.zeros(N, dtype=bool)
+    if not d:
+        return z, ~ok
+    todo = np.arange(N)
+    with np.errstate(all="ignore"):
+        for _ in range(iterations):
+            zt, ct, dct = z[todo], c[todo], dc[todo]
+            p = zt + ct[:, 1]
+            for k in range(2, d + 1):
+                p = p * zt + ct[:, k]
+            dp = np.full_like(zt, d)
+            for k in range(1, d):
+                dp = dp * zt + dct[:, k]
+            diff = zt[:, :, None] - zt[:, None, :]
+            diff[:, ~off] = np.inf
+            newton = p / dp
+            step = newton / (1.0 - newton * np.sum(1.0 / diff, axis=2))
+            step[p == 0] = 0.0
+            zt -= step
+            z[todo] = zt
+            done = np.all(np.abs(step) <= STEP_TOL * (1.0 + np.abs(zt)), axis=1)
+            ok[todo[done]] = True
+            todo = todo[~done]
+            if not todo.size:
+                break
+        scale = 1.0 + np.abs(z)
+        sep = np.min(np.abs(z[:, :, None] - z[:, None, :])[:, off].reshape(N, d, d - 1), axis=2) if d > 1 \
+            else np.full((N, 1), np.inf)
+        ok &= np.all(np.isfinite(z), axis=1) & np.all(sep > SEPARATION_TOL * scale, axis=1)
+        if real:
+            partner = np.argmin(np.abs(z[:, :, None] - np.conj(z)[:, None, :]), axis=2)
+            ok &= np.all(np.take_along_axis(partner, partner, axis=1) == np.arange(d), axis=1)
+            z = 0.5 * (z + np.conj(np.take_along_axis(z, partner, axis=1)))
+    return z, ok
 
 
 def factors_from_roots(r: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:

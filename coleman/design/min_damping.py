@@ -138,7 +138,7 @@ def min_damping(rotor, free: str = "lag", operating_range=(0.0, 3.0), *, limit: 
     zero is found by Brent's method, so at 0.99 times the result an unstable
     range remains and at 1.01 times none does.
     """
-    from ..theory.damping import approximate_required_damping, least_stabilising, max_growth_over_speed
+    from ..theory.damping import approximate_required_damping, least_stabilising_damping
 
     if free not in _FREE:
         raise ParameterError("free", free, "must be 'lag' or 'pylon'")
@@ -151,9 +151,8 @@ def min_damping(rotor, free: str = "lag", operating_range=(0.0, 3.0), *, limit: 
     else:
         lo, hi = _check_range(operating_range)
     ratio = rotor.lambda_y / rotor.lambda_x if rotor.lambda_x > 0 else (1.0 if rotor.isotropic else 0.0)
-    G = lambda lam: max_growth_over_speed(_with_damping(rotor, free, lam, ratio), hi,  # noqa: E731
-                                          omega_min=max(lo, 1e-6))
-    value = least_stabilising(G, limit)
+    value = least_stabilising_damping(lambda lam: _with_damping(rotor, free, lam, ratio), hi,
+                                      omega_min=max(lo, 1e-6), limit=limit)
     base = _with_damping(rotor, free, 0.0, ratio)
     pattern = {"lambda_beta": 1.0} if free == "lag" else {"lambda_x": 1.0, "lambda_y": ratio}
     approx = approximate_required_damping(base, pattern, lam_max=limit)

@@ -137,6 +137,17 @@ def _render(spec: Spec) -> str:
         pos += len(cl)
         arrays.append(f"_np.stack([{items}], axis=-1)")
     lines.append("    return (" + ", ".join(arrays) + ("," if len(arrays) == 1 else "") + ")")
+    # the same arithmetic on Python numbers, for one point: the same IEEE operations in the same order
+    # (bit for bit the array function's result), without numpy's per-operation overhead
+    lines += ["", "", f"def {spec.name}_scalar({names}):",
+              f'    """:func:`{spec.name}` at one point (Python numbers in, tuples of Python numbers out)."""']
+    lines += [f"    {sym} = {sp.pycode(e)}" for sym, e in repl]
+    pos = 0
+    tuples = []
+    for cl in coeff_lists:
+        tuples.append("(" + ", ".join(sp.pycode(e) for e in reduced[pos:pos + len(cl)]) + ",)")
+        pos += len(cl)
+    lines.append("    return (" + ", ".join(tuples) + ("," if len(tuples) == 1 else "") + ")")
     return "\n".join(lines) + "\n"
 
 

@@ -22,11 +22,32 @@ from ..core.polynomial import CharacteristicPolynomial
 from ..core.search import least_zero
 from ..rotor.nondimensional import Rotor
 
-__all__ = ["max_growth_over_speed", "least_stabilising", "exact_required_damping", "approximate_required_damping"]
+__all__ = ["max_growth_over_speed", "least_stabilising_damping", "exact_required_damping",
+           "approximate_required_damping"]
 
 
 def _scaled(rotor: Rotor, pattern: dict, lam: float) -> Rotor:
     return rotor.replace(**{k: v * lam for k, v in pattern.items()})
+
+
+def _grid(omega_max: float, points: int, omega_min: float | None) -> np.ndarray:
+    return np.linspace(omega_max / points if omega_min is None else omega_min, omega_max, points)
+
+
+def _peaks(om: np.ndarray, g: np.ndarray, count: int) -> list[int]:
+    """Indices of the ``count`` largest local maxima of the samples ``g``."""
+    n = len(g)
+    tops = [k for k in range(n) if (k == 0 or g[k] >= g[k - 1]) and (k == n - 1 or g[k] >= g[k + 1])]
+    return sorted(tops, key=lambda k: -g[k])[:count]
+
+
+def _profile(rotor: Rotor, om: np.ndarray) -> tuple[float, np.ndarray]:
+    """:func:`max_growth_over_speed` on the grid ``om``, and the growth rates sampled there."""
+    poly = CharacteristicPolynomial(rotor)
+    g = growth_rate(poly, om)
+    k = int(np.argmax(g))
+    lo, hi = om[max(k - 1, 0)], om[min(k + 1, len(om) - 1)]
+    return max(float(g[k]), maximise_growth(poly, lo, hi, float(om[k]))[1]), g
 
 
 def max_growth_over_speed(rotor: Rotor, omega_max: float = 4.0, points: int = 401, *,
@@ -51,35 +72,91 @@ def max_growth_over_speed(rotor: Rotor, omega_max: float = 4.0, points: int = 40
     float
         Largest ``-Im w`` per ``w_r``; positive when some speed is unstable.
     """
-    poly = CharacteristicPolynomial(rotor)
-    om = np.linspace(omega_max / points if omega_min is None else omega_min, omega_max, points)
-    g = growth_rate(poly, om)
-    k = int(np.argmax(g))
-    lo, hi = om[max(k - 1, 0)], om[min(k + 1, points - 1)]
-    return max(float(g[k]), maximise_growth(poly, lo, hi, float(om[k]))[1])
+    return _profile(rotor, _grid(omega_max, points, omega_min))[0]
 
 
-def least_stabilising(G, limit: float, steps: int = 200) -> float:
-    """Least ``lam`` in ``[0, limit]`` with ``G(lam) <= 0`` (first crossing, then Brent).
+_WINDOWS = 2  # local growth maxima followed by Brent's iterations
 
-    The search is :func:`coleman.core.search.least_zero`, shared with the
-    Floquet design queries and the report's approximate criterion.
 
-    ``G`` (the largest growth rate at damping scale ``lam``) need not be
-    monotone: a very stiff lag damper acts like rotating-shaft damping and can
-    destabilise again (eqs. 1-10), so the first stabilising crossing is
-    bracketed on a scan of ``steps`` intervals.  ``nan`` when there is none.
+def least_stabilising_damping(rotor_at, omega_max: float, *, omega_min: float | None = None, limit: float = 2.0,
+                              steps: int = 200) -> float:
+    """Least damping scale ``lam`` in ``[0, limit]`` with ``G(lam) <= 0``, ``G`` = :func:`max_growth_over_speed`.
+
+    ``G`` need not be monotone: a very stiff lag damper acts like
+    rotating-shaft damping and can destabilise again (eqs. 1-10), so the
+    first stabilising crossing is bracketed on a scan of ``steps`` intervals,
+    then found by Brent's method (:func:`coleman.core.search.crossing`,
+    ``xtol = 1e-12``, ``rtol = 1e-10``), with work saved where it cannot
+    change the answer:
+
+    1. At each scan value the growth is first sampled at five speeds around
+       the last known peak (two grid steps either side).  A sample bounds the
+       maximum below, so a sample above ten times the damped tolerance
+       (:data:`coleman.core.verdict.DAMPED_GROWTH_TOL`) makes the value
+       unstable; otherwise the full ``G`` decides, and the first value ``b``
+       with ``G(b) <= 0`` ends the scan.
+    2. Brent's method between the previous value ``a`` and ``b`` runs on
+       ``G_local``: the growth maximised (bounded Brent) between the grid
+       neighbours of the two largest local maxima of ``G(b)``'s speed grid.
+    3. The result is accepted when the full ``G`` there equals ``G_local``
+       (the largest growth is where it was followed); otherwise Brent's
+       method runs on the full ``G`` between ``a`` and ``b``.
 
     Parameters
     ----------
-    G : callable
-        ``G(lam) -> float``, continuous.
+    rotor_at : callable
+        ``rotor_at(lam) -> Rotor``, damping scale to rotor.
+    omega_max, omega_min : float
+        Speeds considered, as for :func:`max_growth_over_speed`.
     limit : float
         Largest scale searched.
     steps : int
         Intervals of the bracketing scan.
+
+    Returns
+    -------
+    float
+        ``0`` when ``G(0) <= 0``; ``nan`` when no scale up to ``limit`` stabilises.
     """
-    return least_zero(G, limit, steps=steps, xtol=1e-12, rtol=1e-10)
+    from ..core.range_ends import _growth_scalar
+    from ..core.search import crossing, polish_maximum
+    from ..core.verdict import DAMPED_GROWTH_TOL
+
+    om = _grid(omega_max, 401, omega_min)
+    h = om[1] - om[0]
+    G = lambda lam: _profile(rotor_at(lam), om)[0]  # noqa: E731
+    g0, g = _profile(rotor_at(0.0), om)
+    if g0 <= 0:
+        return 0.0
+    xs = np.linspace(0.0, limit, steps + 1)
+    peak = float(om[np.argmax(g)])
+    for i in range(1, steps + 1):
+        probe = np.clip(peak + h * np.arange(-2, 3), om[0], om[-1])
+        gp = growth_rate(CharacteristicPolynomial(rotor_at(xs[i])), probe)
+        if gp.max() > 10.0 * DAMPED_GROWTH_TOL:
+            peak = float(probe[np.argmax(gp)])
+            continue
+        gb, g = _profile(rotor_at(xs[i]), om)
+        peak = float(om[np.argmax(g)])
+        if gb > 0:
+            continue
+        a, b = xs[i - 1], xs[i]
+        windows = [om[max(j - 1, 0): j + 2] for j in _peaks(om, g, _WINDOWS)]
+        memo: dict[float, float] = {}
+
+        def local(lam: float) -> float:
+            if lam not in memo:
+                poly = CharacteristicPolynomial(rotor_at(lam))
+                memo[lam] = max(polish_maximum(lambda o: _growth_scalar(poly, o), w, growth_rate(poly, w),
+                                               peaks=1)[1] for w in windows)
+            return memo[lam]
+
+        tol = dict(xtol=1e-12, rtol=1e-10)
+        lam = crossing(local, a, b, **tol) if local(a) > 0 >= local(b) else math.nan
+        if math.isfinite(lam) and abs(G(lam) - local(lam)) <= 1e-12 * (1.0 + abs(local(lam))):
+            return lam
+        return crossing(G, a, b, **tol)
+    return math.nan
 
 
 def exact_required_damping(rotor: Rotor, pattern: dict | None = None, *, omega_max: float = 4.0,
@@ -98,7 +175,7 @@ def exact_required_damping(rotor: Rotor, pattern: dict | None = None, *, omega_m
         Upper end of the search; ``nan`` if no scale up to it stabilises.
     """
     pattern = pattern or {"lambda_x": 1.0, "lambda_beta": 1.0}
-    return least_stabilising(lambda lam: max_growth_over_speed(_scaled(rotor, pattern, lam), omega_max), lam_max)
+    return least_stabilising_damping(lambda lam: _scaled(rotor, pattern, lam), omega_max, limit=lam_max)
 
 
 def approximate_required_damping(rotor: Rotor, pattern: dict | None = None, *, lam_max: float = 2.0) -> float:
