@@ -317,6 +317,8 @@ def subgrid_speeds(poly: CharacteristicPolynomial, om: np.ndarray, *, own: np.nd
         close0 = np.abs(d0 + t0 * hh * dv0) <= 0.5 * np.abs(d0)
         close1 = np.abs(d1 - t1 * hh * dv1) <= 0.5 * np.abs(d1)
     close = (close0 | close1 | ~np.isfinite(dv0) | ~np.isfinite(dv1)) & (np.abs(d0) + np.abs(d1) > 0)
+    if not poly.mirrored:  # eq. 31's roots pair as w, -conj(w) with equal growth: one pair of each mirror image
+        close &= np.real(w0[:, J] + w0[:, K]) >= 0
     ii, pp = np.nonzero(close)
     if ii.size > max_features:  # the nearest approaches first
         keep = np.argsort(np.minimum(np.abs(d0), np.abs(d1))[ii, pp])[:max_features]
@@ -336,6 +338,8 @@ def subgrid_speeds(poly: CharacteristicPolynomial, om: np.ndarray, *, own: np.nd
     ok = np.isfinite(s0) & np.isfinite(s1)
     yp, tp = _hermite_peak(y0, y1, np.where(ok, s0, 0.0), np.where(ok, s1, 0.0), hh)
     hump = ok & (yp > np.maximum(y0, y1)) & (2 * yp >= np.minimum(y0, y1)) & (tp > 0) & (tp < 1)
+    if not poly.mirrored:  # the mirror root -conj(w) has the same hump
+        hump &= w0.real >= 0
     ih, jh = np.nonzero(hump)
     if ih.size > max_features:  # the highest predicted peaks first
         keep = np.argsort(-yp[ih, jh])[:max_features]

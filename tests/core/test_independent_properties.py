@@ -91,9 +91,10 @@ EXPLICIT: list[tuple[dict, float, float]] = [
 
 
 #: An end the package could only bisect (Newton on the double root did not converge) is placed by the
-#: verdict's tolerance band, not to rounding: at A3 = 1e-8, s = 0, A1 = A2 = 0 the end near omega =
-#: 1.0025685 comes out 3.8e-9 early (growth 1.8e-6 at 1e-9 past it; see
-#: test_bisected_end_is_early_at_a_nearly_degenerate_double_root).  Speeds that close are not judged.
+#: verdict's tolerance band, not to rounding: before the sub-grid search stopped examining mirror-image
+#: root pairs twice (issue 13), the end near omega = 1.0025685 at A3 = 1e-8, s = 0, A1 = A2 = 0, mu = 1.5
+#: was bisected and came out 3.8e-9 early (see test_nearly_degenerate_double_root_end_to_rounding).
+#: Speeds that close to a bisected end are not judged.
 BISECTION_RESOLUTION = 1e-7
 
 
@@ -153,12 +154,16 @@ for _kw, _which, _offset in EXPLICIT:  # pragma: no cover - filled from failures
         test_verdict_near_range_ends_matches_reference_random)
 
 
-@pytest.mark.xfail(strict=True, reason="known, not fixed: Newton on the nearly degenerate double root does not "
-                   "start from the bisected end, so the end is 3.8e-9 early")
-def test_bisected_end_is_early_at_a_nearly_degenerate_double_root():
-    """Undamped A3 = 1e-8, s = 0, A1 = A2 = 0: the reference (and the package's own polynomial) still grow
-    at 1.8e-6 1e-9 past the reported end of the range near omega = 1.0025685; the double root (P = P_w = 0,
-    found by Newton from 1e-6 inside) lies at 1.00256849718."""
+def test_nearly_degenerate_double_root_end_to_rounding():
+    """Undamped A3 = 1e-8, s = 0, A1 = A2 = 0, mu = 1.5: the range end near omega = 1.0025685 is the double root
+    (P = P_w = 0, found by Newton from 1e-6 inside) at 1.00256849718, to rounding.
+
+    This end used to be bisected, 3.8e-9 early (the reference still grows at 1.8e-6 1e-9 past it): Newton
+    did not converge from the bisected end.  Since the sub-grid search examines each mirror-image pair of
+    roots once (issue 13) the bracket is another and Newton converges; Newton's basin at such ends is still
+    narrow (it converges from 1e-6 and 1e-4 inside, not from 3e-7 or 3e-6), so other nearly degenerate
+    ends may still be bisected (``Boundary.method == "bisection"``, placed by the verdict's tolerance).
+    """
     rotor = Rotor(A1=0.0, A2=0.0, A3=1e-8, s=0.0, mu=1.5)
     end = cm.stability(rotor, omega_max=OMEGA_MAX).unstable_ranges[0].end
     assert end.method == "double-root"

@@ -1,0 +1,135 @@
+"""The faster root-finding paths (issue 13) give the answers of the plain ones.
+
+* the ``*_scalar`` twins of the generated coefficient functions equal the array functions to rounding;
+* eq. 31 solved in its real form (``lambda = i w``) equals complex companion eigenvalues written out here;
+* :func:`coleman.core.polyroots.aberth` finds every root of polynomials built from known roots, keeps
+  conjugate pairs exact for real coefficients, and refuses a double root;
+* the batch path counts how each point was solved, and the Aberth rescue leaves few fallbacks;
+* :func:`coleman.theory.damping.least_stabilising_damping` equals the plain scan and Brent's method on
+  the full largest growth rate.
+"""
+
+from __future__ import annotations
+
+import inspect
+import math
+
+import numpy as np
+import pytest
+
+from coleman._generated import polynomials as gen
+from coleman.core.batch import stability as batch_stability
+from coleman.core.polynomial import CharacteristicPolynomial, batched_roots
+from coleman.core.polyroots import aberth
+from coleman.core.search import least_zero
+from coleman.models import worked_example
+from coleman.theory.damping import least_stabilising_damping, max_growth_over_speed
+
+TWINS = sorted(n for n in dir(gen) if hasattr(gen, n + "_scalar") and not n.startswith("_"))
+
+
+def test_every_generated_function_has_a_scalar_twin():
+    public = {n for n in dir(gen) if not n.startswith("_") and callable(getattr(gen, n)) and not n.endswith("_scalar")}
+    assert public and set(TWINS) == public
+
+
+@pytest.mark.parametrize("name", TWINS)
+def test_scalar_twin_equals_the_array_function(name):
+    fn, twin = getattr(gen, name), getattr(gen, name + "_scalar")
+    rng = np.random.default_rng(len(name))
+    k = len(inspect.signature(fn).parameters)
+    args = rng.uniform(-2.0, 2.0, size=(k, 40)) * rng.choice([1e-3, 1.0, 10.0], size=(k, 40))
+    arrays = fn(*args)
+    for i in range(args.shape[1]):
+        for part, one in zip(arrays, twin(*(float(a) for a in args[:, i])), strict=True):
+            one = np.array(one, dtype=complex)
+            scale = np.max(np.abs(part[i])) + 1e-300
+            assert np.max(np.abs(part[i] - one)) <= 4 * np.finfo(float).eps * scale, (name, args[:, i])
+
+
+def test_coefficients_at_few_speeds_equal_the_array_path():
+    poly = CharacteristicPolynomial(worked_example(blades=3).replace(s=0.5, lambda_x=0.04, lambda_y=0.04,
+                                                                     lambda_beta=0.02))
+    om = np.linspace(0.1, 2.9, 40)  # above the point-by-point limit: the array function
+    many = poly.coefficients(om)
+    few = np.concatenate([poly.coefficients(om[i:i + 4]) for i in range(0, 40, 4)])
+    np.testing.assert_allclose(few, many, rtol=1e-14, atol=1e-14 * np.abs(many).max())
+
+
+def _complex_companion_roots(c):
+    d = c.shape[-1] - 1
+    comp = np.zeros(c.shape[:-1] + (d, d), dtype=complex)
+    comp[..., 0, :] = -c[..., 1:] / c[..., :1]
+    comp[..., np.arange(1, d), np.arange(d - 1)] = 1.0
+    return np.linalg.eigvals(comp)
+
+
+@pytest.mark.parametrize("kw", [dict(s=0.5, lambda_x=0.04, lambda_y=0.04, lambda_beta=0.02),
+                                dict(s=math.inf, lambda_x=0.03, lambda_beta=0.03),
+                                dict(s=2.0, mu=1.3, lambda_x=0.1, lambda_y=0.02, lambda_beta=0.05, lambda_a=0.01)])
+def test_real_form_roots_equal_complex_eigenvalues(kw):
+    poly = CharacteristicPolynomial(worked_example(blades=4).replace(**kw))
+    om = np.linspace(0.05, 3.0, 60)
+    c = poly.reduced_coefficients(om)
+    assert np.any(c.imag)  # damped: the complex coefficients of eq. 31
+    ours = batched_roots(c)
+    ref = _complex_companion_roots(c)
+    for a, b in zip(ours, ref, strict=True):
+        assert np.max(np.min(np.abs(a[:, None] - b[None, :]), axis=1)) <= 1e-11 * (1 + np.abs(b).max())
+        # the pairs w, -conj(w) are exact
+        assert np.max(np.min(np.abs(a[:, None] + np.conj(a)[None, :]), axis=1)) == 0.0
+
+
+def test_aberth_finds_known_roots_from_rough_starts():
+    rng = np.random.default_rng(3)
+    N, F = 200, 4
+    re, im = rng.uniform(-3, 3, (N, F)), rng.uniform(0.05, 2, (N, F))
+    roots = np.concatenate([re + 1j * im, re - 1j * im], axis=1)  # conjugate pairs: real coefficients
+    c = np.array([np.poly(r).real for r in roots])
+    start = roots + rng.normal(scale=0.02, size=roots.shape) * (1 + np.abs(roots))
+    z, ok = aberth(c, start, real=True)
+    assert ok.mean() > 0.95
+    for a, b in zip(z[ok], roots[ok]):
+        assert np.max(np.min(np.abs(a[:, None] - b[None, :]), axis=1)) <= 1e-10 * (1 + np.abs(b).max())
+        assert set(np.round(a, 12)) == set(np.round(np.conj(a), 12))  # closed under conjugation
+        assert np.array_equal(np.sort_complex(a), np.sort_complex(np.conj(a)))  # exactly
+
+
+def test_aberth_refuses_a_double_root():
+    c = np.poly([1.0, 1.0, -2.0, 0.5 + 1j, 0.5 - 1j]).real[None, :]
+    z, ok = aberth(c, np.array([[0.9, 1.2, -2.1, 0.4 + 1.1j, 0.4 - 1.1j]]), real=True)
+    assert not ok[0]
+
+
+def test_batch_counts_how_each_point_was_solved_and_rarely_falls_back():
+    rng = np.random.default_rng(0)
+    R, S = 300, 30
+    p = {"A1": rng.uniform(0, 0.3, R), "A2": rng.uniform(0, 1, R), "A3": rng.uniform(0.01, 0.2, R),
+         "blades": np.full(R, 4), "s": rng.uniform(0.3, 3, R), "mu": rng.uniform(0.8, 1.6, R),
+         "lambda_x": rng.uniform(0, 0.1, R), "lambda_y": rng.uniform(0, 0.1, R), "lambda_beta": rng.uniform(0, 0.1, R)}
+    om = np.linspace(0.0, 3.0, S)
+    res = batch_stability(p, om)
+    n = res.solved_by
+    assert n["eigenvalues"] + n["aberth"] + n["bairstow"] == R * S
+    assert n["eigenvalues"] >= R and n["aberth"] > 0  # each first speed; speeds after omega = 0 need the rescue
+    assert n["eigenvalues"] - R <= 0.01 * R * (S - 1)
+    ref = batch_stability(p, om, method="eigvals")
+    assert ref.solved_by["eigenvalues"] == R * S
+    np.testing.assert_allclose(res.growth[:, 1:], ref.growth[:, 1:], rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("free, kw", [("lag", dict(s=0.5, lambda_x=0.2, lambda_y=0.2)),
+                                      ("pylon", dict(lambda_beta=0.3)),
+                                      ("lag", dict(s=2.0, mu=1.2, lambda_x=0.3, lambda_y=0.1))])
+def test_least_stabilising_damping_equals_plain_scan_and_brent(free, kw):
+    base = worked_example(blades=3).replace(**kw)
+
+    def rotor_at(lam):
+        return base.replace(lambda_beta=lam) if free == "lag" else base.replace(lambda_x=lam, lambda_y=lam)
+
+    fast = least_stabilising_damping(rotor_at, 3.0, omega_min=1e-6, limit=5.0)
+    plain = least_zero(lambda lam: max_growth_over_speed(rotor_at(lam), 3.0, omega_min=1e-6), 5.0,
+                       steps=200, xtol=1e-12, rtol=1e-10)
+    assert math.isfinite(fast) and abs(fast - plain) <= 1e-10 * max(1.0, plain)
+    assert max_growth_over_speed(rotor_at(0.99 * fast), 3.0, omega_min=1e-6) > 0
+    assert max_growth_over_speed(rotor_at(1.01 * fast), 3.0, omega_min=1e-6) < 0
