@@ -40,7 +40,34 @@ from .rotor.speed import RAD_S_PER_RPM
 
 __all__ = ["CPM", "worked_example", "two_blade_example", "example_helicopter", "WORKED_EXAMPLE_REPORT_RPM",
            "hammond_1974", "one_damper_inoperative", "degraded_damper", "mistuned_lag_spring",
-           "two_blade_anisotropic", "HAMMOND_1974"]
+           "two_blade_anisotropic", "HAMMOND_1974", "EXAMPLE_FILES", "example_file"]
+
+EXAMPLE_FILES = ("rotor", "hammond", "one_damper_inoperative")
+"""Rotor files shipped with the package (``coleman/examples/NAME.toml``; ``--example NAME`` on the command line):
+the README's illustrative 4-blade rotor, Hammond's (1974) rotor (:data:`HAMMOND_1974`), and Hammond's rotor
+with the lag damper of blade 0 removed (``[[blade]]`` override, for ``coleman floquet``)."""
+
+
+def example_file(name: str):
+    """Path of the shipped rotor file ``name`` (one of :data:`EXAMPLE_FILES`), in the installed package.
+
+    Parameters
+    ----------
+    name : str
+        ``"rotor"``, ``"hammond"`` or ``"one_damper_inoperative"``.
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    from importlib.resources import files
+    from pathlib import Path
+
+    from .errors import ParameterError
+
+    if name not in EXAMPLE_FILES:
+        raise ParameterError("example", name, f"must be one of {', '.join(EXAMPLE_FILES)}")
+    return Path(str(files("coleman") / "examples" / f"{name}.toml"))
 
 CPM = RAD_S_PER_RPM
 """One cycle per minute in rad/s."""

@@ -21,14 +21,14 @@ if str(TESTS) not in sys.path:
 
 @pytest.fixture(scope="session")
 def repo_root() -> Path:
-    """The repository root (README.md, examples/, charts/)."""
+    """The repository root (README.md, coleman/examples/, charts/)."""
     return ROOT
 
 
 @pytest.fixture(scope="session")
 def examples_dir() -> Path:
-    """``examples/``: the rotor, uncertainty and identification files the README uses."""
-    return ROOT / "examples"
+    """``coleman/examples/``: the rotor, uncertainty and identification files the README uses."""
+    return ROOT / "coleman" / "examples"
 
 
 @pytest.fixture

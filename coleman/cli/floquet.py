@@ -20,7 +20,7 @@ from ..io.files import plot_path as _plot_path
 from ..io.files import write_figure as _write_figure
 from ..rotor.speed import RAD_S_PER_RPM as _RPM
 from .commands import HELP
-from .options import integer, number
+from .options import add_example_option, integer, number, resolve_example
 
 __all__ = ["add_floquet_parsers", "MAX_POINTS", "DEFAULT_POINTS"]
 
@@ -101,6 +101,7 @@ def _floquet(args) -> int:
     from ..io.text import range_text, speed_point_text, with_unit
 
     plot_path = None if args.plot is None else _plot_path(args.plot)
+    resolve_example(args, required=True)
     cfg, rotor = _load(args.rotor_file)
     speeds = _speeds(args, cfg, rotor)
     sweep = floquet_sweep(rotor, speeds, method=args.method, progress=not args.no_progress and sys.stderr.isatty())
@@ -185,6 +186,7 @@ def _simulate(args) -> int:
     from ..floquet import floquet_exponents
     from ..floquet.simulate import simulate
 
+    resolve_example(args, required=True)
     cfg, rotor = _load(args.rotor_file)
     omega = args.rpm * _RPM
     duration = _duration(args.duration, omega)
@@ -264,7 +266,8 @@ def add_floquet_parsers(sub) -> None:
                         "blades.  Speeds from --rpm-min/--rpm-max/--points (each overrides the file), else the file's "
                         "range/points, else "
                         f"0 .. {DEFAULT_SPEED_MAX:g} w_r with {DEFAULT_POINTS} points.")
-    fl.add_argument("rotor_file", metavar="ROTOR.toml", help="rotor file, may have [[blade]] tables")
+    fl.add_argument("rotor_file", nargs="?", metavar="ROTOR.toml", help="rotor file, may have [[blade]] tables")
+    add_example_option(fl)
     fl.add_argument("--rpm-min", dest="rpm_min", type=number("rpm-min", at_least=0), help="lowest rotor speed [rpm]")
     fl.add_argument("--rpm-max", dest="rpm_max", type=number("rpm-max", above=0),
                     help="highest rotor speed [rpm]")
@@ -285,7 +288,8 @@ def add_floquet_parsers(sub) -> None:
                         "rotor.gif) and summary.json, each atomically.  Also prints the growth rate fitted to "
                         "the signals beside the Floquet exponent.  At most "
                         f"{MAX_REVOLUTIONS} revolutions and {MAX_FRAMES} frames.")
-    si.add_argument("rotor_file", metavar="ROTOR.toml", help="rotor file, may have [[blade]] tables")
+    si.add_argument("rotor_file", nargs="?", metavar="ROTOR.toml", help="rotor file, may have [[blade]] tables")
+    add_example_option(si)
     si.add_argument("--rpm", type=number("rpm", above=0), required=True, help="rotor speed [rpm]")
     si.add_argument("--duration", required=True,
                     help=f"seconds, or with a unit: '30 s', '2 min', '50 rev' (at most {MAX_REVOLUTIONS} rev)")

@@ -15,8 +15,8 @@ import math
 
 from ..errors import ColemanError
 
-__all__ = ["number", "integer", "add_rotor_options", "rotor_from_options", "ROTOR_DEFAULTS",
-           "NONDIMENSIONAL"]
+__all__ = ["number", "integer", "add_rotor_options", "add_example_option", "resolve_example", "rotor_from_options",
+           "ROTOR_DEFAULTS", "NONDIMENSIONAL"]
 
 #: Defaults of the nondimensional rotor options (``A1``-``A3`` have none).
 ROTOR_DEFAULTS = dict(s=1.0, mu=1.0, lambda_x=0.0, lambda_y=0.0, lambda_beta=0.0, lambda_a=0.0, blades=4)
@@ -94,6 +94,7 @@ def add_rotor_options(p: argparse.ArgumentParser) -> None:
     tell a given option from a default (:data:`ROTOR_DEFAULTS`).
     """
     p.add_argument("rotor_file", nargs="?", metavar="ROTOR.toml", help="physical rotor file (units via pint)")
+    add_example_option(p)
     p.add_argument("--A1", type=number("A1"), help="m_b a b / I")
     p.add_argument("--A2", type=number("A2"), help="K_beta / (I w_r^2)")
     p.add_argument("--A3", type=number("A3"), help="n m_b^2 b^2 / (2 M_x I)")
@@ -110,10 +111,38 @@ def add_rotor_options(p: argparse.ArgumentParser) -> None:
                    "(for speeds in rpm, rad/s and Hz)")
 
 
+def add_example_option(p: argparse.ArgumentParser) -> None:
+    """Add ``--example NAME``: a rotor file shipped with the package (:data:`coleman.models.EXAMPLE_FILES`)."""
+    from ..models import EXAMPLE_FILES
+
+    p.add_argument("--example", choices=EXAMPLE_FILES, metavar="NAME",
+                   help=f"a rotor file shipped with the package instead of ROTOR.toml: {', '.join(EXAMPLE_FILES)}")
+
+
+def resolve_example(args, *, required: bool = False) -> None:
+    """Put the path of ``--example NAME``'s file in ``args.rotor_file`` (:func:`coleman.models.example_file`).
+
+    Raises
+    ------
+    ColemanError
+        When both ``ROTOR.toml`` and ``--example`` are given, or (``required``) neither.
+    """
+    from ..models import example_file
+
+    if args.example is None:
+        if required and args.rotor_file is None:
+            raise ColemanError("give ROTOR.toml or --example NAME")
+        return
+    if args.rotor_file is not None:
+        raise ColemanError(f"give ROTOR.toml or --example, not both (got {args.rotor_file} and --example "
+                           f"{args.example})")
+    args.rotor_file = str(example_file(args.example))
+
+
 def rotor_from_options(args):
     """The rotor the options describe: ``(Rotor, RotorFile or None)``.
 
-    With ``ROTOR.toml`` the rotor is the file's, reduced to nondimensional form
+    With ``ROTOR.toml`` (or ``--example NAME``) the rotor is the file's, reduced to nondimensional form
     (:meth:`~coleman.rotor.physical.PhysicalRotor.to_rotor`), and the loaded
     file is returned too; giving nondimensional options as well is an error.
     Without it, ``--A1``, ``--A2`` and ``--A3`` are required and the others
@@ -127,6 +156,7 @@ def rotor_from_options(args):
     """
     from ..rotor.nondimensional import Rotor
 
+    resolve_example(args)
     if args.rotor_file is not None:
         from ..io.rotor_file import load_rotor
 

@@ -14,7 +14,7 @@ from pathlib import Path
 
 from ..errors import ColemanError
 from .commands import HELP
-from .options import integer
+from .options import add_example_option, integer, resolve_example
 
 __all__ = ["add_sweep_parser"]
 
@@ -30,10 +30,11 @@ def add_sweep_parser(sub) -> None:
     sw = sub.add_parser(
         "sweep", help=HELP["sweep"],
         description="Worst case over the tolerance box and Monte Carlo probability of instability in the "
-        "operating range, for a rotor file and an uncertainty file (see examples/uncertainty.toml). "
+        "operating range, for a rotor file and an uncertainty file (see coleman/examples/uncertainty.toml). "
         "Runs on a local process pool (--workers), serially (--workers 1) or on a dask.distributed "
         "cluster (--scheduler tcp://HOST:8786).")
-    sw.add_argument("rotor_file", metavar="ROTOR.toml", help="physical rotor file")
+    sw.add_argument("rotor_file", nargs="?", metavar="ROTOR.toml", help="physical rotor file")
+    add_example_option(sw)
     sw.add_argument("--uncertainty", required=True, metavar="UNC.toml", help="intervals and distributions")
     sw.add_argument("--samples", type=integer("samples", at_least=0), help="Monte Carlo samples (default: the "
                     "uncertainty file's, else 1000; 0 = worst case only)")
@@ -90,6 +91,7 @@ def _sweep(args) -> int:
     from ..rotor.speed import speed_point
     from ..uncertainty.tolerance_box import worst_case
 
+    resolve_example(args, required=True)
     cfg = load_rotor(args.rotor_file)
     spec = load_uncertainty(args.uncertainty, cfg)
     speed_range = spec.speed_range or cfg.speed_range

@@ -376,20 +376,20 @@ def test_one_number_rule_everywhere(argv, match, capsys):
 
 
 def test_design_rejects_rotor_file_with_nondimensional_options(capsys):
-    line = _assert_one_line_error(_main(["design", "min-damping", "examples/rotor.toml", "--A1", "0.1",
+    line = _assert_one_line_error(_main(["design", "min-damping", "coleman/examples/rotor.toml", "--A1", "0.1",
                                          "--range", "0 rpm", "400 rpm"], capsys))
     assert "not both" in line
 
 
 def test_min_damping_text_has_units_columns_and_deutsch_reason(capsys):
-    proc = _main(["design", "min-damping", "examples/rotor.toml", "--range", "0 rpm", "400 rpm"], capsys)
+    proc = _main(["design", "min-damping", "coleman/examples/rotor.toml", "--range", "0 rpm", "400 rpm"], capsys)
     assert proc.returncode == 0, proc.stderr
     lines = proc.stdout.splitlines()
     rows = [ln for ln in lines if ln.startswith(("  exact", "  report's", "  Deutsch's"))]
     assert len(rows) == 3 and len({ln.index(ln.split()[-1]) for ln in rows[:2]}) == 1  # values end in one column
     assert "anisotropic pylon" in rows[2]
-    d = _ok_json(_main(["design", "min-damping", "examples/rotor.toml", "--range", "0 rpm", "400 rpm", "--json"],
-                       capsys))
+    d = _ok_json(_main(["design", "min-damping", "coleman/examples/rotor.toml", "--range", "0 rpm", "400 rpm",
+                        "--json"], capsys))
     q = d["physical"]["lag_damper"]
     assert q["unit"] == "N*m*s/rad" and f"{q['value']:.5g} N*m*s/rad" in proc.stdout
     # the rotor file writes lag_damper in ft*lbf*s/rad: the value is shown in that unit too
@@ -538,7 +538,7 @@ def test_charts_only_rejects_unknown_figure(tmp_path, capsys):
 def test_suspicious_plain_number_warns_on_one_line_each(tmp_path):
     """An unquoted stiffness_x = 420 is 420 N/m: legal, so the analysis runs, but w_r (0.40 rad/s) and
     s (2143) are implausible; each warning is one line on stderr, without Python's source echo."""
-    text = (ROOT / "examples" / "rotor.toml").read_text().replace('"420 kN/m"', "420")
+    text = (ROOT / "coleman" / "examples" / "rotor.toml").read_text().replace('"420 kN/m"', "420")
     assert "stiffness_x = 420 " in text
     path = tmp_path / "plain.toml"
     path.write_text(text)

@@ -15,7 +15,7 @@ from coleman.errors import ConfigError, ParameterError
 from coleman.floquet import BladedRotor, floquet_exponents
 
 ROOT = Path(__file__).resolve().parents[2]
-EXAMPLE = ROOT / "examples" / "one_damper_inoperative.toml"
+EXAMPLE = ROOT / "coleman" / "examples" / "one_damper_inoperative.toml"
 RPM = math.pi / 30
 
 
@@ -74,7 +74,7 @@ blade_inertia = "1200 kg*m^2"
 
 
 def test_file_without_blades_unchanged_and_stability_refuses_per_blade_files(capsys):
-    cfg = load_rotor(ROOT / "examples" / "rotor.toml")
+    cfg = load_rotor(ROOT / "coleman" / "examples" / "rotor.toml")
     assert cfg.blade_overrides == ()
     rc, out, err = _run(capsys, "stability", EXAMPLE)
     assert rc == 2 and err.count("\n") == 1 and "coleman floquet" in err and "[[blade]]" in err

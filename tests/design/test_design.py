@@ -210,8 +210,8 @@ def test_cli_design_json_vocabulary(capsys):
     """Physical values carry their unit; operating ranges are speed points (CHANGELOG, output vocabulary)."""
     from coleman.cli.app import main
 
-    assert main(["design", "keep-out", "examples/rotor.toml", "--parameter", "lag_spring", "--bounds", "0", "2e5",
-                 "--range", "0 rpm", "300 rpm", "--ignore-shaft-critical", "--json"]) == 0
+    assert main(["design", "keep-out", "coleman/examples/rotor.toml", "--parameter", "lag_spring", "--bounds", "0",
+                 "2e5", "--range", "0 rpm", "300 rpm", "--ignore-shaft-critical", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["bounds"] == [{"value": 0.0, "unit": "N*m/rad"}, {"value": 2e5, "unit": "N*m/rad"}]
     assert [p["rpm"] for p in d["operating_range"]] == pytest.approx([0.0, 300.0], abs=1e-9)

@@ -587,18 +587,18 @@ def test_effective_blade_mass_errors():
 
 # ------------------------------------------------- the example files and the blades-excluded mass
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[2] / "coleman" / "examples"
 
 
 def test_example_added_mass_file_recovers_its_rotor(capsys):
-    """examples/added_mass.csv: K_x = 420 kN/m, M_x = 2660 kg (blades included), 0.3 % noise (its header)."""
+    """coleman/examples/added_mass.csv: K_x = 420 kN/m, M_x = 2660 kg (blades included), 0.3 % noise (its header)."""
     assert coleman.cli.app.main(["identify", "added-mass", str(EXAMPLES / "added_mass.csv"), "--json",
                                  "--blade-mass", "40", "--blades", "4"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["stiffness"] == pytest.approx(420e3, rel=0.03) and d["mass"] == pytest.approx(2660, rel=0.03)
     p = d["pylon_mass_x"]
     assert p["unit"] == "kg" and p["value"] == pytest.approx(d["mass"] - 160, rel=1e-12)
-    assert p["value"] == pytest.approx(2500, rel=0.04)   # examples/rotor.toml's pylon_mass_x
+    assert p["value"] == pytest.approx(2500, rel=0.04)   # coleman/examples/rotor.toml's pylon_mass_x
     assert p["interval"][0] < p["value"] < p["interval"][1]
 
 
@@ -615,7 +615,7 @@ def test_added_mass_text_says_blades_included_and_offers_pylon_mass(capsys):
 
 
 def test_example_decay_file_recovers_its_damping(capsys):
-    """examples/decay.csv: sigma = 0.4 1/s, w_d = 12 rad/s; with m = 2660 kg, B = 2128 N s/m (its header)."""
+    """coleman/examples/decay.csv: sigma = 0.4 1/s, w_d = 12 rad/s; with m = 2660 kg, B = 2128 N s/m (its header)."""
     assert coleman.cli.app.main(["identify", "decay", str(EXAMPLES / "decay.csv"), "--mass", "2660",
                                  "--json"]) == 0
     d = json.loads(capsys.readouterr().out)

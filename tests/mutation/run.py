@@ -24,7 +24,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from mutants import MUTANTS, Mutant  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
-COPY = ("coleman", "tests", "examples", "pyproject.toml", "charts", "README.md")
+COPY = ("coleman", "tests", "pyproject.toml", "charts", "README.md")
 TIMEOUT = 300
 
 

@@ -19,7 +19,7 @@ from coleman.uncertainty.executors import ResultsFile, chunk_seeds, chunk_sizes,
 from coleman.io.uncertainty_file import loads_uncertainty
 
 ROOT = Path(__file__).resolve().parents[2]
-CFG = load_rotor(ROOT / "examples" / "rotor.toml")
+CFG = load_rotor(ROOT / "coleman" / "examples" / "rotor.toml")
 SPEC = loads_uncertainty('seed = 11\npoints = 21\nrange = ["100 rpm", "400 rpm"]\n[parameters]\n'
                          'lag_damper = ["0 N*m*s/rad", "4000 N*m*s/rad"]\nstiffness_x = "±15 %"\n'
                          'damping_y = { distribution = "normal", std = "20 %" }\n', CFG)
@@ -108,7 +108,7 @@ def test_cli_sweep_json_outputs_and_rerun(tmp_path):
     unc.write_text('seed = 3\nsamples = 12\npoints = 21\nrange = ["150 rpm", "300 rpm"]\n[parameters]\n'
                    'lag_damper = ["1000 N*m*s/rad", "4000 N*m*s/rad"]\ndamping_y = ["6 kN*s/m", "14 kN*s/m"]\n')
     out = tmp_path / "out"
-    args = ("examples/rotor.toml", "--uncertainty", str(unc), "--out", str(out), "--workers", "1", "--json",
+    args = ("coleman/examples/rotor.toml", "--uncertainty", str(unc), "--out", str(out), "--workers", "1", "--json",
             "--no-progress")
     p = _cli(*args)
     assert p.returncode == 0, p.stderr
@@ -116,7 +116,7 @@ def test_cli_sweep_json_outputs_and_rerun(tmp_path):
     assert d["monte_carlo"]["samples"] == 12
     wc = d["worst_case"]
     # Lag damper 1000 N m s/rad and pylon damper 6 kN s/m (both lower bounds, the least damping) leave
-    # examples/rotor.toml unstable near 214 rpm (regression: growth 0.0522 1/s); the verdict must follow
+    # coleman/examples/rotor.toml unstable near 214 rpm (regression: growth 0.0522 1/s); the verdict must follow
     # its own numbers, whatever they are.
     assert wc["unstable"] is True
     assert wc["growth_per_s"] > wc["tolerance_nondim"] * wc["w_r"]
@@ -145,7 +145,7 @@ def test_cli_sweep_errors_are_one_line_with_status_2(tmp_path, extra, match):
     bad = tmp_path / "bad.toml"
     bad.write_text('[parameters]\nlag_damper = ["3 kg", "4 kg"]\n')
     argv = [a.format(tmp=tmp_path / "o", bad=bad) for a in extra]
-    p = _cli("examples/rotor.toml", *argv)
+    p = _cli("coleman/examples/rotor.toml", *argv)
     assert p.returncode == 2
     assert len(p.stderr.strip().splitlines()) == 1 and match in p.stderr, p.stderr
     assert "Traceback" not in p.stderr

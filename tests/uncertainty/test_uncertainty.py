@@ -20,7 +20,7 @@ from coleman.io.units import from_rpm
 from coleman.uncertainty.tolerance_box import worst_case
 
 ROOT = Path(__file__).resolve().parents[2]
-CFG = load_rotor(ROOT / "examples" / "rotor.toml")
+CFG = load_rotor(ROOT / "coleman" / "examples" / "rotor.toml")
 RANGE = 'range = ["100 rpm", "400 rpm"]\n'
 UNSTABLE_CORNER = RANGE + '[parameters]\nlag_damper = ["1000 N*m*s/rad", "4000 N*m*s/rad"]\n' \
     'damping_y = ["6 kN*s/m", "14 kN*s/m"]\n'
