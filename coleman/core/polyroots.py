@@ -1,4 +1,4 @@
-"""Vectorised factorisation of many real polynomials into quadratic factors (Bairstow), with a check.
+"""Vectorised root-finding of many polynomials: quadratic factors (Bairstow), Aberth-Ehrlich, eigenvalues.
 
 Used by :mod:`coleman.core.batch` to find the largest real part of the roots of
 the real characteristic polynomial in ``lambda = i w`` at many rotor-speed
@@ -22,6 +22,10 @@ odd ``d``, one linear factor ``lambda + t``.
   points by eigenvalues.
 * :func:`factors_from_roots` turns roots (from eigenvalues) into factors,
   the start of the tracking along each rotor's speed grid.
+* :func:`aberth` polishes all roots of many polynomials at once from
+  approximations (the Aberth-Ehrlich method), with the same kind of
+  acceptance test; :mod:`coleman.core.batch` rescues with it the points
+  where the factors are not accepted, before eigenvalues.
 """
 
 from __future__ import annotations
