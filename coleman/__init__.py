@@ -1,6 +1,6 @@
 """coleman: ground-resonance stability of hinged-blade rotors (Coleman, NACA ARR 3G29, 1943).
 
-Importing the package is light: no sympy, matplotlib, pint or scipy.  The
+Importing the package is light: no numpy, sympy, matplotlib, pint or scipy.  The
 subpackages, in the order data flows through them (README, "Layout"):
 
 * :mod:`coleman.symbolic` -- sympy derivation and code generation (never imported at run time);
@@ -14,20 +14,24 @@ subpackages, in the order data flows through them (README, "Layout"):
 * :mod:`coleman.plotting` -- figures (matplotlib, imported on first ``.plot()``);
 * :mod:`coleman.cli` -- the ``coleman`` command.
 
-The main entry point of each subpackage is importable from here; those of the
-heavier subpackages are imported on first use.
+The main entry point of each subpackage is importable from here, each imported
+on first use: ``import coleman`` itself loads no numpy.
 """
 
-from .core.analysis import stability, whirl_speeds
 from .core.batch_floquet import use_floquet as _use_floquet
-from .core.polynomial import CharacteristicPolynomial
-from .core.results import StabilityResult, UnstableRange, WhirlSpeeds
 from .errors import ColemanError, ConfigError, FloquetRequired, ParameterError
-from .rotor.nondimensional import Rotor
-from .rotor.physical import PhysicalRotor
 
-#: Entry points imported on first use (see :func:`__getattr__`).
+#: Entry points imported on first use (see :func:`__getattr__`), so that ``import coleman`` (and
+#: ``coleman --help``) loads no numpy.
 _LAZY = (
+    "Rotor",
+    "PhysicalRotor",
+    "stability",
+    "whirl_speeds",
+    "CharacteristicPolynomial",
+    "StabilityResult",
+    "UnstableRange",
+    "WhirlSpeeds",
     "load_rotor",
     "batch_stability",
     "stability_chart",
@@ -59,14 +63,6 @@ def _floquet_rows(row, omega):
 _use_floquet(_floquet_rows)
 
 __all__ = [
-    "Rotor",
-    "PhysicalRotor",
-    "stability",
-    "whirl_speeds",
-    "CharacteristicPolynomial",
-    "StabilityResult",
-    "UnstableRange",
-    "WhirlSpeeds",
     "ColemanError",
     "ConfigError",
     "FloquetRequired",
@@ -79,6 +75,22 @@ __version__ = "0.1.0"
 
 def __getattr__(name: str):
     match name:
+        case "Rotor":
+            from .rotor.nondimensional import Rotor as value
+        case "PhysicalRotor":
+            from .rotor.physical import PhysicalRotor as value
+        case "stability":
+            from .core.analysis import stability as value
+        case "whirl_speeds":
+            from .core.analysis import whirl_speeds as value
+        case "CharacteristicPolynomial":
+            from .core.polynomial import CharacteristicPolynomial as value
+        case "StabilityResult":
+            from .core.results import StabilityResult as value
+        case "UnstableRange":
+            from .core.results import UnstableRange as value
+        case "WhirlSpeeds":
+            from .core.results import WhirlSpeeds as value
         case "load_rotor":
             from .io.rotor_file import load_rotor as value
         case "batch_stability":

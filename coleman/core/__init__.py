@@ -11,9 +11,22 @@ analysis of one rotor (:mod:`~coleman.core.analysis`) and of many
 (:mod:`~coleman.core.batch`) -> result objects (:mod:`~coleman.core.results`).
 """
 
-from .analysis import stability, whirl_speeds
-from .polynomial import CharacteristicPolynomial
-from .results import StabilityResult, UnstableRange, WhirlSpeeds
-
 __all__ = ["stability", "whirl_speeds", "CharacteristicPolynomial", "StabilityResult", "UnstableRange",
            "WhirlSpeeds"]
+
+
+def __getattr__(name: str):
+    # imported on first use, so that importing one module of the core (the package root registers
+    # its Floquet routine in coleman.core.batch_floquet) does not load numpy and the whole core
+    match name:
+        case "stability" | "whirl_speeds":
+            from . import analysis as module
+        case "CharacteristicPolynomial":
+            from . import polynomial as module
+        case "StabilityResult" | "UnstableRange" | "WhirlSpeeds":
+            from . import results as module
+        case _:
+            raise AttributeError(f"module 'coleman.core' has no attribute {name!r}")
+    value = getattr(module, name)
+    globals()[name] = value
+    return value

@@ -16,12 +16,14 @@ Floquet rows by default.
 
 from __future__ import annotations
 
-from typing import Callable
-
-import numpy as np
+from typing import TYPE_CHECKING, Callable
 
 from ..errors import FloquetRequired, ParameterError
-from .rotor_batch import RotorBatch
+
+if TYPE_CHECKING:  # numpy and the batch are loaded by the batch entry points, not by registering
+    import numpy as np
+
+    from .rotor_batch import RotorBatch
 
 __all__ = ["use_floquet", "default_floquet", "floquet_rows"]
 
@@ -82,6 +84,8 @@ def floquet_rows(batch: RotorBatch, om: np.ndarray, floquet) -> np.ndarray:
                         "floquet_growth")
     if not callable(fn):
         raise ParameterError("floquet", floquet, "must be None, True, False or a callable floquet(row, omega)")
+    import numpy as np
+
     growth = np.empty(om.shape)
     for i in range(len(batch)):
         g = np.asarray(fn(batch.row(i), np.array(om[i])), dtype=float)
