@@ -1,7 +1,10 @@
 """The planted bugs of the mutation check (:mod:`run`): each a small, plausible slip in a key computation.
 
-Each :class:`Mutant` replaces ``old`` (which must occur exactly once in
-``file``) by ``new`` and names the fast tests that must catch it.
+Each :class:`Mutant` replaces ``old`` (which must occur exactly ``count``
+times in ``file``, once by default) by ``new``, and each ``(old, new)`` pair
+of ``extra`` likewise (once each), and names the fast tests that must catch
+it.  A slip in the generated coefficients is planted in both the array
+function and its ``*_scalar`` twin, as the generator would make it.
 """
 
 from __future__ import annotations
@@ -17,6 +20,8 @@ class Mutant:
     new: str
     tests: tuple[str, ...]
     why: str
+    count: int = 1
+    extra: tuple[tuple[str, str], ...] = ()
 
 
 REF = "tests/core/test_independent_references.py"
@@ -28,12 +33,13 @@ MUTANTS: list[Mutant] = [
     # --- the generated coefficients (eqs. 31, 32, 38) ---
     Mutant("iso-pylon-damping-sign", GEN, "    _x1 = 1j*lambda_x\n    _x2 = 2*omega\n",
            "    _x1 = -1j*lambda_x\n    _x2 = 2*omega\n", (REF,),
-           "eq. 32: the isotropic pylon damping term with the wrong sign"),
+           "eq. 32: the isotropic pylon damping term with the wrong sign", count=2),
     Mutant("aniso-damping-axis", GEN, "    _x8 = lambda_x*mu\n", "    _x8 = lambda_y*mu\n",
-           (REF,), "eq. 31: the x damping multiplied into the y-axis term"),
+           (REF,), "eq. 31: the x damping multiplied into the y-axis term", count=2),
     Mutant("iso-blade-inertia-term", GEN, "_zero + (1 - A3), _zero + (-_x0 - _x1 - _x4)",
            "_zero + (1 - 0.9*A3), _zero + (-_x0 - _x1 - _x4)",
-           (REF,), "eq. 32: the leading coefficient 1 - A3 with A3 scaled"),
+           (REF,), "eq. 32: the leading coefficient 1 - A3 with A3 scaled",
+           extra=(("    return ((1 - A3, -_x0 - _x1 - _x4,", "    return ((1 - 0.9*A3, -_x0 - _x1 - _x4,"),)),
     # --- the physical -> nondimensional reduction ---
     Mutant("reduction-total-mass", "coleman/rotor/reduction.py",
            'mx, my = f["pylon_mass_x"] + n * mb, f["pylon_mass_y"] + n * mb',
@@ -89,4 +95,16 @@ MUTANTS: list[Mutant] = [
            ("tests/core/test_batch.py",), "unconverged Bairstow factors accepted"),
     Mutant("hurwitz-pivot", "coleman/core/hurwitz.py", "PIVOT_TOL = 1e-9", "PIVOT_TOL = 1e-1",
            ("tests/core/test_batch.py",), "Routh-Hurwitz pivots treated as zero far too early"),
+    # --- the faster root-finding of issue 13 ---
+    Mutant("real-form-turn", "coleman/core/polynomial.py", "_TURN = np.array([1.0, -1j, -1.0, 1j])",
+           "_TURN = np.array([1.0, 1j, -1.0, -1j])", (REF, "tests/core/test_root_methods.py"),
+           "eq. 31's real form in lambda = i w taken with the wrong power of i (roots mirrored)"),
+    Mutant("aberth-pairing", "coleman/core/polyroots.py",
+           "z = 0.5 * (z + np.conj(np.take_along_axis(z, partner, axis=1)))",
+           "z = 0.5 * (z + np.take_along_axis(z, partner, axis=1))",
+           ("tests/core/test_root_methods.py", "tests/core/test_batch.py"),
+           "conjugate pairs of a real polynomial averaged without the conjugate"),
+    Mutant("damping-scan-probe", "coleman/theory/damping.py", "if gp.max() > 10.0 * DAMPED_GROWTH_TOL:",
+           "if gp.max() > -1.0:", ("tests/core/test_root_methods.py", "tests/theory/test_stability_chart.py"),
+           "every probe of the damping scan taken as proof of instability"),
 ]

@@ -2,7 +2,7 @@
 
 Every mutant must be caught (a test fails or the run times out); the script
 exits with status 1 if any survives, or if a mutant's original text is not
-found exactly once (the code moved: update the mutant).  The unmutated copy
+found as often as it expects (the code moved: update the mutant).  The unmutated copy
 must pass the same tests first, so a failure is the mutant's doing.
 
 Usage: ``python tests/mutation/run.py [--jobs N] [--only ID ...] [--list]``.
@@ -41,10 +41,12 @@ def make_tree(dest: Path) -> Path:
 def apply(tree: Path, m: Mutant) -> None:
     path = tree / m.file
     text = path.read_text(encoding="utf-8")
-    count = text.count(m.old)
-    if count != 1:
-        raise LookupError(f"{m.id}: the original text occurs {count} times in {m.file} (expected once)")
-    path.write_text(text.replace(m.old, m.new), encoding="utf-8")
+    for old, new, expected in ((m.old, m.new, m.count), *((o, n, 1) for o, n in m.extra)):
+        count = text.count(old)
+        if count != expected:
+            raise LookupError(f"{m.id}: the original text occurs {count} times in {m.file} (expected {expected})")
+        text = text.replace(old, new)
+    path.write_text(text, encoding="utf-8")
 
 
 def run_tests(tree: Path, tests: tuple[str, ...]) -> tuple[bool, str, float]:
