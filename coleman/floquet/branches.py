@@ -5,7 +5,7 @@ period ``T = 2 pi / omega``, so ``lambda`` is defined only up to
 ``i k omega`` (``e^{lambda T}`` is what the monodromy matrix gives).  Writing
 ``p(t) = sum_k c_k e^{i k omega t}``, harmonic ``k`` of the solution
 oscillates at ``Im lambda + k omega``.  We give the exponent the frequency of
-the harmonic that carries the most **kinetic energy**
+the harmonic that carries the most **kinetic energy**::
 
     E_k = |lambda + i k omega|^2  c_k^H  M_bar  c_k ,
 

@@ -1,4 +1,4 @@
-"""Identification of the physical parameters from tests (report p. 9).
+"""Identification of the physical parameters from tests (report p. 9 [1]_).
 
 Coleman's report, p. 9, "measuring the physical parameters", says how to obtain
 the numbers the theory needs from tests on the aircraft:

@@ -3,7 +3,7 @@
 Definitions (docs/theory.md; ``I = m_b (b^2 + r^2)``, ``M_x = m_x + n m_b``,
 ``w_r = sqrt(K_x / M_x)``):
 
-==============  ====================================  ==========================
+=============== ====================================  ==========================
 ``A1``          ``m_b a b / I``                       centrifugal lag stiffening
 ``A2``          ``K_beta / (I w_r^2)``                lag spring
 ``A3``          ``n m_b^2 b^2 / (2 M_x I)``           pylon-blade coupling
@@ -13,7 +13,7 @@ Definitions (docs/theory.md; ``I = m_b (b^2 + r^2)``, ``M_x = m_x + n m_b``,
 ``lambda_y``    ``B_y / (M_y w_r)``                   pylon damping, y
 ``lambda_beta`` ``B_beta / (I w_r)``                  lag damping
 ``lambda_a``    ``B_a / (M_x w_r)``                   rotating-shaft damping
-==============  ====================================  ==========================
+=============== ====================================  ==========================
 
 Speeds and whirl frequencies are measured in ``w_r``; ``nu^2 = A2 + A1 omega^2``
 is the rotating lag frequency squared.

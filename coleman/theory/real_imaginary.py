@@ -35,7 +35,7 @@ class RealImaginaryCurves:
         Segments; rows ``w_f`` (the parameter), ``omega``, ``w_f``.
     intersections : list of tuple
         ``(omega, w_f)`` of the range limits, from the core analysis
-        (Coleman's method, :func:`coleman.core.critical.refine_boundary`).
+        (Coleman's method, :func:`coleman.core.range_ends.refine_boundary`).
     """
 
     rotor: Rotor

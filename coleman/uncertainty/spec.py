@@ -205,7 +205,7 @@ def physical_growth(rotor: PhysicalRotor, names, values: np.ndarray, speeds: np.
     sigma : ndarray, shape (N, S)
         Largest growth rate ``max(-Im w) w_r`` in 1/s.
     unstable : ndarray of bool, shape (N, S)
-        The verdict (:func:`coleman.core.critical.growth_tolerance`, nondimensional).
+        The verdict (:func:`coleman.core.verdict.growth_tolerance`, nondimensional).
     params : dict of ndarray
         The nondimensional parameters of the variants.
     w_r : ndarray, shape (N,)
