@@ -75,3 +75,8 @@ html_static_path = []
 from coleman_docs import EXTERNAL  # noqa: E402
 
 nitpick_ignore_regex = [(r"py:.*", EXTERNAL)]
+
+import warnings  # noqa: E402
+
+# numpydoc reading sympy's own docstrings (the symbols of coleman.symbolic): not ours to fix.
+warnings.filterwarnings("ignore", message="Unknown section", category=UserWarning)

@@ -9,11 +9,13 @@
   the fields of :class:`~coleman.rotor.physical.PhysicalRotor` and
   :class:`~coleman.uncertainty.spec.UncertaintySpec`, and the key tuples of the readers.
   A key the tables add without a note here stops the build (``ExtensionError``).
+* ``.. coleman-mutants::`` lists the planted bugs of ``tests/mutation/mutants.py``.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import sys
 from pathlib import Path
 
 from docutils.parsers.rst import Directive, directives
@@ -198,6 +200,29 @@ class ColemanKeys(Directive):
         return node.children
 
 
+class ColemanMutants(Directive):
+    """``.. coleman-mutants::``: the planted bugs of ``tests/mutation/mutants.py`` and the tests that catch each."""
+
+    has_content = False
+
+    def run(self):
+        import importlib.util
+
+        path = Path(self.state.document.settings.env.srcdir).parent / "tests" / "mutation" / "mutants.py"
+        spec = importlib.util.spec_from_file_location("_coleman_mutants", path)
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[spec.name] = mod  # its dataclass looks its module up
+        spec.loader.exec_module(mod)
+        rows = [[f"``{m.id}``", f"``{m.file}``", m.why.replace("|", "\\|"), ", ".join(f"``{t}``" for t in m.tests)]
+                for m in mod.MUTANTS]
+        lines = _table(["mutant", "file", "the planted bug", "tests that must fail"], rows, [18, 22, 34, 26])
+        from docutils import nodes
+
+        node = nodes.container()
+        nested_parse_with_titles(self.state, StringList(lines, source="coleman-mutants"), node)
+        return [nodes.paragraph(text=f"{len(rows)} planted bugs:")] + node.children
+
+
 def write_command_pages(app):
     """Write ``commands/*.rst`` from the command table (replaced on every build, never edited by hand)."""
     from coleman.cli.commands import COMMANDS, HELP
@@ -327,6 +352,7 @@ EXTERNAL = r"(builtins|float|int|str|dict|list|tuple|bool|json|tomllib|os|pathli
 
 def setup(app):
     app.add_directive("coleman-keys", ColemanKeys)
+    app.add_directive("coleman-mutants", ColemanMutants)
     app.connect("missing-reference", resolve_reexport)
     app.connect("builder-inited", write_command_pages)
     return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": True}
