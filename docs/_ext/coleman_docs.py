@@ -50,9 +50,9 @@ def _si(key: str) -> str:
 
     if key in KEY_DIMENSIONS:
         dim = KEY_DIMENSIONS[key]
-        return f"``{DIMENSIONS[dim][0]}``", f"{dim} ({DIMENSIONS[dim][1]})"
+        return f"``{DIMENSIONS[dim][0]}``", DIMENSIONS[dim][1]
     if key == "range":
-        return f"``{DIMENSIONS['angular_speed'][0]}``", f"angular_speed ({DIMENSIONS['angular_speed'][1]})"
+        return f"``{DIMENSIONS['angular_speed'][0]}``", DIMENSIONS["angular_speed"][1]
     try:
         text, unit = _PLAIN_KEYS[key]
     except KeyError:
@@ -171,9 +171,9 @@ def _dimension_rows():
 
 
 _KINDS = {
-    "rotor": (["key", "SI unit (plain numbers)", "dimension", "default"], _rotor_rows, [22, 14, 34, 30]),
+    "rotor": (["key", "SI unit (plain numbers)", "what", "default"], _rotor_rows, [22, 14, 34, 30]),
     "analysis": (["key", "SI unit (plain numbers)", "meaning", "default"], _analysis_rows, [12, 14, 44, 30]),
-    "blade": (["key", "SI unit (plain numbers)", "dimension", "default"], _blade_rows, [22, 14, 40, 24]),
+    "blade": (["key", "SI unit (plain numbers)", "what", "default"], _blade_rows, [22, 14, 40, 24]),
     "uncertainty": (["key", "SI unit", "meaning", "default"], _uncertainty_rows, [12, 10, 48, 30]),
     "uncertainty-parameter": (["key", "meaning", "default"], _parameter_rows, [14, 50, 36]),
     "dimensions": (["dimension", "SI unit", "meaning", "rotor-file keys"], _dimension_rows, [16, 12, 36, 36]),
