@@ -29,7 +29,7 @@ from typing import Callable
 
 import numpy as np
 
-__all__ = ["runs", "crossing", "bisect_brackets", "polish_maximum", "bracket_maximum", "least_zero"]
+__all__ = ["runs", "crossing", "bisect_brackets", "polish_maximum", "bracket_maximum", "least_zero", "local_maxima"]
 
 _GOLD = (math.sqrt(5.0) - 1.0) / 2.0
 
@@ -110,6 +110,21 @@ def bisect_brackets(unstable: Callable[[np.ndarray], np.ndarray], stable_end, un
     return a, b
 
 
+def local_maxima(gs, count: int) -> list[int]:
+    """Indices of the ``count`` largest local maxima of the samples ``gs`` (ends included), largest first.
+
+    Parameters
+    ----------
+    gs : array_like
+        Samples.
+    count : int
+        Most maxima returned.
+    """
+    n = len(gs)
+    tops = [k for k in range(n) if (k == 0 or gs[k] >= gs[k - 1]) and (k == n - 1 or gs[k] >= gs[k + 1])]
+    return sorted(tops, key=lambda k: -gs[k])[:count]
+
+
 def polish_maximum(f: Callable[[float], float], xs, gs, *, peaks: int = 3, xatol: float | None = None,
                    xrtol: float = 1e-12) -> tuple[float, float]:
     """Largest value of a scalar ``f`` over ``[xs[0], xs[-1]]`` from samples ``gs = f(xs)``.
@@ -143,8 +158,7 @@ def polish_maximum(f: Callable[[float], float], xs, gs, *, peaks: int = 3, xatol
     n = len(xs)
     if n < 2 or xs[-1] <= xs[0]:
         return best_x, best_g
-    tops = [k for k in range(n) if (k == 0 or gs[k] >= gs[k - 1]) and (k == n - 1 or gs[k] >= gs[k + 1])]
-    for k in sorted(tops, key=lambda k: -gs[k])[:peaks]:
+    for k in local_maxima(gs, peaks):
         a, b = xs[max(k - 1, 0)], xs[min(k + 1, n - 1)]
         tol = xrtol * max(1.0, b) if xatol is None else xatol
         res = minimize_scalar(lambda x: -f(x), bounds=(a, b), method="bounded", options={"xatol": tol})

@@ -34,13 +34,6 @@ def _grid(omega_max: float, points: int, omega_min: float | None) -> np.ndarray:
     return np.linspace(omega_max / points if omega_min is None else omega_min, omega_max, points)
 
 
-def _peaks(om: np.ndarray, g: np.ndarray, count: int) -> list[int]:
-    """Indices of the ``count`` largest local maxima of the samples ``g``."""
-    n = len(g)
-    tops = [k for k in range(n) if (k == 0 or g[k] >= g[k - 1]) and (k == n - 1 or g[k] >= g[k + 1])]
-    return sorted(tops, key=lambda k: -g[k])[:count]
-
-
 def _profile(rotor: Rotor, om: np.ndarray) -> tuple[float, np.ndarray]:
     """:func:`max_growth_over_speed` on the grid ``om``, and the growth rates sampled there."""
     poly = CharacteristicPolynomial(rotor)
@@ -119,7 +112,7 @@ def least_stabilising_damping(rotor_at, omega_max: float, *, omega_min: float | 
         ``0`` when ``G(0) <= 0``; ``nan`` when no scale up to ``limit`` stabilises.
     """
     from ..core.range_ends import _growth_scalar
-    from ..core.search import crossing, polish_maximum
+    from ..core.search import crossing, local_maxima, polish_maximum
     from ..core.verdict import DAMPED_GROWTH_TOL
 
     om = _grid(omega_max, 401, omega_min)
@@ -141,7 +134,7 @@ def least_stabilising_damping(rotor_at, omega_max: float, *, omega_min: float | 
         if gb > 0:
             continue
         a, b = xs[i - 1], xs[i]
-        windows = [om[max(j - 1, 0): j + 2] for j in _peaks(om, g, _WINDOWS)]
+        windows = [om[max(j - 1, 0): j + 2] for j in local_maxima(g, _WINDOWS)]
         memo: dict[float, float] = {}
 
         def local(lam: float) -> float:
