@@ -67,6 +67,8 @@ def _registrar(module: str):
             from .sweep import add_sweep_parser as add
         case "floquet":
             from .floquet import add_floquet_parsers as add
+        case "report":
+            from .report import add_report_parser as add
     return add
 
 

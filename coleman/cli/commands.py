@@ -21,6 +21,7 @@ COMMANDS = (
     ("sweep", "sweep"),
     ("floquet", "floquet"),
     ("simulate", "floquet"),
+    ("report", "report"),
 )
 
 #: The one-line help of each command, as ``coleman --help`` lists it.
@@ -32,4 +33,5 @@ HELP = {
     "sweep": "worst case over a tolerance box and Monte Carlo over parameter distributions",
     "floquet": "Floquet growth rates of a rotor without polar symmetry",
     "simulate": "time-domain response of the individual-blade equations",
+    "report": "ground-resonance compliance report (HTML, JSON, PDF) of one rotor",
 }

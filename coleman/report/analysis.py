@@ -324,7 +324,8 @@ def compliance_analysis(cfg, rotor_file: str, *, operating=None, rated=None, spe
         data["single_failure"]["degraded_damper"] = {
             "one_damper": {
                 "method": "Floquet worst growth over the operating range (grid of 11 speeds, peak refined), "
-                          "its zero in blade 0's lag damper by Brent's method (coleman.floquet.design.least_lag_damper)",
+                          "its zero in blade 0's lag damper by Brent's method "
+                          "(coleman.floquet.design.least_lag_damper)",
                 "critical_effectiveness": one.value / fitted if fitted > 0 else None,
                 "least_lag_damper": one.to_dict(w_r)},
             "all_dampers": {

@@ -196,8 +196,9 @@ def render_html(data: dict, figures: list[tuple[str, str, bytes]], timestamp: st
                    f"{_e(sig(wc['growth_per_s']))} 1/s (margin {_e(sig(wc['margin_per_s']))} 1/s) at "
                    f"{_e(speed_point_text(wc['speed']))}.</p>")
         out.append(_table(["parameter", "worst value", "unit", "interval", "at bound"],
-                          [[n, sig(p["value"], 6), p["unit"], f"{sig(p['interval'][0], 6)} .. {sig(p['interval'][1], 6)}",
-                            p["at_bound"] or ""] for n, p in wc["parameters"].items()], {1}))
+                          [[n, sig(p["value"], 6), p["unit"],
+                            f"{sig(p['interval'][0], 6)} .. {sig(p['interval'][1], 6)}", p["at_bound"] or ""]
+                           for n, p in wc["parameters"].items()], {1}))
         out.append(figs.get("worst_case", ""))
         mc = u["monte_carlo"]
         if mc and mc["samples"]:

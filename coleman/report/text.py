@@ -83,8 +83,9 @@ def report_lines(data: dict) -> list[str]:
     for free in ("lag", "pylon"):
         m = ld[free]
         phys = ", ".join(with_unit(q) for q in (m["physical"] or {}).values()) or "n/a"
+        note = f" ({m['deutsch_note']})" if m["deutsch_note"] else ""
         lines.append(f"  {free}: exact {sig(m['value'])} ({phys}); report's criterion {sig(m['report_criterion'])}; "
-                     f"Deutsch {sig(m['deutsch_criterion'])}" + (f" ({m['deutsch_note']})" if m["deutsch_note"] else ""))
+                     f"Deutsch {sig(m['deutsch_criterion'])}{note}")
     lines.append("  fitted: " + ", ".join(f"{k} {with_unit(q)}" for k, q in ld["fitted"].items()))
     u = data["uncertainty"]
     if u is not None:
@@ -95,8 +96,9 @@ def report_lines(data: dict) -> list[str]:
         mc = u["monte_carlo"]
         if mc and mc["samples"]:
             ci = mc["confidence_95"]["wilson"]
-            lines.append(f"  Monte Carlo: {mc['unstable']} of {mc['samples']} unstable, P = {sig(mc['probability'], 4)} "
-                         f"(95 % Wilson {sig(ci[0], 4)} .. {sig(ci[1], 4)}), seed {mc['seed']}")
+            lines.append(f"  Monte Carlo: {mc['unstable']} of {mc['samples']} unstable, "
+                         f"P = {sig(mc['probability'], 4)} (95 % Wilson {sig(ci[0], 4)} .. {sig(ci[1], 4)}), "
+                         f"seed {mc['seed']}")
     lines += ["", "6. Verdict"]
     for v in data["verdict"]:
         lines.append(f"  {pass_text(v['pass']):4s}  {v['requirement']}; {v['case']}: margin {margin_text(v['margin'])}")

@@ -51,14 +51,14 @@ def verdict_rows(data: dict) -> list[dict]:
                            data["margins"]["unstable_range"]))
     n = data["rotor"]["blades"]
     for s in data["margins"]["shaft_critical"]:
-        m = s["margin"]
+        m, at = s["margin"], f"{s['speed']['rpm']:.2f} rpm"
         if n >= 3:
-            rows.append(_row("shaft-critical speed (eq. 39) outside the operating range", f"{s['speed']['rpm']:.2f} rpm",
-                             "eq. 39", m, None, "information: forced, not self-excited, for n >= 3 blades"
+            rows.append(_row("shaft-critical speed (eq. 39) outside the operating range", at, "eq. 39", m, None,
+                             "information: forced, not self-excited, for n >= 3 blades"
                              + ("; inside the operating range" if s["inside"] else "")))
         else:
-            rows.append(_row("shaft-critical speed (eq. 38) outside the operating range", f"{s['speed']['rpm']:.2f} rpm",
-                             "eq. 38", m, m["value"] > 0))
+            rows.append(_row("shaft-critical speed (eq. 38) outside the operating range", at, "eq. 38", m,
+                             m["value"] > 0))
     sf = data["single_failure"]
     for c in sf["lag_damper_inoperative"]["cases"]:
         rows.append(_speed_row("single failure does not cause ground resonance",

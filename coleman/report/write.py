@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import platform
 from datetime import datetime, timezone
 from pathlib import Path
@@ -47,6 +48,19 @@ def _clean(v):
     return v
 
 
+def _now() -> str:
+    """Now in UTC to the second, or ``SOURCE_DATE_EPOCH`` (reproducible builds) when that is set."""
+    epoch = os.environ.get("SOURCE_DATE_EPOCH")
+    if epoch is not None:
+        try:
+            t = datetime.fromtimestamp(int(epoch), timezone.utc)
+        except (ValueError, OverflowError, OSError):
+            raise ColemanError(f"SOURCE_DATE_EPOCH = {epoch!r}: must be whole seconds since 1970") from None
+    else:
+        t = datetime.now(timezone.utc)
+    return t.strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
 def write_report(rep, out, formats=("html",), *, timestamp: str | None = None) -> list[Path]:
     """Write ``report.json`` and the documents of ``formats`` to the folder ``out``.
 
@@ -60,7 +74,8 @@ def write_report(rep, out, formats=("html",), *, timestamp: str | None = None) -
     formats : sequence of str
         Any of :data:`FORMATS`.
     timestamp : str, optional
-        Time of generation (default: now, UTC, to the second).
+        Time of generation (default: now, UTC, to the second; ``SOURCE_DATE_EPOCH``
+        when set, for reproducible output).
 
     Returns
     -------
@@ -73,7 +88,7 @@ def write_report(rep, out, formats=("html",), *, timestamp: str | None = None) -
     from .figures import png_bytes, report_figures
 
     out = ensure_dir(Path(out))
-    stamp = timestamp or datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    stamp = timestamp or _now()
     figures = report_figures(rep)
     data = rep.data
     data["software"] = _software()
