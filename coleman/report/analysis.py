@@ -46,8 +46,9 @@ __all__ = ["ComplianceReport", "compliance_analysis", "range_margin", "DEFAULT_F
 
 #: Speeds of the Floquet sweeps over the analysed range (``coleman floquet --points``).
 DEFAULT_FLOQUET_POINTS = 121
-#: Analysed speeds without ``range`` in the rotor file: ``0 .. 3 w_r`` on 401 points, as ``coleman stability``.
+#: Top of the analysed speeds [per ``w_r``] without ``range`` in the rotor file, as ``coleman stability``.
 DEFAULT_OMEGA_MAX = 3.0
+#: Speed grid of the constant-coefficient analysis without ``points`` in the rotor file, as ``coleman stability``.
 DEFAULT_POINTS = 401
 #: Damper effectiveness fractions of the degraded-damper sweep.
 EFFECTIVENESS = tuple(np.round(np.linspace(0.0, 1.2, 13), 10).tolist())

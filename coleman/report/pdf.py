@@ -44,7 +44,7 @@ def render_pdf(lines: list[str], figures: list[tuple[str, str, object]], title: 
         for start in range(0, len(wrapped), LINES_PER_PAGE):
             page = Figure(figsize=(8.27, 11.69))
             page.text(0.06, 0.96, "\n".join(wrapped[start:start + LINES_PER_PAGE]), family="monospace", fontsize=7,
-                      va="top", ha="left", linespacing=1.35)
+                      va="top", ha="left", linespacing=1.35, parse_math=False)
             pdf.savefig(page)
         for name, caption, fig in figures:
             fig.suptitle("\n".join(textwrap.wrap(caption, 100)), fontsize=8)
