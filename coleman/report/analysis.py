@@ -42,7 +42,7 @@ from ..io.units import DIMENSIONS
 from ..rotor.speed import RAD_S_PER_RPM
 
 __all__ = ["ComplianceReport", "compliance_analysis", "range_margin", "DEFAULT_FLOQUET_POINTS",
-           "DEFAULT_POINTS", "DEFAULT_OMEGA_MAX", "EFFECTIVENESS"]
+           "DEFAULT_POINTS", "DEFAULT_OMEGA_MAX", "EFFECTIVENESS", "FLOQUET_FLOOR"]
 
 #: Speeds of the Floquet sweeps over the analysed range (``coleman floquet --points``).
 DEFAULT_FLOQUET_POINTS = 121
@@ -52,7 +52,13 @@ DEFAULT_OMEGA_MAX = 3.0
 DEFAULT_POINTS = 401
 #: Damper effectiveness fractions of the degraded-damper sweep.
 EFFECTIVENESS = tuple(np.round(np.linspace(0.0, 1.2, 13), 10).tolist())
-_OPERATING_GRID = 11   # Floquet grid over the operating range for the worst growth (refined between points)
+# Floquet grid over the operating range for the worst growth (refined between points): at least 11 speeds, as
+# fine as the sweep over the analysed range, at most 41
+_OPERATING_GRID = (11, 41)
+#: Lowest speed [per ``w_r``] of the degraded-damper Floquet grid: nearer rest the monodromy matrix needs many
+#: steps per revolution (and the rotor at rest has constant coefficients), while the lag mode meets a pylon mode
+#: (``omega - nu = w_x`` or ``w_y``, ``nu >= 0``) only at ``omega >= w_x, w_y``.
+FLOQUET_FLOOR = 0.2
 
 RPM = RAD_S_PER_RPM
 
@@ -312,7 +318,9 @@ def compliance_analysis(cfg, rotor_file: str, *, operating=None, rated=None, spe
 
         # 3c. degraded damper: critical effectiveness (Brent) and the sweep
         fitted = p.lag_damper
-        op_grid = np.linspace(lo, hi, _OPERATING_GRID)
+        g_lo = max(lo, FLOQUET_FLOOR * w_r)
+        n_grid = int(np.clip(math.ceil((hi - g_lo) / (speeds[1] - speeds[0])) + 1, *_OPERATING_GRID))
+        op_grid = np.linspace(g_lo, hi, n_grid)
         one = least_lag_damper(bladed.with_blade(0, lag_damper=0.0), op_grid, working=(0,),
                                upper=max(fitted, 1e-9))
         _stage(bar, "critical damper effectiveness")
@@ -324,7 +332,8 @@ def compliance_analysis(cfg, rotor_file: str, *, operating=None, rated=None, spe
         all_need = check.min_lag_damper
         data["single_failure"]["degraded_damper"] = {
             "one_damper": {
-                "method": "Floquet worst growth over the operating range (grid of 11 speeds, peak refined), "
+                "method": f"Floquet worst growth over the operating range (grid of {n_grid} speeds from "
+                          f"{op_grid[0] / RPM:.6g} rpm, peak refined), "
                           "its zero in blade 0's lag damper by Brent's method "
                           "(coleman.floquet.design.least_lag_damper)",
                 "critical_effectiveness": one.value / fitted if fitted > 0 else None,

@@ -29,7 +29,7 @@ def _speed_row(requirement: str, case: str, method: str, m: dict) -> dict:
     v = m["margin"]["value"]
     note = ("no growing range in the analysed speeds: margin to their ends, a lower bound" if m["lower_bound"]
             else "the nearest growing range reaches into the operating range" if v < 0 else "")
-    return _row(requirement, case, method, m["margin"], v > 0, note)
+    return _row(requirement, case, method, m["margin"], m["lower_bound"] or v > 0, note)
 
 
 def verdict_rows(data: dict) -> list[dict]:
@@ -127,7 +127,7 @@ def verification(rep, bladed, op_grid) -> list[dict]:
     res = check.result
     om = res.whirl.omega
     lo, hi = (w / w_r for w in check.operating_range)
-    inside = np.flatnonzero((om >= lo) & (om <= hi))
+    inside = np.flatnonzero((om >= max(lo, op_grid[0] / w_r)) & (om <= hi))
     i = inside[int(np.argmax(np.max(-res.whirl.roots.imag[inside], axis=1)))] if inside.size else 0
     cc = float(np.max(-res.whirl.roots.imag[i])) * w_r
     fl = floquet_exponents(bladed, float(om[i]) * w_r).max_growth
