@@ -132,7 +132,7 @@ class ComplianceReport:
 
 def _stage(bar, name: str) -> None:
     if bar is not None:
-        bar.set_postfix_str(name)
+        bar.set_postfix_str(f"done: {name}")
         bar.update(1)
 
 
@@ -298,7 +298,7 @@ def compliance_analysis(cfg, rotor_file: str, *, operating=None, rated=None, spe
             "method": "Floquet exponents of the individual-blade equations (monodromy matrix, or the rotating-frame "
                       "eigenproblem on an isotropic pylon), unstable-range ends by Brent's method",
             "equal_blades": True,
-            "note": f"the {p.blades} blades are equal, so the rotor with blade k's damper inoperative is the rotor "
+            "note": f"The {p.blades} blades are equal, so the rotor with blade k's damper inoperative is the rotor "
                     "with blade 0's damper inoperative turned by 2 pi k / n: one case suffices",
             "cases": lag_cases}}
         _stage(bar, "lag damper inoperative")
