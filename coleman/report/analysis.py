@@ -35,7 +35,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ..core.results import speed_record
-from ..errors import ColemanError
+from ..errors import ColemanError, ParameterError
 from ..io.rotor_file import KEY_DIMENSIONS
 from ..io.text import quantity
 from ..io.units import DIMENSIONS
@@ -321,8 +321,12 @@ def compliance_analysis(cfg, rotor_file: str, *, operating=None, rated=None, spe
         g_lo = max(lo, FLOQUET_FLOOR * w_r)
         n_grid = int(np.clip(math.ceil((hi - g_lo) / (speeds[1] - speeds[0])) + 1, *_OPERATING_GRID))
         op_grid = np.linspace(g_lo, hi, n_grid)
-        one = least_lag_damper(bladed.with_blade(0, lag_damper=0.0), op_grid, working=(0,),
-                               upper=max(fitted, 1e-9))
+        try:
+            one = least_lag_damper(bladed.with_blade(0, lag_damper=0.0), op_grid, working=(0,),
+                                   upper=max(fitted, 1e-9))
+            one_note = None
+        except ParameterError as e:   # no damper on blade 0 alone stabilises the rotor
+            one, one_note = None, str(e)
         _stage(bar, "critical damper effectiveness")
         one_growth, all_growth = [], []
         for f in EFFECTIVENESS:
@@ -336,8 +340,8 @@ def compliance_analysis(cfg, rotor_file: str, *, operating=None, rated=None, spe
                           f"{op_grid[0] / RPM:.6g} rpm, peak refined), "
                           "its zero in blade 0's lag damper by Brent's method "
                           "(coleman.floquet.design.least_lag_damper)",
-                "critical_effectiveness": one.value / fitted if fitted > 0 else None,
-                "least_lag_damper": one.to_dict(w_r)},
+                "critical_effectiveness": one.value / fitted if one is not None and fitted > 0 else None,
+                "least_lag_damper": None if one is None else one.to_dict(w_r), "note": one_note},
             "all_dampers": {
                 "method": "constant-coefficient least lag damper over the operating range (Brent's method, "
                           "coleman design min-damping --free lag) over the fitted one",

@@ -164,8 +164,11 @@ def render_html(data: dict, figures: list[tuple[str, str, bytes]], timestamp: st
     for key, label in (("one_damper", "blade 0's damper degraded, the others working"),
                        ("all_dampers", "all dampers degraded alike")):
         q = deg[key]
-        need = q["least_lag_damper"]["value"] if key == "one_damper" else q["least_lag_damper"]
-        rows.append([label, sig(q["critical_effectiveness"], 5), with_unit(need), q["method"]])
+        need = q["least_lag_damper"]
+        if key == "one_damper" and need is not None:
+            need = need["value"]
+        rows.append([label, sig(q["critical_effectiveness"], 5), with_unit(need) if need else "none found",
+                     q["method"] + (f" ({q['note']})" if q.get("note") else "")])
     out.append(_table(["case", "critical effectiveness", "least lag damper", "method"], rows, {1}))
     out.append(f"<p>Critical effectiveness: the least fraction of the fitted lag damper "
                f"({_e(with_unit(deg['fitted_lag_damper']))}) that keeps the operating range stable.</p>")

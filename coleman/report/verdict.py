@@ -154,7 +154,8 @@ def verification(rep, bladed, op_grid) -> list[dict]:
                              "none at 1.01 times it (constant-coefficient analysis)",
                     "values": {"unstable_at_0.99": growing[0], "unstable_at_1.01": growing[1]},
                     "difference": None, "tolerance": None, "pass": growing == [True, False]})
-    one = rep.data["single_failure"]["degraded_damper"]["one_damper"]["least_lag_damper"]["value"]["value"]
+    least = rep.data["single_failure"]["degraded_damper"]["one_damper"]["least_lag_damper"]
+    one = 0.0 if least is None else least["value"]["value"]
     if one > 0:
         g = [worst_growth(bladed.with_blade(0, lag_damper=f * one), op_grid)[0] for f in (0.99, 1.01)]
         out.append({"check": "critical damper effectiveness (Brent): worst Floquet growth over the operating range "
