@@ -12,7 +12,9 @@ change of ``s`` to another chart computes it once).
 
 Printed: the median wall time (``time.perf_counter``) of ``update`` alone (what
 the slider waits for before the widget redraws), of ``update`` plus rendering
-the figure (``fig.canvas.draw()`` on Agg, what the notebook then shows), and
+the figure's picture as the explorer sends it (``render_image(fig, "jpeg")``:
+the cached background of the static artists with the moving ones drawn on it,
+issue 18), of ``update`` plus a full ``fig.canvas.draw()`` on Agg, and
 the median of each part ``update`` reports in ``Snapshot.seconds``
 (``analysis``, ``chart``, ``draw``), for the default quick analysis and for
 ``exact=True``.  The load average is printed: on a shared machine the times
@@ -32,7 +34,7 @@ import time
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 
 from coleman.models import worked_example
-from coleman.plotting.explorer import dashboard, update
+from coleman.plotting.explorer import dashboard, render_image, update
 
 
 def sliders(s: float):
@@ -43,14 +45,16 @@ def sliders(s: float):
         yield worked_example(blades=3, A2=A2, s=s, lambda_x=lx, lambda_y=lx)
 
 
-def run(fig, rotors, steps: int, *, exact: bool, render: bool) -> dict:
+def run(fig, rotors, steps: int, *, exact: bool, render: str) -> dict:
     wall, parts = [], {"analysis": [], "chart": [], "draw": []}
     for _ in range(steps):
         rotor = next(rotors)
         t0 = time.perf_counter()
         snap = update(fig, rotor, exact=exact)
-        if render:
+        if render == "draw":
             fig.canvas.draw()
+        elif render == "picture":
+            render_image(fig, "jpeg")
         wall.append(time.perf_counter() - t0)
         for k in parts:
             parts[k].append(snap.seconds[k])
@@ -66,20 +70,22 @@ def main() -> None:
     fig = snap.figure
     FigureCanvasAgg(fig)
     rotors = sliders(args.s)
-    for exact in (False, True):  # warm-up: imports, the chart cache, font caches
+    for exact in (False, True):  # warm-up: imports, the chart cache, font caches, the picture's background
         update(fig, next(rotors), exact=exact)
         fig.canvas.draw()
+        render_image(fig, "jpeg")
     sname = "inf" if math.isinf(args.s) else f"{args.s:g}"
     print(f"load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}; worked_example(blades=3, s={sname}); "
           f"medians of {args.steps} slider steps (perf_counter), ms")
     print(f"{'mode':26s} {'wall':>7s} {'analysis':>9s} {'chart':>7s} {'draw':>7s}")
     for exact in (False, True):
-        for render in (False, True):
+        for render in ("", "picture", "draw"):
             r = run(fig, rotors, args.steps, exact=exact, render=render)
-            mode = f"{'exact' if exact else 'quick'} update{' + render' if render else ''}"
+            mode = f"{'exact' if exact else 'quick'} update{' + ' + render if render else ''}"
             print(f"{mode:26s} {r['wall'] * 1e3:7.1f} {r['analysis'] * 1e3:9.1f} {r['chart'] * 1e3:7.1f}"
                   f" {r['draw'] * 1e3:7.1f}")
-    print("wall: update() (plus fig.canvas.draw() with '+ render'); analysis, chart, draw: update()'s own "
+    print("wall: update(), plus render_image(fig, 'jpeg') with '+ picture' (cached background, what the explorer "
+          "sends) or a full fig.canvas.draw() with '+ draw'; analysis, chart, draw: update()'s own "
           "Snapshot.seconds (chart includes the line intersections; draw: creating the artists)")
 
 

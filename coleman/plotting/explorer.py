@@ -43,10 +43,11 @@ from ..core.results import SELF_EXCITED, StabilityResult
 from ..models import CPM, WORKED_EXAMPLE_REPORT_RPM, worked_example
 from ..rotor.nondimensional import Rotor
 from ..rotor.speed import to_rpm
-from .dashboard_chart import CHART_S, cached_chart, chart_extent, draw_chart, nearest_chart_s
+from .dashboard_chart import CHART_S, cached_chart, chart_extent, nearest_chart_s
 
 __all__ = [
     "CHART_S",
+    "FIGSIZE",
     "S_OPTIONS",
     "WORKED_EXAMPLE_REPORT_OMEGA2",
     "Snapshot",
@@ -57,6 +58,7 @@ __all__ = [
     "readout",
     "rotor_from_controls",
     "update",
+    "render_image",
     "dashboard",
     "worked_example_comparison",
 ]
@@ -208,15 +210,262 @@ class Snapshot:
     seconds: dict = field(default_factory=dict)
 
 
-def update(fig, rotor: Rotor, *, omega_max: float = 2.5, exact: bool = False, points: int = 201) -> Snapshot:
-    """Clear ``fig`` and draw the dashboard of ``rotor`` into it.
+FIGSIZE = (10.0, 6.2)
+"""Dashboard size in inches: 1000 x 620 px at 100 dpi, the width of a JupyterLab output area."""
+
+_LEFT = dict(left=0.075, right=0.545, bottom=0.085, top=0.885, hspace=0.22, height_ratios=(1.3, 1.0))
+_RIGHT = dict(left=0.615, right=0.965, bottom=0.235, top=0.875)
+_UNSTABLE = dict(color="tab:red", lw=2.2, solid_capstyle="butt")
+_STABLE = dict(color="k", lw=1.1)
+
+
+def _nice(v: float) -> float:
+    """The first of 1, 2, 5 times a power of ten at least 10% above ``v > 0`` (axis limits that rarely change)."""
+    e = math.floor(math.log10(v))
+    for m in (1.0, 2.0, 5.0, 10.0):
+        if m * 10.0**e >= 1.1 * v:
+            return m * 10.0**e
+    return 10.0 ** (e + 2)   # pragma: no cover  (1.1 * v < 10^(e+1) * 1.1 <= 20 * 10^e)
+
+
+def _growth_limits(g: np.ndarray) -> tuple[float, float]:
+    top = _nice(max(float(np.max(g)) if g.size else 0.0, 0.02))
+    low = float(np.min(g)) if g.size else 0.0
+    return (-_nice(-low) if low < -0.3 * top else -0.05 * top), top
+
+
+class _Dashboard:
+    """The dashboard's persistent artists in one figure, and a cached background for fast frames.
+
+    Static: the axes, ticks, labels, legends and the stability chart (its
+    contours and labels), which depend on :attr:`key` only.  Moving (redrawn
+    on every update): branches, marks, shading, titles, the rotor's line.
+    """
+
+    def __init__(self, fig):
+        fig.clear()
+        fig.set_layout_engine("none")   # fixed margins: a layout engine would double the rendering time
+        left = fig.add_gridspec(2, 1, **_LEFT)
+        right = fig.add_gridspec(1, 1, **_RIGHT)
+        self.fig = fig
+        self.ax_w = fig.add_subplot(left[0, 0])
+        self.ax_g = fig.add_subplot(left[1, 0], sharex=self.ax_w)
+        self.ax_c = fig.add_subplot(right[0, 0])
+        self.axes = (self.ax_w, self.ax_g, self.ax_c)
+        self.key = None            # what the static artists show
+        self.chart_key = None
+        self.moving: list = []     # artists redrawn on every update
+        self.branches: list = []   # (stable, unstable) Line2D per root
+        self.overlays: list = []   # static artists drawn above moving ones
+        self.background = None     # (key, pixels) of the static artists
+        fig._coleman_dashboard = self
+
+    @classmethod
+    def of(cls, fig) -> _Dashboard:
+        d = getattr(fig, "_coleman_dashboard", None)
+        if d is None or list(fig.axes) != list(d.axes):
+            d = cls(fig)
+        return d
+
+    def _static(self, res, panel, omega_max, glim):
+        ax_w, ax_g, ax_c = self.axes
+        lo, hi = res.omega_range
+        if panel.key != self.chart_key:
+            ax_c.cla()
+            from .dashboard_chart import draw_chart_static
+
+            draw_chart_static(ax_c, panel)
+            self.chart_key = panel.key
+        key = (lo, hi, glim, panel.key)
+        if key == self.key:
+            return
+        import matplotlib.lines as mlines
+        import matplotlib.patches as mpatches
+
+        self.branches = []
+        for ax in (ax_w, ax_g):
+            ax.cla()
+        lim = max(1.5, omega_max + 0.3)
+        ax_w.set_ylim(-lim, lim)
+        ax_w.set_xlim(lo, hi)
+        ax_w.tick_params(labelbottom=False)
+        self.overlays = [ax_w.axhline(0.0, color="0.6", lw=0.6),
+                         *ax_w.plot([lo, hi], [lo, hi], color="0.5", lw=0.8, ls=(0, (6, 3)))]
+        ax_w.set_ylabel(r"whirl speed $\omega_f/\omega_r$")
+        handles = [mlines.Line2D([], [], **_STABLE, label=r"stable mode ($\mathrm{Im}\,\omega_f \geq 0$)"),
+                   mlines.Line2D([], [], **_UNSTABLE, label=r"growing mode ($\mathrm{Im}\,\omega_f < 0$)"),
+                   mpatches.Patch(color="tab:red", alpha=0.12, label="unstable range"),
+                   mlines.Line2D([], [], color="0.5", lw=0.8, ls=(0, (6, 3)), label=r"$\omega_f=\omega$")]
+        # the legend above the frame, where nothing moves (drawing a legend costs tens of ms a frame)
+        ax_w.legend(handles=handles, loc="lower left", bbox_to_anchor=(0.0, 1.0), fontsize=7.5, ncol=4,
+                    frameon=False, handlelength=1.8, columnspacing=1.0, borderaxespad=0.2, borderpad=0.2,
+                    title="Whirl speeds (Fig. 2)", title_fontsize=9, alignment="left")
+        self.overlays.append(ax_g.axhline(0.0, color="0.6", lw=0.6))
+        ax_g.set_xlim(lo, hi)
+        ax_g.set_ylim(*glim)
+        ax_g.set_xlabel(r"rotor speed $\omega/\omega_r$")
+        ax_g.set_ylabel(r"growth rate $-\mathrm{Im}\,\omega_f/\omega_r$")
+        ax_g.set_title("Largest growth rate (unstable ranges shaded, shaft-critical speeds A dotted)", fontsize=9)
+        self.growth = ax_g.plot([], [], "-k", lw=1.2)[0]
+        self.key = key
+
+    def _branches(self, res):
+        w = res.whirl.roots
+        om = res.whirl.omega
+        tol = max(res.whirl.growth_tol, 1e-7)
+        while len(self.branches) < w.shape[1]:
+            self.branches.append((self.ax_w.plot([], [], **_STABLE)[0], self.ax_w.plot([], [], **_UNSTABLE)[0]))
+        for j, (stable, unstable) in enumerate(self.branches):
+            if j >= w.shape[1]:
+                stable.set_data([], [])
+                unstable.set_data([], [])
+                continue
+            re = w[:, j].real
+            grow = -w[:, j].imag > tol * (1 + np.abs(w[:, j]))
+            near = grow | np.r_[grow[1:], False] | np.r_[False, grow[:-1]]   # joined to the stable parts
+            stable.set_data(om, np.where(grow, np.nan, re))
+            unstable.set_data(om, np.where(near, re, np.nan))
+
+    def _offset(self, transform, dx: float, dy: float):
+        """``transform`` shifted by ``(dx, dy)`` points (plain texts: cheaper to draw than annotations)."""
+        from matplotlib.transforms import ScaledTranslation
+
+        return transform + ScaledTranslation(dx / 72.0, dy / 72.0, self.fig.dpi_scale_trans)
+
+    def draw(self, res, panel, omega_max):
+        """Bring every artist up to date with ``res`` and ``panel``."""
+        for a in self.moving:
+            a.remove()
+        self.moving = []
+        g = np.max(-res.whirl.roots.imag, axis=1)
+        self._static(res, panel, omega_max, _growth_limits(g))
+        ax_w, ax_g, ax_c = self.axes
+        moving = []
+        self._branches(res)
+        self.growth.set_data(res.whirl.omega, g)
+        lo, hi = res.omega_range
+        for r in res.unstable_ranges:
+            a = r.start.omega if r.start else lo
+            b = r.end.omega if r.end else hi
+            moving += [ax.axvspan(a, b, color="tab:red", alpha=0.12, lw=0) for ax in (ax_w, ax_g)]
+        marks = {"A": ([], [], "o"), "B": ([], [], "^"), "E": ([], [], "s")}
+        for w in res.shaft_critical:
+            marks["A"][0].append(w)
+            marks["A"][1].append(w)
+            moving.append(ax_g.axvline(w, color="tab:blue", ls=":", lw=1.0))
+            moving.append(ax_g.text(w, 1.0, "A", transform=self._offset(ax_g.get_xaxis_transform(), 3, -12),
+                                    fontsize=9, color="tab:blue"))
+        for w in res.point_e:
+            marks["E"][0].append(w)
+            marks["E"][1].append(0.0)
+        letters = [(x, y, "A") for x, y in zip(*marks["A"][:2])] + [(x, y, "E") for x, y in zip(*marks["E"][:2])]
+        for r in res.unstable_ranges:
+            for b, lab in ((r.start, "B"), (r.end, "D")):
+                if b is not None:
+                    marks["B"][0].append(b.omega)
+                    marks["B"][1].append(b.frequency)
+                    letters.append((b.omega, b.frequency, lab))
+        for xs, ys, m in marks.values():
+            if xs:
+                moving += ax_w.plot(xs, ys, m, color="tab:blue", ms=5)
+        for x, y, lab in letters:
+            moving.append(ax_w.text(x, y, lab, transform=self._offset(ax_w.transData, 4, 4), fontsize=9))
+        from .dashboard_chart import draw_chart_dynamic
+        from .stability_charts import TITLE_PAD
+
+        moving += draw_chart_dynamic(ax_c, panel)
+        ax_c.set_title(panel.title, fontsize=9, pad=TITLE_PAD if panel.key[0] != "none" else 6)
+        self.moving = moving
+
+    def animated(self) -> list:
+        """Every artist that changes between updates with the same :attr:`key`, in drawing order.
+
+        With them, the static artists drawn above any of them (the zero lines, the legend, the frames), so
+        that the fast picture is the full drawing (sorted by ``zorder`` as ``Axes.draw`` does).
+        """
+        spines = [sp for ax in self.axes[:2] for sp in ax.spines.values() if sp.get_visible()]
+        arts = self.overlays + [a for pair in self.branches for a in pair] + [self.ax_c.title, self.growth]
+        return sorted(arts + self.moving + spines, key=lambda a: a.get_zorder())
+
+
+def render_image(fig, fmt: str = "png", *, quality: int = 92) -> bytes:
+    """The figure as PNG or JPEG bytes, fast: cached background of the static artists, moving ones drawn on it.
 
     Parameters
     ----------
     fig : matplotlib.figure.Figure
-        Any figure (pyplot's or a bare ``Figure``); it is cleared first and
-        its layout engine is switched off (the margins are fixed, for speed).
-        About 12 x 7 inches suits the layout.
+        A figure drawn by :func:`update` (any other figure is drawn in full).
+        It gets an Agg canvas if its own cannot copy pixels.
+    fmt : {"png", "jpeg"}
+        PNG (lossless, zlib level 1) or JPEG (no chroma subsampling; about
+        five times faster to encode, what the notebook explorer sends).
+    quality : int
+        JPEG quality, 1-95.
+
+    Returns
+    -------
+    bytes
+        The picture ``fig.savefig`` would make at the figure's dpi.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> fig = update(Figure(figsize=FIGSIZE), worked_example()).figure
+    >>> render_image(fig)[:8] == b"\\x89PNG\\r\\n\\x1a\\n"
+    True
+    """
+    import io
+
+    from PIL import Image
+
+    from ..errors import ParameterError
+
+    if fmt not in ("png", "jpeg"):
+        raise ParameterError("fmt", fmt, "must be 'png' or 'jpeg'")
+    if not (isinstance(quality, int) and 1 <= quality <= 95):
+        raise ParameterError("quality", quality, "must be an integer 1 .. 95")
+    if not hasattr(fig.canvas, "copy_from_bbox"):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        FigureCanvasAgg(fig)
+    canvas = fig.canvas
+    d = getattr(fig, "_coleman_dashboard", None)
+    size = tuple(canvas.get_width_height())
+    if d is None:
+        canvas.draw()
+    else:
+        moving = d.animated()
+        if d.background is None or d.background[0] != (d.key, size, fig.dpi):
+            for a in moving:
+                a.set_animated(True)
+            canvas.draw()
+            d.background = ((d.key, size, fig.dpi), canvas.copy_from_bbox(fig.bbox))
+            for a in moving:
+                a.set_animated(False)
+        else:
+            canvas.restore_region(d.background[1])
+        for a in moving:
+            fig.draw_artist(a)
+    buf = io.BytesIO()
+    rgb = Image.fromarray(np.asarray(canvas.buffer_rgba())[..., :3])
+    if fmt == "png":
+        rgb.save(buf, format="png", compress_level=1)
+    else:
+        rgb.save(buf, format="jpeg", quality=quality, subsampling=0)
+    return buf.getvalue()
+
+
+def update(fig, rotor: Rotor, *, omega_max: float = 2.5, exact: bool = False, points: int = 201) -> Snapshot:
+    """Draw the dashboard of ``rotor`` into ``fig``, updating its artists in place when it already shows one.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        Any figure (pyplot's or a bare ``Figure``).  A figure that does not
+        show a dashboard yet is cleared first and its layout engine switched
+        off (the margins are fixed, for speed); later updates reuse the
+        artists (``set_data``), so only what moved is redrawn
+        (:func:`render_image`).  :data:`FIGSIZE` suits the layout.
     rotor : Rotor
     omega_max : float
         Upper end of the speed range, in ``w_r``; the chart shows ``omega^2``
@@ -235,55 +484,29 @@ def update(fig, rotor: Rotor, *, omega_max: float = 2.5, exact: bool = False, po
     Examples
     --------
     >>> from matplotlib.figure import Figure
-    >>> snap = update(Figure(figsize=(12, 7)), worked_example())
+    >>> snap = update(Figure(figsize=FIGSIZE), worked_example())
     >>> snap.chart_s, [round(x, 3) for x in snap.line_hits["self-excited"]]
     (1.0, [1.609, 4.836])
     """
+    from .dashboard_chart import chart_panel
+
     t0, c0 = time.perf_counter(), time.process_time()
     res = (stability(rotor, omega_max, points=points) if exact
            else quick_stability(rotor, omega_max, points=points))
     t1 = time.perf_counter()
-    fig.clear()
-    fig.set_layout_engine("none")   # fixed margins: a layout engine would double the rendering time
-    left = fig.add_gridspec(2, 1, left=0.065, right=0.53, bottom=0.08, top=0.94, hspace=0.2,
-                            height_ratios=(1.35, 1.0))
-    right = fig.add_gridspec(1, 1, left=0.6, right=0.985, bottom=0.2, top=0.88)
-    ax_w = fig.add_subplot(left[0, 0])
-    ax_g = fig.add_subplot(left[1, 0], sharex=ax_w)
-    ax_c = fig.add_subplot(right[0, 0])
-    chart_s, hits, note = draw_chart(ax_c, rotor, omega_max)
+    panel = chart_panel(rotor, omega_max)
     t2 = time.perf_counter()
-    res.plot(ax=ax_w)
-    ax_w.set_xlabel("")
-    lim = max(1.5, omega_max + 0.3)
-    ax_w.set_ylim(-lim, lim)
-    ax_w.tick_params(labelbottom=False)
-    # plain-text titles: they change with every update, and mathtext parsing is slow
-    sname = "\u221e" if math.isinf(rotor.s) else f"{rotor.s:g}"
-    ax_w.set_title(f"Whirl speeds (Fig. 2):  A\u2081 = {rotor.A1:g},  A\u2082 = {rotor.A2:g},  "
-                   f"A\u2083 = {rotor.A3:g},  s = {sname},  n = {rotor.blades}", fontsize=9)
-    from .whirl import plot_growth
-
-    plot_growth(res, ax=ax_g)
-    ax_g.set_ylabel(r"growth rate $-\mathrm{Im}\,\omega_f/\omega_r$")
-    ax_g.set_title("Largest growth rate (unstable ranges shaded, shaft-critical speeds A dotted)", fontsize=9)
-    g = np.max(-res.whirl.roots.imag, axis=1)
-    top = max(float(np.max(g)) if g.size else 0.0, 0.02)
-    ax_g.set_ylim(min(float(np.min(g)) * 1.05, -0.02 * top) if g.size else -0.01, top * 1.15)
-    ax_g.set_xlim(*res.omega_range)
-    for w in res.shaft_critical:    # the shaft-critical speeds (A) as thin lines
-        ax_g.axvline(w, color="tab:blue", ls=":", lw=1.0)
-        ax_g.annotate("A", (w, 1.0), xycoords=("data", "axes fraction"), xytext=(3, -12),
-                      textcoords="offset points", fontsize=9, color="tab:blue")
+    _Dashboard.of(fig).draw(res, panel, omega_max)
     t3 = time.perf_counter()
-    text = readout(res, note + ("" if exact else "; range ends by quick bisection (exact=False)"))
+    note = panel.note + ("" if exact else "; range ends by quick bisection (exact=False)")
+    text = readout(res, note)
     seconds = {"analysis": t1 - t0, "chart": t2 - t1, "draw": t3 - t2, "total": t3 - t0,
                "cpu": time.process_time() - c0}
-    return Snapshot(fig, res, text, chart_s, hits, seconds)
+    return Snapshot(fig, res, text, panel.chart_s, panel.line_hits, seconds)
 
 
 def dashboard(rotor: Rotor | None = None, *, omega_max: float = 2.5, exact: bool = False, points: int = 201,
-              figsize=(12.5, 7.5)) -> Snapshot:
+              figsize=FIGSIZE) -> Snapshot:
     """:func:`update` into a new bare ``matplotlib.figure.Figure`` (no pyplot state).
 
     Parameters
