@@ -224,7 +224,7 @@ def draw_chart_static(ax, panel: ChartPanel) -> None:
                mlines.Line2D([], [], color="k", **_STYLES["shaft-critical"], label="shaft-critical"),
                mlines.Line2D([], [], color="tab:blue", lw=1.2, label=r"rotor line $\nu^2=A_1\omega^2+A_2$"),
                mlines.Line2D([], [], color="tab:red", lw=0.9, marker="o", ms=4,
-                             label=r"this rotor's $A_3$ and crossings")]
+                             label=r"this rotor's $A_3$, crossings")]
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=8,
               title=r"contours labelled by $A_3$", title_fontsize=8, frameon=False)
 

@@ -5,7 +5,9 @@
 (eq. 38).  Contours are labelled with their ``A3`` where they leave the chart;
 labels that would overlap are spread apart along the edge (labels of
 contours leaving through the top stand above the frame, each joined to its
-contour by a thin leader: give the title ``pad=TITLE_PAD``).
+contour by a thin leader: give the title ``pad=TITLE_PAD``), and a bunch of
+contours that leave too close together to label one by one gets one label
+for the run, e.g. ``0.3-0.02`` (issue 18).
 Functions return the artists they draw and change no global matplotlib
 state.  See ``docs/theory.md`` for the chart coordinates.
 """
@@ -62,13 +64,51 @@ def _exit_point(X, Y, x_max, y_max):
     return int(inside[np.argmax(X[inside] / x_max + Y[inside] / y_max)])
 
 
+def _label_width(text: str, fontsize: float) -> float:
+    """Room a label needs beside its neighbours, in points (an estimate: 0.62 em a character, 6 pt apart)."""
+    return 0.62 * fontsize * len(text) + 6.0
+
+
+def _bunch(items, per_pt: float, fontsize: float) -> list:
+    """Collapse runs of labels (same colour, sorted by ``x``) whose points are too close to label one by one.
+
+    A run of neighbours that overlap at their own positions is kept if
+    spreading it moves no label further than about its width; otherwise it
+    becomes one label ``"first-last"`` (the values in the order in which the
+    contours leave, left to right) at the run's middle point.
+    """
+    runs: list[list] = []
+    for it in items:
+        if runs and runs[-1][-1][3] == it[3]:
+            prev = runs[-1][-1]
+            need = (_label_width(prev[0], fontsize) + _label_width(it[0], fontsize)) / 2 * per_pt
+            if it[1] - prev[1] < need:
+                runs[-1].append(it)
+                continue
+        runs.append([it])
+    out = []
+    for run in runs:
+        widths = [_label_width(t, fontsize) * per_pt for t, *_ in run]
+        span = run[-1][1] - run[0][1]
+        if len(run) > 2 and sum(widths) > 1.6 * (span + max(widths)):
+            mid = run[len(run) // 2]
+            out.append((f"{run[0][0]}\u2013{run[-1][0]}", (run[0][1] + run[-1][1]) / 2, mid[2], mid[3]))
+        else:
+            out += run
+    return out
+
+
 def _labels_above(ax, items, lo: float, hi: float, fontsize: float = 7) -> list:
-    """Labels ``(text, x, y, color)`` above the frame, spread apart, each with a leader down to its point ``(x, y)``."""
+    """Labels ``(text, x, y, color)`` above the frame, spread apart, each with a leader down to its point ``(x, y)``.
+
+    Bunches too tight to label one by one get one label for the run (:func:`_bunch`).
+    """
     fig = ax.get_figure()
     width_pt = ax.get_position().width * fig.get_figwidth() * 72.0   # axes width in points (before layout)
     per_pt = (hi - lo) / max(width_pt, 1.0)
-    items = sorted(items, key=lambda it: it[1])
-    gaps = [(0.62 * fontsize * (len(a[0]) + len(b[0])) / 2 + 6.0) * per_pt for a, b in zip(items, items[1:])]
+    items = _bunch(sorted(items, key=lambda it: it[1]), per_pt, fontsize)
+    gaps = [(_label_width(a[0], fontsize) + _label_width(b[0], fontsize)) / 2 * per_pt
+            for a, b in zip(items, items[1:])]
     xs = _spread([it[1] for it in items], gaps + [0.0], lo, hi)
     return [ax.annotate(text, (x, y), xytext=(lx, 1.025), textcoords=("data", "axes fraction"),
                         fontsize=fontsize, color=color, ha="center", va="bottom", annotation_clip=False,

@@ -173,9 +173,24 @@ def _overlapping(boxes):
     return [(i, j) for i in range(len(boxes)) for j in range(i + 1, len(boxes)) if boxes[i].overlaps(boxes[j])]
 
 
-@pytest.mark.parametrize("s, shaft_labels", [(1.0, 5), (float("inf"), 10), (0.0, 10)])
-def test_chart_contour_labels_do_not_overlap(s, shaft_labels):
-    """Figs. 4-6: every contour label stands apart from every other (they were stacked at one point)."""
+def _named(texts, values) -> set:
+    """The ``A3`` values named by labels: ``"0.1"`` names one, ``"0.3\u20130.02"`` the run from 0.3 to 0.02."""
+    order = sorted(values)
+    named = set()
+    for t in texts:
+        if "\u2013" in t:
+            a, b = sorted(float(v) for v in t.split("\u2013"))
+            assert a in order and b in order, t
+            named |= {v for v in order if a <= v <= b}
+        else:
+            named.add(float(t))
+    return named
+
+
+@pytest.mark.parametrize("s, contour_exits", [(1.0, 5), (float("inf"), 10), (0.0, 10)])
+def test_chart_contour_labels_do_not_overlap(s, contour_exits):
+    """Figs. 4-6: every contour label stands apart from every other, and bunches that leave the chart too close
+    together to label one by one get one label for the run (they were a pile of leaders, issue 18)."""
     from matplotlib.figure import Figure
     from matplotlib.text import Annotation
 
@@ -187,11 +202,25 @@ def test_chart_contour_labels_do_not_overlap(s, shaft_labels):
     arts = chart.plot(ax=ax, rotor_line=(0.07, 0.22), mark_A3=0.1 if s == 1.0 else None)
     labels = [a for a in arts if isinstance(a, Annotation)]
     leaders = [a for a in labels if a.arrow_patch is not None]   # shaft-critical: above the frame, with a leader
-    assert len(leaders) == shaft_labels
-    assert sorted({a.get_text() for a in leaders}) == sorted(f"{v:g}" for v in (0.02, 0.05, 0.1, 0.2, 0.3))
+    assert 1 <= len(leaders) < contour_exits                       # fewer labels than contours leaving the top
+    values = (0.02, 0.05, 0.1, 0.2, 0.3)
+    assert _named([a.get_text() for a in leaders], values) == set(values)
     boxes = _text_boxes(fig, labels + [ax.title])
     assert not _overlapping(boxes), [(labels[i].get_text(), labels[j].get_text()) for i, j in _overlapping(boxes)
                                      if j < len(labels)]
+
+
+def test_labels_bunch_only_where_they_would_pile_up():
+    from coleman.plotting.stability_charts import _bunch
+
+    tight = [(f"{a:g}", 1.0 + 0.005 * k, 2.5, "0.3") for k, a in enumerate((0.3, 0.2, 0.1, 0.05, 0.02))]
+    wide = [(f"{a:g}", 1.0 + 0.6 * k, 2.5, "k") for k, a in enumerate((0.3, 0.2, 0.1))]
+    out = _bunch(tight + wide, per_pt=5.0 / 400, fontsize=7)
+    assert [t for t, *_ in out] == ["0.3\u20130.02", "0.3", "0.2", "0.1"]
+    assert out[0][1] == pytest.approx(1.01)            # at the middle of the run
+    # two close labels stay two (spreading them moves them little); another colour never joins a run
+    pair = [("0.1", 1.0, 2.5, "k"), ("0.2", 1.01, 2.5, "k"), ("0.3", 1.02, 2.5, "0.3")]
+    assert [t for t, *_ in _bunch(pair, per_pt=5.0 / 400, fontsize=7)] == ["0.1", "0.2", "0.3"]
 
 
 def test_two_blade_chart_labels_apart_and_legend():
