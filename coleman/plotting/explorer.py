@@ -258,6 +258,7 @@ class _Dashboard:
         self.branches: list = []   # (stable, unstable) Line2D per root
         self.overlays: list = []   # static artists drawn above moving ones
         self.background = None     # (key, pixels) of the static artists
+        self.patches: dict = {}    # (background key, text): pixels of the chart's title drawn on the background
         fig._coleman_dashboard = self
 
     @classmethod
@@ -444,7 +445,18 @@ def render_image(fig, fmt: str = "png", *, quality: int = 92) -> bytes:
                 a.set_animated(False)
         else:
             canvas.restore_region(d.background[1])
+        title = d.ax_c.title
         for a in moving:
+            if a is title:   # a patch per title text: nothing else moves up there, and text is slow to draw
+                key = (d.background[0], a.get_text())
+                if key in d.patches:
+                    canvas.restore_region(d.patches[key])
+                    continue
+                fig.draw_artist(a)
+                if len(d.patches) > 32:
+                    d.patches.clear()
+                d.patches[key] = canvas.copy_from_bbox(a.get_window_extent().expanded(1.02, 1.2))
+                continue
             fig.draw_artist(a)
     buf = io.BytesIO()
     rgb = Image.fromarray(np.asarray(canvas.buffer_rgba())[..., :3])
