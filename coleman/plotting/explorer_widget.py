@@ -145,7 +145,6 @@ class ExplorerApp:
         t1 = time.perf_counter()
         png = render_image(self.fig, self.format)
         t2 = time.perf_counter()
-        self.snapshot = snap
         sec = snap.seconds
         self.image.value = png      # the picture first: the page shows it before it re-flows the text
         self._text(f"{snap.text}\nupdate: {1e3 * sec['total']:.0f} ms (analysis {1e3 * sec['analysis']:.0f} ms, "
@@ -154,6 +153,7 @@ class ExplorerApp:
                    + ("" if since is None else f"; event to picture sent {1e3 * (time.perf_counter() - since):.0f} ms")
                    + "\n")
         self.frames += 1
+        self.snapshot = snap  # last: a new snapshot means the picture and the readout are shown
 
     def _text(self, text: str) -> None:
         self.readout.outputs = ({"output_type": "stream", "name": "stdout", "text": text},)

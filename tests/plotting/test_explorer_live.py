@@ -104,8 +104,8 @@ def test_explorer_app_ends_on_the_last_value():
     for v in (0.23, 0.24, 0.25, 0.26, 0.27):          # a burst, faster than one update
         a2.value = v
     deadline = time.monotonic() + 30
-    while time.monotonic() < deadline and (app._worker is not None and app._worker.is_alive()
-                                           and (app._pending is not None or app.snapshot.result.rotor.A2 != 0.27)):
+    # the app sets its snapshot after the picture and the readout: wait for the last value's snapshot
+    while time.monotonic() < deadline and (app._pending is not None or app.snapshot.result.rotor.A2 != 0.27):
         time.sleep(0.02)
     assert app.snapshot.result.rotor.A2 == pytest.approx(0.27)
     assert "A2 = 0.27" in app.readout.outputs[0]["text"]
