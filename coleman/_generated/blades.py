@@ -82,3 +82,18 @@ def rotating_pylon(omega, m_x, K_x, B_x, B_a):
     _x2 = K_x - m_x*omega**2
     _x3 = B_x*omega
     return (_np.stack([_zero + (m_x), _zero + (0), _zero + (0), _zero + (m_x)], axis=-1).reshape(_shape + (2, 2)), _np.stack([_zero + (_x0), _zero + (-_x1), _zero + (_x1), _zero + (_x0)], axis=-1).reshape(_shape + (2, 2)), _np.stack([_zero + (_x2), _zero + (-_x3), _zero + (_x3), _zero + (_x2)], axis=-1).reshape(_shape + (2, 2)))
+
+
+def interblade_pair(C_d):
+    """Damping matrix on [betadot_k, betadot_j] of a damper ``C_d`` between blades k and j (docs/theory.md, "Lag damper attachments", eq. D1)."""
+    _shape = _np.shape(C_d)
+    _zero = _np.zeros(_shape)
+    _x0 = -C_d
+    return (_np.stack([_zero + (C_d), _zero + (_x0), _zero + (_x0), _zero + (C_d)], axis=-1).reshape(_shape + (2, 2)),)
+
+
+def interblade_coefficient(c_d, R_d, a, theta):
+    """Rotational coefficient ``C_d`` of a linear damper ``c_d`` [N s/m] at radius ``R_d`` on two blades ``theta`` apart, hinges at radius ``a`` (docs/theory.md, "Lag damper attachments", eq. D3)."""
+    _shape = _np.broadcast(c_d, R_d, a, theta).shape
+    _zero = _np.zeros(_shape)
+    return (_np.stack([_zero + (c_d*(R_d**2 - 2*R_d*a + a**2)*_np.cos((1/2)*theta)**2)], axis=-1).reshape(_shape + (1,)),)

@@ -22,6 +22,7 @@ import numpy as np
 
 from .._generated import blades as gen
 from ..errors import ParameterError
+from ..rotor.lag_dampers import INTERBLADE_STEPS, MIN_BLADES
 from ..rotor.physical import PhysicalRotor
 from ..rotor.nondimensional import Rotor
 from ..rotor.pylon import PylonRest, PylonX
@@ -92,7 +93,17 @@ class _BladeTuple:
 
 
 @dataclass(frozen=True)
-class BladedRotor(PylonRest, PylonX, _BladeTuple):
+class _InterbladeTuples:
+    interblade_dampers: tuple[float, ...] = ()
+    interblade2_dampers: tuple[float, ...] = ()
+
+
+#: The :class:`BladedRotor` field of each inter-blade damper and the blade step it spans.
+_TUPLES = {"interblade_dampers": 1, "interblade2_dampers": 2}
+
+
+@dataclass(frozen=True)
+class BladedRotor(_InterbladeTuples, PylonRest, PylonX, _BladeTuple):
     """A rotor of individual blades on a pylon (eqs. 15-21 without polar symmetry).
 
     Parameters
@@ -105,6 +116,12 @@ class BladedRotor(PylonRest, PylonX, _BladeTuple):
         ``K_x``, ``K_y`` >= 0 (finite).
     damping_x, damping_y, shaft_damping : float
         ``B_x``, ``B_y``, ``B_a`` >= 0; ``B_a`` acts in the rotating shaft (eq. 21).
+    interblade_dampers, interblade2_dampers : sequence of float
+        Empty (none) or one rotational coefficient [N m s/rad] per blade:
+        entry ``k`` is the damper between blades ``k`` and ``k + 1`` (or
+        ``k + 2``), indices mod ``n``, on their relative lag rate
+        (docs/theory.md, "Lag damper attachments", eq. D1); ``0`` is an
+        inoperative damper.  They need ``n >= 3`` (``n >= 5``).
 
     Notes
     -----
@@ -123,6 +140,17 @@ class BladedRotor(PylonRest, PylonX, _BladeTuple):
                        ("stiffness_y", False), ("damping_x", False), ("damping_y", False),
                        ("shaft_damping", False)):
             object.__setattr__(self, f, _value(f, getattr(self, f), positive=pos))
+        n = len(blades)
+        for f, step in _TUPLES.items():
+            raw = getattr(self, f)
+            if isinstance(raw, (str, bytes)) or not hasattr(raw, "__len__"):
+                raise ParameterError(f, raw, f"must be a sequence of {n} coefficients (or empty)")
+            vals = tuple(_value(f"{f}[{k}]", v) for k, v in enumerate(raw))
+            if vals and len(vals) != n:
+                raise ParameterError(f, raw, f"must have one coefficient per blade ({n}) or none")
+            if any(vals) and n < MIN_BLADES[step]:
+                raise ParameterError(f, raw, f"needs at least {MIN_BLADES[step]} blades")
+            object.__setattr__(self, f, vals)
 
     # ------------------------------------------------------------ construction
     @classmethod
@@ -136,8 +164,10 @@ class BladedRotor(PylonRest, PylonX, _BladeTuple):
         n = rotor.blades
         blades = tuple(Blade(rotor.blade_mass, rotor.hinge_offset, rotor.blade_cg_offset, rotor.inertia,
                              rotor.lag_spring, rotor.lag_damper, 2 * math.pi * k / n) for k in range(n))
+        ib = {f: (getattr(rotor, name),) * n if getattr(rotor, name) > 0 else ()
+              for f, name in zip(_TUPLES, INTERBLADE_STEPS)}
         return cls(blades, rotor.pylon_mass_x, rotor.stiffness_x, rotor.pylon_mass_y, rotor.stiffness_y,
-                   rotor.damping_x, rotor.damping_y, rotor.shaft_damping)
+                   rotor.damping_x, rotor.damping_y, rotor.shaft_damping, **ib)
 
     @classmethod
     def from_rotor(cls, rotor: Rotor) -> "BladedRotor":
@@ -215,6 +245,22 @@ class BladedRotor(PylonRest, PylonX, _BladeTuple):
         return gen.fixed_pylon(omega, self.pylon_mass_x, self.pylon_mass_y, self.stiffness_x, self.stiffness_y,
                                self.damping_x, self.damping_y, self.shaft_damping)
 
+    def lag_coupling(self) -> np.ndarray:
+        """The inter-blade dampers' ``n x n`` block of the damping matrix on the lag rates (eq. D1).
+
+        Each damper ``C`` between blades ``k`` and ``j`` adds the generated
+        ``interblade_pair(C)``, ``C [[1, -1], [-1, 1]]``, on ``(k, j)``; the
+        hub-to-blade dampers ``B_beta`` are not included.  The same in the
+        fixed and the rotating frame (lag angles are relative to the blades).
+        """
+        n = self.n
+        D = np.zeros((n, n))
+        for f, step in _TUPLES.items():
+            for k, c in enumerate(getattr(self, f)):
+                j = (k + step) % n
+                D[np.ix_([k, j], [k, j])] += gen.interblade_pair(c)[0]
+        return D
+
     def _blade_arrays(self) -> tuple[np.ndarray, ...]:
         """Per-blade parameters as arrays ``(m_b, a, b, I, K_beta, B_beta)`` and azimuths."""
         cols = np.array([bl.args for bl in self.blades]).T
@@ -240,6 +286,7 @@ class BladedRotor(PylonRest, PylonX, _BladeTuple):
             mat[..., 2:, :2] = blade[..., 2, :2]
             mat[..., diag, diag] = blade[..., 2, 2]
             out.append(mat)
+        out[1][..., 2:, 2:] += self.lag_coupling()
         return tuple(out)
 
     def rotating_matrices(self, omega: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -256,10 +303,13 @@ class BladedRotor(PylonRest, PylonX, _BladeTuple):
             idx = np.ix_([0, 1, 2 + k], [0, 1, 2 + k])
             for mat, p in zip(out, gen.rotating_blade(bl.azimuth, omega, *bl.args)):
                 mat[idx] += p
+        out[1][2:, 2:] += self.lag_coupling()
         return tuple(out)
 
     def to_dict(self) -> dict:
         """Plain floats; ``BladedRotor(**d)`` with ``blades=[Blade(**b) ...]`` rebuilds it."""
         d = asdict(self)
         d["blades"] = [asdict(b) for b in self.blades]
+        for f in _TUPLES:
+            d[f] = list(d[f])
         return d

@@ -13,7 +13,9 @@ fixed frame, ``q = [x, y, beta_0, ..., beta_{n-1}]``:
     The exact equations for finite lag angles: each blade's mass matrix and
     remaining terms from the generated ``fixed_blade_nonlinear`` at
     ``psi_k = omega t + phi_k`` (centrifugal, Coriolis and ``sin beta``
-    terms kept), plus the linear pylon ``fixed_pylon``; ``M(q, t) q'' = -rest``.
+    terms kept), plus the linear pylon ``fixed_pylon`` and the inter-blade
+    dampers (:meth:`BladedRotor.lag_coupling`, on the relative lag rate at any
+    lag angle); ``M(q, t) q'' = -rest``.
     The centrifugal forces of the undeflected blades are kept: they cancel for
     a balanced rotor (equal blade mass moments, equally spaced) and otherwise
     force a once-per-revolution whirl (:attr:`Simulation.imbalance`).
@@ -161,6 +163,7 @@ def _nonlinear_rhs(rotor: BladedRotor, omega: float):
     args = [np.array(col) for col in zip(*(bl.args for bl in rotor.blades))]
     phi = np.array([bl.azimuth for bl in rotor.blades])
     k = np.arange(n)
+    D = rotor.lag_coupling()  # inter-blade dampers, on the relative lag rate at any lag angle
 
     def rhs(t, z):
         q, v = z[:N], z[N:]
@@ -172,7 +175,7 @@ def _nonlinear_rhs(rotor: BladedRotor, omega: float):
         M[2 + k, 2 + k] = Mb[:, 2, 2]
         rest = np.empty(N)
         rest[:2] = rb[:, :2].sum(axis=0) + Cp @ v[:2] + Kp @ q[:2]
-        rest[2:] = rb[:, 2]
+        rest[2:] = rb[:, 2] + D @ v[2:]
         return np.concatenate((v, -np.linalg.solve(M, rest)))
 
     return rhs

@@ -27,8 +27,24 @@ more keys describe the analysis::
     damping_x = "10 kN*s/m"            # B_x (default 0)
     damping_y = "12 kN*s/m"            # B_y (default 0, not damping_x)
     shaft_damping = 0                  # B_a (default 0)
+    interblade_damper = 0              # C_1, blade k to blade k+1 [N m s/rad] (default 0, n >= 3)
+    interblade2_damper = 0             # C_2, blade k to blade k+2 [N m s/rad] (default 0, n >= 5)
     range = ["0 rpm", "400 rpm"]       # optional rotor-speed range to analyse
     points = 801                       # optional, 10 <= points <= 100000
+
+Inter-blade lag dampers
+-----------------------
+``interblade_damper`` and ``interblade2_damper`` are rotational coefficients
+on the relative lag rate of blades ``k`` and ``k + 1`` (``k + 2``), every
+``k`` (docs/theory.md, "Lag damper attachments").  Either may instead be given
+in its geometric form, a linear damper and its attachment radius from the
+rotor axis, the same on both blades::
+
+    interblade_damper = { linear = "12 kN*s/m", radius = "0.55 m" }
+
+which is read as ``c (R - a)^2 cos^2(pi j / n)`` N m s/rad (eq. D3).  On
+equal blades the constant-coefficient analysis uses the equivalent hub damper
+``lag_damper + 4 sin^2(pi/n) C_1 + 4 sin^2(2 pi/n) C_2`` (eq. D2).
 
 Per-blade overrides
 -------------------
@@ -42,8 +58,10 @@ for each blade that differs from the top-level values::
 
 Allowed keys: ``index`` (required, each index at most once), ``blade_mass``,
 ``hinge_offset``, ``blade_cg_offset``, ``blade_radius_of_gyration`` or
-``blade_inertia`` (at most one), ``lag_spring``, ``lag_damper`` (same units as
-at the top level) and ``azimuth`` (the blade's azimuth at ``t = 0``: a
+``blade_inertia`` (at most one), ``lag_spring``, ``lag_damper``,
+``interblade_damper`` and ``interblade2_damper`` (the damper between blade
+``index`` and blade ``index + 1`` or ``index + 2``; ``0`` removes it), in the
+same units and forms as at the top level, and ``azimuth`` (the blade's azimuth at ``t = 0``: a
 number in rad, or a string in ``deg`` or ``rad``, e.g. ``"95 deg"``).  A blade
 that changes its mass or c.g. offset keeps the top-level radius of gyration
 ``r`` (so ``I = m_b (b^2 + r^2)`` is recomputed) when the file gives ``r``,
@@ -81,6 +99,7 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 
 from ..errors import ConfigError, ParameterError, SuspiciousInput, short_repr
+from ..rotor.lag_dampers import INTERBLADE_STEPS, rotational_coefficient
 from ..rotor.physical import PhysicalRotor
 from ..rotor.speed import to_rpm
 from .files import read_text_file
@@ -106,6 +125,8 @@ KEY_DIMENSIONS: dict[str, str] = {
     "damping_x": "damping",
     "damping_y": "damping",
     "shaft_damping": "damping",
+    "interblade_damper": "lag_damping",
+    "interblade2_damper": "lag_damping",
 }
 
 #: Keys that set :class:`PhysicalRotor` fields.
@@ -115,7 +136,8 @@ _ANALYSIS_KEYS = ("range", "points", "name")
 _ALL_KEYS = ROTOR_KEYS + _ANALYSIS_KEYS + ("blade",)
 #: Keys of a ``[[blade]]`` table.
 BLADE_KEYS: tuple[str, ...] = ("index", "blade_mass", "hinge_offset", "blade_cg_offset", "blade_radius_of_gyration",
-                               "blade_inertia", "lag_spring", "lag_damper", "azimuth")
+                               "blade_inertia", "lag_spring", "lag_damper", "interblade_damper",
+                               "interblade2_damper", "azimuth")
 _MIN_POINTS, _MAX_POINTS = 10, 100_000
 
 assert set(KEY_DIMENSIONS) | {"blades"} == set(ROTOR_KEYS)
@@ -153,7 +175,12 @@ class RotorConfig:
         base = BladedRotor.from_physical(self.rotor)
         r_top = self.rotor.blade_radius_of_gyration
         blades = list(base.blades)
+        n = len(blades)
+        dampers = {name: list(getattr(base, name + "s") or (0.0,) * n) for name in INTERBLADE_STEPS}
         for o in self.blade_overrides:
+            for name in INTERBLADE_STEPS:
+                if name in o:
+                    dampers[name][o["index"]] = o[name]
             k = o["index"]
             b0 = blades[k]
             mass = o.get("blade_mass", b0.mass)
@@ -174,8 +201,13 @@ class RotorConfig:
                 key = {"mass": "blade_mass", "cg_offset": "blade_cg_offset",
                        "inertia": "blade_inertia"}.get(err.name, err.name)
                 raise ParameterError(f"blade[{k}].{key}", err.value, err.reason) from err
-        return BladedRotor(tuple(blades), base.pylon_mass_x, base.stiffness_x, base.pylon_mass_y, base.stiffness_y,
-                           base.damping_x, base.damping_y, base.shaft_damping)
+        ib = {name + "s": tuple(v) if any(v) else () for name, v in dampers.items()}
+        try:
+            return BladedRotor(tuple(blades), base.pylon_mass_x, base.stiffness_x, base.pylon_mass_y,
+                               base.stiffness_y, base.damping_x, base.damping_y, base.shaft_damping, **ib)
+        except ParameterError as err:  # too few blades for an inter-blade damper given in [[blade]] only
+            key = err.name.removesuffix("s")
+            raise ParameterError(key, err.value, err.reason) from err
 
 
 def _suggest(key: str) -> str:
@@ -285,7 +317,32 @@ def _parse_azimuth(name: str, value) -> float:
     return v
 
 
-def _parse_blade_overrides(tables, n: int, source: str) -> tuple[dict, ...]:
+_GEOMETRIC_KEYS = ("linear", "radius")
+
+
+def _parse_damper(name: str, key: str, value, blades, hinge_offset) -> float:
+    """An inter-blade damper: a rotational coefficient, or ``{linear, radius}`` (eq. D3)."""
+    if not isinstance(value, dict):
+        return parse_quantity(name, value, "lag_damping")
+    unknown = [k for k in value if k not in _GEOMETRIC_KEYS]
+    missing = [k for k in _GEOMETRIC_KEYS if k not in value]
+    if unknown or missing:
+        what = "; ".join([f"unknown key {k!r}" for k in unknown] + [f"missing key {k!r}" for k in missing])
+        raise ParameterError(name, value, f"{what}: give a rotational coefficient [N*m*s/rad] or "
+                             '{ linear = "<c> N*s/m", radius = "<R> m" }')
+    c = parse_quantity(f"{name}.linear", value["linear"], "damping")
+    if c < 0:
+        raise ParameterError(f"{name}.linear", value["linear"], "must be >= 0")
+    radius = parse_quantity(f"{name}.radius", value["radius"], "length")
+    if isinstance(blades, bool) or not isinstance(blades, (int, float)) or blades < 1:
+        raise ParameterError("blades", blades, "must be an integer >= 1")
+    if isinstance(hinge_offset, dict):
+        raise ParameterError("hinge_offset", hinge_offset, "must be a length")
+    a = parse_quantity("hinge_offset", hinge_offset, "length")
+    return rotational_coefficient(c, radius, a, int(blades), INTERBLADE_STEPS[key], name)
+
+
+def _parse_blade_overrides(tables, n: int, source: str, hinge_offset: float) -> tuple[dict, ...]:
     if not isinstance(tables, list) or not all(isinstance(t, dict) for t in tables):
         raise ParameterError("blade", tables, "must be [[blade]] tables (an array of tables, each with an index)")
     out, seen = [], {}
@@ -313,6 +370,8 @@ def _parse_blade_overrides(tables, n: int, source: str) -> tuple[dict, ...]:
         for key, v in t.items():
             if key == "azimuth":
                 d[key] = _parse_azimuth(f"blade[{k}].azimuth", v)
+            elif key in INTERBLADE_STEPS:
+                d[key] = _parse_damper(f"blade[{k}].{key}", key, v, n, hinge_offset)
             elif key != "index":
                 d[key] = parse_quantity(f"blade[{k}].{key}", v, KEY_DIMENSIONS[key])
         out.append(d)
@@ -353,6 +412,8 @@ def _from_document(doc: dict, source: str, per_blade: bool = False) -> RotorConf
                 continue
             if key == "blades":
                 kwargs[key] = _parse_blades(doc[key])
+            elif key in INTERBLADE_STEPS:
+                kwargs[key] = _parse_damper(key, key, doc[key], doc["blades"], doc["hinge_offset"])
             else:
                 kwargs[key] = parse_quantity(key, doc[key], KEY_DIMENSIONS[key], allow_inf=(key == "stiffness_y"))
         rotor = PhysicalRotor(**kwargs)
@@ -362,7 +423,8 @@ def _from_document(doc: dict, source: str, per_blade: bool = False) -> RotorConf
         name = doc.get("name")
         if name is not None and not isinstance(name, str):
             raise ParameterError("name", name, "must be a string")
-        overrides = _parse_blade_overrides(doc["blade"], rotor.blades, source) if "blade" in doc else ()
+        overrides = _parse_blade_overrides(doc["blade"], rotor.blades, source, rotor.hinge_offset) \
+            if "blade" in doc else ()
         cfg = RotorConfig(rotor=rotor, speed_range=speed_range, points=points, name=name, blade_overrides=overrides)
         if "blade" in doc:
             cfg.bladed_rotor()  # validate the blades now (I >= m_b b^2, finite stiffness_y), naming the file

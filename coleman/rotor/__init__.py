@@ -3,6 +3,7 @@
 * :mod:`coleman.rotor.nondimensional` -- :class:`Rotor`, Coleman's parameters and damping ratios;
 * :mod:`coleman.rotor.physical` -- :class:`PhysicalRotor`, SI values and the reduction to :class:`Rotor`;
 * :mod:`coleman.rotor.reduction` -- that reduction, for floats and elementwise for numpy arrays;
+* :mod:`coleman.rotor.lag_dampers` -- inter-blade lag dampers: the equivalent hub damper, the geometric form;
 * :mod:`coleman.rotor.pylon` -- the pylon fields, shared with :class:`~coleman.floquet.model.BladedRotor`;
 * :mod:`coleman.rotor.speed` -- rad/s, rpm and Hz conversions (no pint).
 

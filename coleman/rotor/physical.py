@@ -20,7 +20,14 @@ field                          symbol       unit       notes
 ``damping_x``                  ``B_x``      N s/m      >= 0, default 0
 ``damping_y``                  ``B_y``      N s/m      >= 0, default 0 (NOT ``damping_x``)
 ``shaft_damping``              ``B_a``      N s/m      >= 0, default 0, acts in the rotating shaft
+``interblade_damper``          ``C_1``      N m s/rad  >= 0, default 0, blade k to k+1 (n >= 3)
+``interblade2_damper``         ``C_2``      N m s/rad  >= 0, default 0, blade k to k+2 (n >= 5)
 =============================  ===========  =========  ==========================================
+
+The inter-blade dampers act on the relative lag rate of the two blades they
+join (docs/theory.md, "Lag damper attachments"); on equal blades they enter
+:meth:`PhysicalRotor.to_rotor` through the equivalent hub damper
+:attr:`PhysicalRotor.equivalent_lag_damper` (eq. D2).
 
 Exactly one of ``blade_radius_of_gyration`` and ``blade_inertia`` must be
 given (``r = 0`` is a point-mass blade); they are related by
@@ -40,6 +47,7 @@ from dataclasses import dataclass, fields
 
 from ..errors import ParameterError
 from .nondimensional import MAX_W_R, Rotor
+from .lag_dampers import INTERBLADE_STEPS, check_interblade, equivalent_lag_damper
 from .pylon import PylonRest, PylonX
 from .reduction import reduce
 
@@ -78,7 +86,7 @@ _DEPENDS = {
     "mu": ("pylon_mass_y", "pylon_mass_x", "blade_mass"),
     "lambda_x": ("damping_x",) + _WR,
     "lambda_y": ("damping_y", "pylon_mass_y") + _WR,
-    "lambda_beta": ("lag_damper",) + _INERTIA + _WR,
+    "lambda_beta": ("lag_damper", *INTERBLADE_STEPS) + _INERTIA + _WR,
     "lambda_a": ("shaft_damping",) + _WR,
 }
 
@@ -135,7 +143,13 @@ class _BladeRest:
 
 
 @dataclass(frozen=True)
-class PhysicalRotor(PylonRest, _BladeRest, PylonX, _Blades):
+class _InterbladeDampers:
+    interblade_damper: float = 0.0
+    interblade2_damper: float = 0.0
+
+
+@dataclass(frozen=True)
+class PhysicalRotor(_InterbladeDampers, PylonRest, _BladeRest, PylonX, _Blades):
     """A hinged-blade rotor on a pylon, in SI units (see the module docstring for the fields).
 
     The fields, in this order: ``blades, blade_mass, hinge_offset,
@@ -143,7 +157,8 @@ class PhysicalRotor(PylonRest, _BladeRest, PylonX, _Blades):
     (:class:`~coleman.rotor.pylon.PylonX`), ``blade_radius_of_gyration,
     blade_inertia, lag_spring, lag_damper``, then ``pylon_mass_y, stiffness_y,
     damping_x, damping_y, shaft_damping``
-    (:class:`~coleman.rotor.pylon.PylonRest`).
+    (:class:`~coleman.rotor.pylon.PylonRest`), then ``interblade_damper,
+    interblade2_damper``.
     """
 
     def __post_init__(self) -> None:
@@ -161,8 +176,11 @@ class PhysicalRotor(PylonRest, _BladeRest, PylonX, _Blades):
 
         for name in ("blade_mass", "blade_cg_offset", "pylon_mass_x", "stiffness_x"):
             setf(name, _real(name, getattr(self, name), positive=True))
-        for name in ("hinge_offset", "lag_spring", "lag_damper", "damping_x", "damping_y", "shaft_damping"):
+        for name in ("hinge_offset", "lag_spring", "lag_damper", "damping_x", "damping_y", "shaft_damping",
+                     *INTERBLADE_STEPS):
             setf(name, _real(name, getattr(self, name)))
+        for name in INTERBLADE_STEPS:
+            check_interblade(name, getattr(self, name), self.blades)
         setf("pylon_mass_y", self.pylon_mass_x if self.pylon_mass_y is None
              else _real("pylon_mass_y", self.pylon_mass_y, positive=True))
         setf("stiffness_y", self.stiffness_x if self.stiffness_y is None
@@ -208,6 +226,16 @@ class PhysicalRotor(PylonRest, _BladeRest, PylonX, _Blades):
             return self.blade_radius_of_gyration
         b = self.blade_cg_offset
         return math.sqrt(max(0.0, self.blade_inertia / self.blade_mass - b * b))
+
+    @property
+    def equivalent_lag_damper(self) -> float:
+        """Hub-to-blade damper equivalent to all the lag dampers on the cyclic lag modes [N m s/rad] (eq. D2).
+
+        ``B_beta + 4 sin^2(pi/n) C_1 + 4 sin^2(2 pi/n) C_2`` (docs/theory.md,
+        "Lag damper attachments"); ``lag_damper`` when there are no
+        inter-blade dampers.
+        """
+        return equivalent_lag_damper(self._fields(), self.blades)
 
     @property
     def blade_mass_total(self) -> float:
@@ -318,4 +346,6 @@ class PhysicalRotor(PylonRest, _BladeRest, PylonX, _Blades):
             damping_x=self.damping_x * damp,
             damping_y=self.damping_y * damp,
             shaft_damping=self.shaft_damping * damp,
+            interblade_damper=self.interblade_damper * fm * fl**2 / ft,
+            interblade2_damper=self.interblade2_damper * fm * fl**2 / ft,
         )

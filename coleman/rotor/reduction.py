@@ -6,7 +6,9 @@ docs/theory.md, "Parameters": with ``M_x = m_x + n m_b``, ``M_y = m_y + n m_b``,
 ``A1 = m_b a b / I``, ``A2 = K_beta / (I w_r^2)``,
 ``A3 = n m_b^2 b^2 / (2 M_x I)``, ``s = K_y / K_x``, ``mu = M_y / M_x``,
 ``lambda_x = B_x / (M_x w_r)``, ``lambda_y = B_y / (M_y w_r)``,
-``lambda_beta = B_beta / (I w_r)``, ``lambda_a = B_a / (M_x w_r)``.
+``lambda_beta = B_beta / (I w_r)``, ``lambda_a = B_a / (M_x w_r)``;
+with inter-blade dampers ``B_beta`` is the equivalent hub damper of
+docs/theory.md, "Lag damper attachments" (eq. D2).
 
 The ratios are formed from ``h = sqrt(I / m_b) = hypot(b, r)`` so that no
 intermediate overflows where the result is representable.  :func:`reduce`
@@ -24,6 +26,7 @@ import math
 
 import numpy as np
 
+from .lag_dampers import equivalent_lag_damper
 from .nondimensional import MAX_PARAMETER, MAX_W_R
 
 __all__ = ["PARAMETERS", "reduce", "valid"]
@@ -68,7 +71,7 @@ def reduce(f, blades: int) -> tuple[dict, object]:
         mu=my / mx,
         lambda_x=f["damping_x"] / mx / wr,
         lambda_y=f["damping_y"] / my / wr,
-        lambda_beta=(f["lag_damper"] / mb) / h / (h * wr),
+        lambda_beta=(equivalent_lag_damper(f, n) / mb) / h / (h * wr),
         lambda_a=f["shaft_damping"] / mx / wr,
     )
     return params, wr

@@ -11,6 +11,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import blades as B
+from . import dampers as D
 from . import symbols as S
 
 BLADE_ARGS = (S.omega, S.m_b, S.a, S.b, S.I, S.K_beta, S.B_beta)
@@ -69,6 +70,12 @@ def specs() -> list[tuple[str, str, list[sp.Matrix], tuple[sp.Symbol, ...]]]:
         ("rotating_pylon", "Isotropic pylon (M, C, K) on [X, Y], rotating frame.",
          [rpyl.mass.extract(two, two), rpyl.damping.extract(two, two), rpyl.stiffness.extract(two, two)],
          (S.omega, S.m_x, S.K_x, S.B_x, S.B_a)),
+        ("interblade_pair", "Damping matrix on [betadot_k, betadot_j] of a damper ``C_d`` between blades k and j "
+         "(docs/theory.md, \"Lag damper attachments\", eq. D1).", [D.pair_matrix()], (D.C_damper,)),
+        ("interblade_coefficient", "Rotational coefficient ``C_d`` of a linear damper ``c_d`` [N s/m] at radius "
+         "``R_d`` on two blades ``theta`` apart, hinges at radius ``a`` "
+         "(docs/theory.md, \"Lag damper attachments\", eq. D3).",
+         [sp.Matrix([[D.geometric_coefficient()[0]]])], (D.c_linear, D.R_attach, S.a, D.theta)),
     ]
 
 

@@ -21,7 +21,13 @@ of blade ``k`` (``Z_k = z_f + (a + b e^{i beta_k}) e^{i psi_k}``) is
         + sum_k [ 1/2 m_b (X_k'^2 + Y_k'^2) + 1/2 m_b r^2 (omega + beta_k')^2 ]
     V = 1/2 (K_x x^2 + K_y y^2) + sum_k 1/2 K_beta beta_k^2
     F = 1/2 [ B_x x'^2 + B_y y'^2 + B_a ((x' + omega y)^2 + (y' - omega x)^2)
-              + sum_k B_beta beta_k'^2 ]
+              + sum_k B_beta beta_k'^2
+              + sum_k C1_k (beta_{k+1}' - beta_k')^2 + sum_k C2_k (beta_{k+2}' - beta_k')^2 ]
+
+(the C terms are dampers between neighbouring blades and between blade k and
+blade k+2, indices mod n: dF/dbeta_k' gets C1_k (beta_k' - beta_{k+1}') from
+the damper on the pair (k, k+1) and C1_{k-1} (beta_k' - beta_{k-1}') from the
+pair (k-1, k).)
 
 (the B_a term is 1/2 B_a |z' - i omega z|^2 written out in x, y).
 
@@ -118,6 +124,9 @@ class BladeRotorSI:
     B_beta : lag-hinge damper [N m s/rad]
     (K_beta and B_beta may also be length-n sequences, one value per blade:
     dissimilar blades, such as one damper inoperative)
+    C1, C2 : dampers between blades k and k+1 / k+2 on their relative lag rate
+          [N m s/rad]: a scalar (all equal) or a length-n sequence, entry k
+          the damper of the pair (k, k+1) or (k, k+2); default none
     """
 
     n: int
@@ -134,12 +143,14 @@ class BladeRotorSI:
     r: float
     K_beta: float
     B_beta: float
+    C1: float = 0.0
+    C2: float = 0.0
 
     def __post_init__(self):
         if int(self.n) != self.n or self.n < 2:
             raise ValueError(f"n must be an integer >= 2, got {self.n!r}")
         for name in ("m_x", "m_y", "K_x", "K_y", "B_x", "B_y", "B_a", "m_b",
-                     "a", "b", "r", "K_beta", "B_beta"):
+                     "a", "b", "r", "K_beta", "B_beta", "C1", "C2"):
             if not np.all(np.isfinite(getattr(self, name))):
                 raise ValueError(f"{name} must be finite")
         if self.m_b <= 0:
@@ -195,6 +206,14 @@ def system_matrices(rotor: BladeRotorSI, omega: float, t: float):
     C[0, 2:] = -2.0 * mbb * omega * c
     C[1, 2:] = -2.0 * mbb * omega * s
     C[2:, 2:] = np.diag(np.broadcast_to(np.asarray(rotor.B_beta, float), (n,)))
+    for step, coeffs in ((1, rotor.C1), (2, rotor.C2)):
+        coeffs = np.broadcast_to(np.asarray(coeffs, float), (n,))
+        for k in range(n):
+            j = (k + step) % n
+            C[2 + k, 2 + k] += coeffs[k]
+            C[2 + j, 2 + j] += coeffs[k]
+            C[2 + k, 2 + j] -= coeffs[k]
+            C[2 + j, 2 + k] -= coeffs[k]
 
     K = np.zeros((N, N))
     K[0, 0] = rotor.K_x
