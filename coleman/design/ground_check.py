@@ -214,8 +214,10 @@ class GroundResonanceCheck:
             top = self.result.omega_range[1] * self.reference_frequency / RPM
             row("self-excited range", None, "rpm", top - hi, "rpm",
                 f"none up to {top:.4g} rpm, the top of the analysis: the margin is at least this")
-        fitted = self.rotor.lag_damper
-        row("lag damper fitted B_beta", fitted, "N m s/rad")
+        fitted = self.rotor.equivalent_lag_damper
+        ib = self.rotor.interblade_damper > 0 or self.rotor.interblade2_damper > 0
+        row("lag damper fitted B_beta" + (" (equivalent hub damper of the inter-blade dampers, eq. D2)" if ib
+                                          else ""), fitted, "N m s/rad")
         for name, req in (("least lag damper (exact, over the operating range)", self.min_lag_damper),
                           ("lag damper, report's criterion (Fig. 10)", self.report_criterion),
                           ("lag damper, Deutsch's criterion", self.deutsch_criterion)):

@@ -283,14 +283,22 @@ def compliance_analysis(cfg, rotor_file: str, *, operating=None, rated=None, spe
                            "summary": check.to_dict()["summary"]}
         _stage(bar, "baseline")
 
-        # 3a. one lag damper inoperative (Floquet, as `coleman floquet`)
+        # 3a. one lag damper inoperative (Floquet, as `coleman floquet`): the hub-to-blade damper of blade 0 and,
+        # when fitted, the inter-blade damper between blades 0 and 1 (and 0 and 2)
         bladed = cfg.bladed_rotor()
         speeds = np.linspace(a_lo, a_hi, floquet_points)
-        cases = [0]    # equal blades: every blade gives the same rotor turned by 2 pi k / n
+        failures = []  # equal blades: every blade (pair) gives the same rotor turned by 2 pi k / n
+        if p.lag_damper > 0 or not (p.interblade_damper or p.interblade2_damper):
+            failures.append(("lag_damper", "lag damper of blade 0", bladed.with_blade(0, lag_damper=0.0)))
+        for name, step, what in (("interblade_dampers", 1, "inter-blade"),
+                                 ("interblade2_dampers", 2, "blade-to-second-blade")):
+            if getattr(bladed, name):
+                failures.append((name.removesuffix("s"), f"{what} damper between blades 0 and {step}",
+                                 replace(bladed, **{name: (0.0,) + getattr(bladed, name)[1:]})))
         lag_sweeps, lag_cases = [], []
-        for k in cases:
-            sweep = floquet_sweep(bladed.with_blade(k, lag_damper=0.0), speeds)
-            case = {"blade": k, **_floquet_case(sweep, speeds, w_r)}
+        for damper, label, rotor_k in failures:
+            sweep = floquet_sweep(rotor_k, speeds)
+            case = {"blade": 0, "damper": damper, "label": label, **_floquet_case(sweep, speeds, w_r)}
             case.update(range_margin(case["unstable_ranges"], op_rpm, an_rpm))
             lag_sweeps.append(sweep)
             lag_cases.append(case)
@@ -298,8 +306,9 @@ def compliance_analysis(cfg, rotor_file: str, *, operating=None, rated=None, spe
             "method": "Floquet exponents of the individual-blade equations (monodromy matrix, or the rotating-frame "
                       "eigenproblem on an isotropic pylon), unstable-range ends by Brent's method",
             "equal_blades": True,
-            "note": f"The {p.blades} blades are equal, so the rotor with blade k's damper inoperative is the rotor "
-                    "with blade 0's damper inoperative turned by 2 pi k / n: one case suffices",
+            "note": f"The {p.blades} blades are equal, so the rotor with blade k's damper (or the damper between "
+                    "blades k and k+j) inoperative is the rotor with blade 0's turned by 2 pi k / n: one case "
+                    "per kind of damper suffices",
             "cases": lag_cases}}
         _stage(bar, "lag damper inoperative")
 
@@ -360,7 +369,9 @@ def compliance_analysis(cfg, rotor_file: str, *, operating=None, rated=None, spe
                       "(Brent's method), beside the report's approximate criterion (Fig. 10) and Deutsch's "
                       "product criterion",
             "lag": lag.to_dict(), "pylon": pylon.to_dict(),
-            "fitted": {k: quantity(getattr(p, k), _unit(k)) for k in ("lag_damper", "damping_x", "damping_y")}}
+            "fitted": {**{k: quantity(getattr(p, k), _unit(k)) for k in ("lag_damper", "damping_x", "damping_y")},
+                       # what the least lag damper is compared with: the hub damper equivalent to all (eq. D2)
+                       "equivalent_lag_damper": quantity(p.equivalent_lag_damper, _unit("lag_damper"))}}
         _stage(bar, "least damping")
 
         # 5. uncertainty (as `coleman sweep`)

@@ -67,20 +67,19 @@ def report_figures(rep) -> list[tuple[str, str, object]]:
                  "growth rate (bottom) against rotor speed, constant-coefficient analysis (eq. 31); operating range "
                  "green, growing ranges red.", fig))
 
-    fig = Figure(figsize=(8, 6.5), layout="constrained")
-    axes = fig.subplots(2, 1, sharex=True)
-    sweep = rep.lag_sweeps[0]
-    case = d["single_failure"]["lag_damper_inoperative"]["cases"][0]
-    sweep.plot(axes, speed_scale=1 / RAD_S_PER_RPM, speed_label="rotor speed [rpm]",
-               frequency_label=r"frequency Im $\lambda / 2\pi$ [cycles/min]",
-               growth_label=r"growth rate Re $\lambda$ [1/s]")
-    for i, ax in enumerate(axes):
-        _operating(ax, lo, hi, i == 0)
-    axes[0].legend(loc="upper left", fontsize=8)
-    axes[1].set_title(f"lag damper of blade {case['blade']} inoperative: {_margin_text(case)}", fontsize=9)
-    figs.append(("lag_damper_inoperative", f"One lag damper inoperative (blade {case['blade']}): Floquet exponents "
-                 "of the individual-blade equations against rotor speed; unstable ranges shaded red, operating "
-                 "range green.", fig))
+    for k, (sweep, case) in enumerate(zip(rep.lag_sweeps, d["single_failure"]["lag_damper_inoperative"]["cases"])):
+        fig = Figure(figsize=(8, 6.5), layout="constrained")
+        axes = fig.subplots(2, 1, sharex=True)
+        sweep.plot(axes, speed_scale=1 / RAD_S_PER_RPM, speed_label="rotor speed [rpm]",
+                   frequency_label=r"frequency Im $\lambda / 2\pi$ [cycles/min]",
+                   growth_label=r"growth rate Re $\lambda$ [1/s]")
+        for i, ax in enumerate(axes):
+            _operating(ax, lo, hi, i == 0)
+        axes[0].legend(loc="upper left", fontsize=8)
+        axes[1].set_title(f"{case['label']} inoperative: {_margin_text(case)}", fontsize=9)
+        figs.append(("lag_damper_inoperative" + (f"_{k + 1}" if k else ""),
+                     f"One lag damper inoperative ({case['label']}): Floquet exponents of the individual-blade "
+                     "equations against rotor speed; unstable ranges shaded red, operating range green.", fig))
 
     fig = Figure(figsize=(8, 4.2), layout="constrained")
     ax = fig.subplots()

@@ -146,10 +146,10 @@ def render_html(data: dict, figures: list[tuple[str, str, bytes]], timestamp: st
     out.append(_method(li["method"]))
     out.append(f"<p>{_e(li['note'])}.</p>")
     for c in li["cases"]:
-        out.append(f"<p>Blade {c['blade']}'s damper inoperative, {c['points']} speeds "
+        out.append(f"<p>{_e(c['label'][0].upper() + c['label'][1:])} inoperative, {c['points']} speeds "
                    f"({_e(', '.join(c['method']))}); margin {_e(margin_text(c['margin']))}:</p>")
         out.append(_ranges(c["unstable_ranges"]))
-    out.append(figs.get("lag_damper_inoperative", ""))
+    out += [f for name, f in figs.items() if name.startswith("lag_damper_inoperative")]
     lg = sf["landing_gear_damper_inoperative"]
     out.append("<h3>One landing-gear damper inoperative</h3>")
     out.append(_method(lg["method"]))
@@ -178,7 +178,7 @@ def render_html(data: dict, figures: list[tuple[str, str, bytes]], timestamp: st
     out.append("<h2>4. Least damping required</h2>")
     out.append(_method(ld["method"]))
     rows = []
-    for free, key in (("lag", "lag_damper"), ("pylon", "damping_x")):
+    for free, key in (("lag", "equivalent_lag_damper"), ("pylon", "damping_x")):
         q = ld[free]
         phys = ", ".join(f"{k} {with_unit(v)}" for k, v in (q["physical"] or {}).items()) or "n/a"
         rows.append([free, sig(q["value"]), phys, sig(q["report_criterion"]), sig(q["deutsch_criterion"])

@@ -67,7 +67,7 @@ def report_lines(data: dict) -> list[str]:
     lines += _ranges(data["stability"]["unstable_ranges"])
     lines += ["", "3. Single failures"]
     for c in data["single_failure"]["lag_damper_inoperative"]["cases"]:
-        lines.append(f"  lag damper of blade {c['blade']} inoperative (Floquet):")
+        lines.append(f"  {c['label']} inoperative (Floquet):")
         lines += _ranges(c["unstable_ranges"])
     lines.append("    " + data["single_failure"]["lag_damper_inoperative"]["note"])
     for c in data["single_failure"]["landing_gear_damper_inoperative"]["cases"]:

@@ -62,7 +62,7 @@ def verdict_rows(data: dict) -> list[dict]:
     sf = data["single_failure"]
     for c in sf["lag_damper_inoperative"]["cases"]:
         rows.append(_speed_row("single failure does not cause ground resonance",
-                               f"lag damper of blade {c['blade']} inoperative", "Floquet", c))
+                               f"{c['label']} inoperative", "Floquet", c))
     for c in sf["landing_gear_damper_inoperative"]["cases"]:
         rows.append(_speed_row("single failure does not cause ground resonance",
                                f"landing-gear damper {c['damper']} inoperative", cc, c))
@@ -76,7 +76,7 @@ def verdict_rows(data: dict) -> list[dict]:
     fitted = ld["fitted"]
     for free, key, label in (("lag", "lag_damper", "lag damper"), ("pylon", "damping_x", "landing-gear damping")):
         need = ld[free]["physical"][key]["value"] if ld[free]["physical"] else None
-        have = fitted[key]["value"] if fitted[key] else 0.0
+        have = fitted["equivalent_lag_damper" if free == "lag" else key]["value"] if fitted[key] else 0.0
         if need is None:
             rows.append(_row(f"fitted {label} at least the least required", "all dampers working",
                              "Brent's method", None, False, "no damping up to the search limit stabilises the rotor"))
@@ -129,11 +129,13 @@ def verification(rep, bladed, op_grid) -> list[dict]:
     lo, hi = (w / w_r for w in check.operating_range)
     inside = np.flatnonzero((om >= max(lo, op_grid[0] / w_r)) & (om <= hi))
     i = inside[int(np.argmax(np.max(-res.whirl.roots.imag[inside], axis=1)))] if inside.size else 0
-    cc = float(np.max(-res.whirl.roots.imag[i])) * w_r
+    # eq. 31 holds the whirling lag modes; the others (collective, ...) are decoupled lag oscillators
+    cc = max(float(np.max(-res.whirl.roots.imag[i])) * w_r, check.rotor.decoupled_lag_growth(float(om[i]) * w_r))
     fl = floquet_exponents(bladed, float(om[i]) * w_r).max_growth
     tol = 1e-6 * w_r
-    out.append({"check": "Floquet (individual-blade equations) against the constant-coefficient determinant on the "
-                         f"equal-blade rotor, largest growth rate at {om[i] * w_r / (2 * math.pi / 60):.2f} rpm",
+    out.append({"check": "Floquet (individual-blade equations) against the constant-coefficient determinant "
+                         "(with the decoupled lag modes) on the equal-blade rotor, largest growth rate at "
+                         f"{om[i] * w_r / (2 * math.pi / 60):.2f} rpm",
                 "values": {"floquet_per_s": fl, "constant_coefficient_per_s": cc},
                 "difference": abs(fl - cc), "tolerance": tol, "pass": abs(fl - cc) <= tol})
     sweep = rep.lag_sweeps[0]

@@ -19,8 +19,8 @@ import numpy as np
 from .._generated import blades as gen
 from ..errors import ParameterError
 
-__all__ = ["INTERBLADE_STEPS", "MIN_BLADES", "cyclic_factor", "equivalent_lag_damper", "check_interblade",
-           "rotational_coefficient"]
+__all__ = ["INTERBLADE_STEPS", "MIN_BLADES", "cyclic_factor", "equivalent_lag_damper", "harmonic_damping",
+           "check_interblade", "rotational_coefficient"]
 
 #: Rotor field of each inter-blade damper and the blade step ``j`` it spans.
 INTERBLADE_STEPS = {"interblade_damper": 1, "interblade2_damper": 2}
@@ -58,6 +58,28 @@ def equivalent_lag_damper(f, blades: int):
         c = f.get(name)
         if c is not None and blades >= MIN_BLADES[step]:
             out = out + cyclic_factor(blades, step) * c
+    return out
+
+
+def harmonic_damping(f, blades: int, harmonic: int) -> float:
+    """Damping of the blade harmonic ``m`` (lag shape ``e^{i m 2 pi k / n}``) by all the lag dampers [N m s/rad].
+
+    ``B_beta + 4 sin^2(pi m / n) C_1 + 4 sin^2(2 pi m / n) C_2``: the eigenvalue
+    of the circulant lag damping matrix of eq. D1 on that harmonic (``m = 1``
+    gives eq. D2, ``m = 0`` the collective mode's ``B_beta``).
+
+    Parameters
+    ----------
+    f : mapping
+        ``lag_damper``, ``interblade_damper``, ``interblade2_damper`` [N m s/rad].
+    blades, harmonic : int
+        ``n`` and ``m``.
+    """
+    out = f["lag_damper"]
+    for name, step in INTERBLADE_STEPS.items():
+        c = f.get(name)
+        if c and blades >= MIN_BLADES[step]:
+            out += cyclic_factor(blades, step * harmonic) * c
     return out
 
 

@@ -47,7 +47,7 @@ from dataclasses import dataclass, fields
 
 from ..errors import ParameterError
 from .nondimensional import MAX_W_R, Rotor
-from .lag_dampers import INTERBLADE_STEPS, check_interblade, equivalent_lag_damper
+from .lag_dampers import INTERBLADE_STEPS, check_interblade, equivalent_lag_damper, harmonic_damping
 from .pylon import PylonRest, PylonX
 from .reduction import reduce
 
@@ -236,6 +236,31 @@ class PhysicalRotor(_InterbladeDampers, PylonRest, _BladeRest, PylonX, _Blades):
         inter-blade dampers.
         """
         return equivalent_lag_damper(self._fields(), self.blades)
+
+    def decoupled_lag_growth(self, omega: float) -> float:
+        """Largest growth rate [1/s] of the lag modes that do not move the hub, at rotor speed ``omega`` [rad/s].
+
+        For ``n >= 3`` equal blades the lag harmonics ``m != +-1`` (the
+        collective mode, and the others) leave the hub at rest and are
+        decoupled lag oscillators ``I s^2 + d_m s + K_beta + m_b a b omega^2 = 0``
+        in the rotating frame, ``d_m`` the damping of
+        :func:`~coleman.rotor.lag_dampers.harmonic_damping`; eq. 31 holds only
+        the ``m = 1`` harmonic.  ``-inf`` for ``n < 3``.
+
+        Parameters
+        ----------
+        omega : float
+            Rotor speed [rad/s].
+        """
+        n, f = self.blades, self._fields()
+        stiff = self.lag_spring + self.blade_mass * self.hinge_offset * self.blade_cg_offset * omega * omega
+        out = -math.inf
+        for m in {*range(n)} - {1, n - 1} if n >= 3 else ():
+            d = harmonic_damping(f, n, m) / self.inertia
+            k = stiff / self.inertia
+            disc = 0.25 * d * d - k
+            out = max(out, -0.5 * d + (math.sqrt(disc) if disc > 0 else 0.0))
+        return out
 
     @property
     def blade_mass_total(self) -> float:

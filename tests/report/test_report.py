@@ -11,6 +11,7 @@ deterministic, and bad input gives one line and exit status 2.
 from __future__ import annotations
 
 import base64
+import math
 import json
 import re
 import subprocess
@@ -85,7 +86,7 @@ def test_lag_damper_inoperative_equals_coleman_floquet(report, capsys):
     fl = _json(_main(["floquet", "--example", "one_damper_inoperative", "--points", str(FLOQUET_POINTS), "--json"],
                      capsys))
     li = report["single_failure"]["lag_damper_inoperative"]
-    assert li["equal_blades"] and "one case suffices" in li["note"]
+    assert li["equal_blades"] and "one case per kind of damper suffices" in li["note"]
     (case,) = li["cases"]
     assert case["blade"] == 0
     for key in ("speed_range", "points", "stable", "unstable_ranges", "least_stable"):
@@ -221,3 +222,25 @@ def test_bad_input_one_line_exit_2(argv, match, tmp_path, capsys):
     assert len(lines) == 1 and lines[0].startswith("coleman report: error: "), proc.stderr
     assert re.search(match, lines[0]), lines[0]
     assert not list(tmp_path.iterdir())   # nothing written
+
+
+def test_interblade_damper_inoperative_equals_coleman_floquet(tmp_path, capsys):
+    """A rotor with inter-blade dampers: the failure of the damper between blades 0 and 1 is a case of its own,
+    equal to ``coleman floquet`` on coleman/examples/interblade_5blade_one_inoperative.toml."""
+    rep = _json(_main(["report", "--example", "interblade_5blade", *OPERATING, "--floquet-points",
+                       str(FLOQUET_POINTS), "--format", "html", "--no-progress", "--out", str(tmp_path), "--json"],
+                      capsys))
+    fl = _json(_main(["floquet", "--example", "interblade_5blade_one_inoperative", "--points", str(FLOQUET_POINTS),
+                      "--rpm-min", "50", "--rpm-max", "450", "--json"], capsys))
+    hub, ib = rep["single_failure"]["lag_damper_inoperative"]["cases"]
+    assert (hub["damper"], ib["damper"]) == ("lag_damper", "interblade_damper")
+    assert ib["label"] == "inter-blade damper between blades 0 and 1"
+    for key in ("speed_range", "points", "stable", "unstable_ranges", "least_stable"):
+        assert ib[key] == fl[key], key
+    assert fl["unstable_ranges"], "the inoperative damper must matter in this example"
+    assert any(v["case"] == "inter-blade damper between blades 0 and 1 inoperative" for v in rep["verdict"])
+    # the least lag damper is compared with the equivalent hub damper of all the lag dampers (eq. D2)
+    fitted = rep["least_damping"]["fitted"]["equivalent_lag_damper"]["value"]
+    assert fitted == pytest.approx(300 + 4 * math.sin(math.pi / 5) ** 2 * 4e4 * 0.3**2 * math.cos(math.pi / 5) ** 2)
+    html = (tmp_path / "report.html").read_text()
+    assert html.count("<img") >= 5 and "Inter-blade damper between blades 0 and 1 inoperative" in html
