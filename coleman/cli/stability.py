@@ -31,6 +31,14 @@ def _stability(args) -> int:
             raise ColemanError(f"--points conflicts with points in {args.rotor_file}")
         points = next((p for p in (cfg.points, args.points) if p is not None), DEFAULT_POINTS)
     d = stability(rotor, omega_max, omega_min=omega_min, points=points).to_dict()
+    if cfg is not None and (cfg.rotor.interblade_damper or cfg.rotor.interblade2_damper):
+        from ..io.text import quantity
+
+        p = cfg.rotor
+        d["lag_dampers"] = {**{k: quantity(getattr(p, k), "N*m*s/rad") for k in
+                               ("lag_damper", "interblade_damper", "interblade2_damper", "equivalent_lag_damper")},
+                            "note": "lambda_beta = equivalent_lag_damper / (I w_r): the hub damper that acts on the "
+                                    "whirling lag modes as all the lag dampers do (docs/theory.md, eq. D2)"}
     print(json.dumps(d, indent=2, allow_nan=False) if args.json else stability_text(d))
     return 0
 

@@ -181,6 +181,10 @@ def stability_text(d: dict, *, compact: bool = False, note: str | None = None) -
         lines.append(f"  w_r = {with_unit(p['w_r'], 'rad/s')} = {with_unit(p['w_r'] / CPM, 'cpm')}")
     lo, hi = d["speed_range"]
     lines.append(f"  speed range: omega = {lo['omega']:g} .. {hi['omega']:g}")
+    if "lag_dampers" in d:
+        ld = d["lag_dampers"]
+        lines.append("  lag dampers: " + ", ".join(f"{k} {with_unit(q)}" for k, q in ld.items() if k != "note"))
+        lines.append(f"    {ld['note']}")
     lines.append("Shaft-critical speeds:")
     lines += ["  " + speed_text(r) for r in d["shaft_critical"]] or ["  none"]
     lines.append("Point E (w_f = 0):")

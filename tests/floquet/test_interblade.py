@@ -102,7 +102,7 @@ def test_floquet_model_reproduces_the_constant_coefficient_growth(n, c2, speed):
     g_det = float(growth_rate(CharacteristicPolynomial(rotor), np.array([speed]))[0]) * rotor.w_r
     g_det = max(g_det, decoupled_lag_growth(n, C1, c2, omega))
     g_flq = floquet_exponents(BladedRotor.from_physical(ib), omega).max_growth
-    assert g_flq == pytest.approx(g_det, abs=2e-6 * rotor.w_r)
+    assert g_flq == pytest.approx(g_det, abs=1e-9 * rotor.w_r)
 
 
 @pytest.mark.slow
@@ -123,7 +123,7 @@ def test_independent_reference_model_agrees(n, c2, inoperative):
     for speed in (0.8, 1.15):
         g_ref = ref.max_growth(other, speed * wr)
         g_pkg = floquet_exponents(model, speed * wr).max_growth
-        assert g_pkg == pytest.approx(g_ref, abs=2e-6 * wr), (speed, g_pkg, g_ref)
+        assert g_pkg == pytest.approx(g_ref, abs=1e-9 * wr), (speed, g_pkg, g_ref)
 
 
 def test_one_inoperative_damper_differs_from_all_working():
