@@ -40,6 +40,9 @@ EXPECTED = {
                                     "| 136.8 | 136 |", "| 196.6 | 196 |", "| 340.9 | 342 |"],
     "02_interactive_explorer.ipynb": ["shaft-critical: omega = 0.8826 (omega^2 = 0.7790), 136.8 rpm",
                                       "worked example: update"],
+    "05_rotorcraft_configurations.ipynb": ["damper 0-1 inoperative   [(195.75, 214.63)]",
+                                           "spread over four (eq. D2) stable",
+                                           "| 200.0 | -0.344875917 | -0.344875917 |"],
 }
 
 MISSING = [m for m in ("nbformat", "nbclient", "ipykernel") if importlib.util.find_spec(m) is None]

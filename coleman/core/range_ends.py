@@ -167,12 +167,19 @@ def refine_boundary(poly: CharacteristicPolynomial, om_stable: float, om_unstabl
     sol = _double_root(poly, w_u.real, om_unstable)
     if sol is not None and inside(sol[1]):
         return Boundary(float(sol[1]), float(sol[0]), "double-root")
-    # Start Newton closer: bisect the flag first, then polish.
+    # Start Newton closer: bisect the flag first, then polish.  Newton's basin at a nearly degenerate
+    # end can be narrow and miss the bisected end by rounding, so it also starts from the worst root a
+    # little way into the unstable side (1e-6 .. 1e-4 relative); a solution counts only within 1e-6 of
+    # the bisected end.
     om_b = _bisect(poly, lo, hi)
     w_b = worst_root(poly, om_b if _is_unstable(poly, om_b) else om_b + h * 1e-9)
-    sol = _double_root(poly, w_b.real, om_b)
-    if sol is not None and abs(sol[1] - om_b) <= 1e-6 * max(1.0, om_b):
-        return Boundary(float(sol[1]), float(sol[0]), "double-root")
+    into = 1.0 if om_unstable > om_stable else -1.0
+    starts = [(w_b.real, om_b)] + [(worst_root(poly, o).real, o) for o in
+                                   (om_b + into * d * max(1.0, om_b) for d in (1e-6, 1e-5, 1e-4)) if lo <= o <= hi]
+    for w0, o0 in starts:
+        sol = _double_root(poly, w0, o0)
+        if sol is not None and abs(sol[1] - om_b) <= 1e-6 * max(1.0, om_b):
+            return Boundary(float(sol[1]), float(sol[0]), "double-root")
     return Boundary(float(om_b), float(w_b.real), "bisection")
 
 

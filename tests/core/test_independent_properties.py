@@ -161,8 +161,10 @@ def test_nearly_degenerate_double_root_end_to_rounding():
     This end used to be bisected, 3.8e-9 early (the reference still grows at 1.8e-6 1e-9 past it): Newton
     did not converge from the bisected end.  Since the sub-grid search examines each mirror-image pair of
     roots once (issue 13) the bracket is another and Newton converges; Newton's basin at such ends is still
-    narrow (it converges from 1e-6 and 1e-4 inside, not from 3e-7 or 3e-6), so other nearly degenerate
-    ends may still be bisected (``Boundary.method == "bisection"``, placed by the verdict's tolerance).
+    narrow (it converges from 1e-6 and 1e-4 inside, not from 3e-7 or 3e-6), and with numpy 2.4.6 the
+    bisected end fell outside it again; so ``refine_boundary`` also starts Newton 1e-6, 1e-5 and 1e-4
+    inside the unstable side.  Other nearly degenerate ends may still be bisected
+    (``Boundary.method == "bisection"``, placed by the verdict's tolerance).
     """
     rotor = Rotor(A1=0.0, A2=0.0, A3=1e-8, s=0.0, mu=1.5)
     end = cm.stability(rotor, omega_max=OMEGA_MAX).unstable_ranges[0].end

@@ -212,3 +212,16 @@ def test_simulation_with_finite_lag_angles_carries_the_dampers():
                         model.stiffness_y, model.damping_x, model.damping_y, model.shaft_damping)
     other = simulate(plain, omega, 20 * 2 * math.pi / omega, initial=start, linear=False)
     assert np.abs(other.q[:, 2:] - non.q[:, 2:]).max() > 0.1 * scale
+
+
+def test_vectorised_reduction_of_the_uncertainty_sweeps_takes_the_dampers():
+    """coleman.uncertainty varies any rotor-file key: the array reduction gives what to_rotor gives."""
+    from coleman.uncertainty.spec import nondimensional
+
+    ib, _ = rotors(5, C1, C2)
+    values = np.array([[0.0, 0.0], [C1, 0.0], [2 * C1, 3 * C2]])
+    params, _ = nondimensional(ib, ["interblade_damper", "interblade2_damper"], values)
+    for row, lb in zip(values, params["lambda_beta"]):
+        one = PhysicalRotor(blades=5, **BASE, interblade_damper=row[0], interblade2_damper=row[1]).to_rotor()
+        assert lb == pytest.approx(one.lambda_beta, rel=1e-15)
+    assert params["lambda_beta"][0] < params["lambda_beta"][1] < params["lambda_beta"][2]
