@@ -23,6 +23,7 @@ from hypothesis import strategies as st
 
 import coleman as cm
 from coleman import CharacteristicPolynomial, Rotor
+from coleman.core.verdict import root_tolerances
 from coleman.design.queries import min_damping
 from coleman.models import worked_example
 from reference import floquet_model as fm
@@ -87,6 +88,9 @@ EXPLICIT: list[tuple[dict, float, float]] = [
     (dict(A1=0.0, A2=0.875, A3=1e-8, lambda_y=0.1, lambda_beta=1e-5, blades=3), 0.0, -1e-4),
     # undamped, A3 = 1e-8: 1e-10 inside a range start the growth is only 5.7e-10
     (dict(A1=0.0, A2=0.0, A3=1e-8, s=0.0, mu=1.392640569151761), 0.0, 1e-10),
+    # damped, a nearly double root: 1e-6 past a range start placed at the tolerance band's edge the
+    # reference decays at -3.3e-9, inside the least-damped root's tolerance of 5.5e-9 ("not stable")
+    (dict(A1=6.103515625e-05, A2=0.0, A3=1e-08, s=1.0, mu=0.875, lambda_beta=10.0 ** -2.5, blades=3), 0.0, 1e-6),
 ]
 
 
@@ -139,9 +143,13 @@ def test_verdict_near_range_ends_matches_reference_random(rotor, which, offset):
     g = _cyclic_growth(rotor, omega)
     note(f"omega {omega!r}, reported unstable {inside} (marginal {marginal}), reference growth {g!r}")
     if rotor.damped:
+        # the verdict promises "stable" only below minus the least-damped root's own tolerance, which near
+        # a nearly double root exceeds 1e-9 (5.5e-9 for A3 = 1e-8, lambda_beta = 10^-2.5, mu = 0.875)
+        roots, tol = root_tolerances(CharacteristicPolynomial(rotor), np.array([omega]))
+        band = max(1e-9, float(tol[0][np.argmax(-roots.imag[0])]))
         if g > 1e-9:
             assert inside
-        elif g < -1e-9:
+        elif g < -band:
             assert not inside or marginal  # a marginal range may hold decay within its per-root tolerance
     elif g > 1e-6:
         assert inside
