@@ -69,6 +69,8 @@ def _registrar(module: str):
             from .floquet import add_floquet_parsers as add
         case "report":
             from .report import add_report_parser as add
+        case "shaft":
+            from .shaft import add_shaft_parser as add
     return add
 
 

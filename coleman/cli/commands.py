@@ -22,6 +22,7 @@ COMMANDS = (
     ("floquet", "floquet"),
     ("simulate", "floquet"),
     ("report", "report"),
+    ("shaft", "shaft"),
 )
 
 #: The one-line help of each command, as ``coleman --help`` lists it.
@@ -34,4 +35,5 @@ HELP = {
     "floquet": "Floquet growth rates of a rotor without polar symmetry",
     "simulate": "time-domain response of the individual-blade equations",
     "report": "ground-resonance compliance report (HTML, JSON, PDF) of one rotor",
+    "shaft": "critical speeds of a flexible shaft on bearings (Prohl's transfer matrices)",
 }

@@ -81,6 +81,8 @@ DIMENSIONS: dict[str, tuple[str, str]] = {
     "lag_damping": ("N*m*s/rad", "a torsional (lag) damping [N m s/rad]"),
     "angular_speed": ("rad/s", "an angular speed [rad/s, rpm, cpm or Hz]"),
     "inertia": ("kg*m^2", "a moment of inertia [kg m^2]"),
+    "pressure": ("Pa", "an elastic modulus [Pa]"),
+    "density": ("kg/m^3", "a density [kg/m^3]"),
 }
 
 # Definitions added to (or replacing those of) the private registry.

@@ -1,0 +1,198 @@
+'''Shaft files: TOML in, a validated :class:`~coleman.shaft.model.Shaft` out (docs/shafts.md).
+
+Read with :mod:`tomllib` only; values with units through
+:func:`coleman.io.units.parse_quantity` (a plain number is SI)::
+
+    name = "compressor rotor"
+    youngs_modulus = "211 GPa"         # default of every section (default 211 GPa)
+    density = "7850 kg/m^3"            # default of every section (default 7850 kg/m^3)
+    range = ["0 rpm", "30000 rpm"]     # speeds to search (required by the commands)
+
+    [[section]]                        # section i joins stations i and i + 1, in file order
+    length = "0.1 m"
+    outer_diameter = "60 mm"
+    inner_diameter = "0 mm"            # optional, default 0 (solid)
+    repeat = 4                         # optional: this section 4 times in a row (stations in between)
+
+    [[disc]]
+    station = 3
+    mass = "25 kg"
+    polar_inertia = "0.4 kg*m^2"       # optional, default 0
+    diametral_inertia = "0.22 kg*m^2"  # optional, default 0
+
+    [[bearing]]
+    station = 0
+    kxx = "50 MN/m"                    # kyy defaults to kxx; kxy, kyx default 0
+    # rigid = true                     # a pinned support instead (no stiffness keys)
+
+Unknown keys get a "did you mean" hint; a value of the wrong dimension, a
+negative value or a station that does not exist raises
+:class:`~coleman.errors.ParameterError` naming the table and key.
+'''
+
+from __future__ import annotations
+
+import difflib
+import os
+import tomllib
+from pathlib import Path
+
+from ..errors import ConfigError, ParameterError
+from ..shaft.model import Bearing, Disc, Section, Shaft
+from .files import read_text_file
+from .rotor_file import parse_range
+from .units import parse_quantity
+
+__all__ = ["ShaftConfig", "load_shaft", "loads_shaft", "SHAFT_KEYS"]
+
+#: Keys of each table, with their dimension (``None``: not a quantity).
+SHAFT_KEYS: dict[str, dict[str, str | None]] = {
+    "": {"name": None, "youngs_modulus": "pressure", "density": "density", "range": None,
+         "section": None, "disc": None, "bearing": None},
+    "section": {"length": "length", "outer_diameter": "length", "inner_diameter": "length",
+                "youngs_modulus": "pressure", "density": "density", "repeat": None},
+    "disc": {"station": None, "mass": "mass", "polar_inertia": "inertia", "diametral_inertia": "inertia"},
+    "bearing": {"station": None, "kxx": "stiffness", "kyy": "stiffness", "kxy": "stiffness", "kyx": "stiffness",
+                "cxx": "damping", "cyy": "damping", "cxy": "damping", "cyx": "damping", "rigid": None},
+}
+_MAX_REPEAT = 10_000
+
+
+class ShaftConfig:
+    """A loaded shaft file: :attr:`shaft` and the speed range (rad/s) to search, or ``None``."""
+
+    def __init__(self, shaft: Shaft, speed_range: tuple[float, float] | None):
+        self.shaft = shaft
+        self.speed_range = speed_range
+
+
+def _check_keys(table: dict, kind: str, where: str, source: str) -> None:
+    allowed = SHAFT_KEYS[kind]
+    for k in table:
+        if k not in allowed:
+            close = difflib.get_close_matches(k, allowed, n=1, cutoff=0.6)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            raise ConfigError(f"{source}: {where}: unknown key {k!r}{hint}; allowed: {', '.join(allowed)}")
+
+
+def _tables(doc: dict, kind: str, source: str) -> list[dict]:
+    t = doc.get(kind, [])
+    if not isinstance(t, list) or not all(isinstance(x, dict) for x in t):
+        raise ParameterError(kind, t, f"must be [[{kind}]] tables")
+    for i, x in enumerate(t):
+        _check_keys(x, kind, f"[[{kind}]] #{i + 1}", source)
+    return t
+
+
+def _int(name: str, value, lo: int = 0, hi: int | None = None) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or value < lo or (hi is not None and value > hi):
+        raise ParameterError(name, value, f"must be an integer >= {lo}" + (f" and <= {hi}" if hi is not None else ""))
+    return value
+
+
+def _q(name: str, table: dict, key: str, kind: str, default=None):
+    if key not in table:
+        if default is None:
+            raise ParameterError(name, None, "is required")
+        return default
+    return parse_quantity(name, table[key], SHAFT_KEYS[kind][key])
+
+
+def _from_document(doc: dict, source: str) -> ShaftConfig:
+    if not doc:
+        raise ConfigError(f"{source}: no shaft (the file is empty)")
+    _check_keys(doc, "", "top level", source)
+    sections_t = _tables(doc, "section", source)
+    if not sections_t:
+        raise ConfigError(f"{source}: missing [[section]] tables (a shaft needs at least one section)")
+    E = _q("youngs_modulus", doc, "youngs_modulus", "", 2.11e11)
+    rho = _q("density", doc, "density", "", 7850.0)
+    sections = []
+    for i, t in enumerate(sections_t):
+        w = f"section[{i}]"
+        try:
+            sec = Section(_q(f"{w}.length", t, "length", "section"), _q(f"{w}.outer_diameter", t, "outer_diameter",
+                                                                        "section"),
+                          _q(f"{w}.inner_diameter", t, "inner_diameter", "section", 0.0),
+                          _q(f"{w}.youngs_modulus", t, "youngs_modulus", "section", E),
+                          _q(f"{w}.density", t, "density", "section", rho))
+        except ParameterError as err:
+            raise ParameterError(err.name if err.name.startswith("section[") else f"{w}.{err.name}", err.value,
+                                 err.reason) from None
+        sections += [sec] * _int(f"{w}.repeat", t.get("repeat", 1), 1, _MAX_REPEAT)
+    last = len(sections)
+    discs = []
+    for i, t in enumerate(_tables(doc, "disc", source)):
+        w = f"disc[{i}]"
+        st = _int(f"{w}.station", t.get("station"), 0, last)
+        try:
+            discs.append(Disc(st, _q(f"{w}.mass", t, "mass", "disc"),
+                              _q(f"{w}.polar_inertia", t, "polar_inertia", "disc", 0.0),
+                              _q(f"{w}.diametral_inertia", t, "diametral_inertia", "disc", 0.0)))
+        except ParameterError as err:
+            raise ParameterError(err.name if err.name.startswith("disc[") else f"{w}.{err.name}", err.value,
+                                 err.reason) from None
+    bearings = []
+    for i, t in enumerate(_tables(doc, "bearing", source)):
+        w = f"bearing[{i}]"
+        st = _int(f"{w}.station", t.get("station"), 0, last)
+        rigid = t.get("rigid", False)
+        if not isinstance(rigid, bool):
+            raise ParameterError(f"{w}.rigid", rigid, "must be true or false")
+        given = [k for k in t if k not in ("station", "rigid")]
+        if rigid and given:
+            raise ParameterError(f"{w}.{given[0]}", t[given[0]], "a rigid bearing takes no stiffness or damping")
+        if not rigid and "kxx" not in t:
+            raise ParameterError(f"{w}.kxx", None, "is required (or rigid = true)")
+        kw = {k: parse_quantity(f"{w}.{k}", t[k], SHAFT_KEYS["bearing"][k]) for k in given}
+        try:
+            bearings.append(Bearing(st, rigid=rigid, **kw))
+        except ParameterError as err:
+            raise ParameterError(f"{w}.{err.name}", err.value, err.reason) from None
+    name = doc.get("name")
+    if name is not None and not isinstance(name, str):
+        raise ParameterError("name", name, "must be a string")
+    try:
+        shaft = Shaft(tuple(sections), tuple(discs), tuple(bearings), name=name)
+    except ParameterError as err:
+        raise ParameterError(err.name, err.value, f"{err.reason} [{source}]") from None
+    rng = parse_range(doc["range"], source) if "range" in doc else None
+    return ShaftConfig(shaft, rng)
+
+
+def loads_shaft(text: str, *, source: str = "<string>") -> ShaftConfig:
+    """Parse shaft-file text (layout in the module docstring).
+
+    Parameters
+    ----------
+    text : str
+        TOML text.
+    source : str
+        Names the file in error messages.
+
+    Returns
+    -------
+    ShaftConfig
+    """
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise ConfigError(f"{source}: invalid TOML: {err}") from None
+    except RecursionError:
+        raise ConfigError(f"{source}: invalid TOML: nested too deeply") from None
+    return _from_document(doc, source)
+
+
+def load_shaft(path: str | os.PathLike) -> ShaftConfig:
+    """Read and validate a shaft file (layout in the module docstring).
+
+    Parameters
+    ----------
+    path : str or PathLike
+
+    Returns
+    -------
+    ShaftConfig
+    """
+    p = Path(path)
+    return loads_shaft(read_text_file(p, "shaft file"), source=str(p))

@@ -1,0 +1,12 @@
+"""Flexible shafts on bearings: critical speeds by transfer matrices (docs/shafts.md).
+
+The rotor-bearing system of the shafting chapter (Prohl's undamped method):
+:mod:`coleman.shaft.model` (sections, discs, bearings), :mod:`coleman.shaft.lumped` (the same lumped
+model as matrices, with the exact count of natural frequencies below a trial frequency) and
+:mod:`coleman.shaft.prohl` (transfer matrices and the critical speeds).
+"""
+
+from .model import Bearing, Disc, Section, Shaft
+from .prohl import CriticalSpeeds, critical_speeds
+
+__all__ = ["Section", "Disc", "Bearing", "Shaft", "CriticalSpeeds", "critical_speeds"]

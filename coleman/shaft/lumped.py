@@ -1,0 +1,132 @@
+"""The lumped shaft as matrices: stiffness ``K`` and effective mass ``M`` of one plane (docs/shafts.md).
+
+A massless Euler-Bernoulli section's stiffness matrix on ``(y_i, theta_i,
+y_j, theta_j)`` is exact (the cubic Hermite one), so this model and Prohl's
+transfer matrices (:mod:`coleman.shaft.prohl`) describe the same system: its
+eigenvalues are the transfer-matrix roots, and Sylvester's law of inertia
+counts them below any trial frequency (the Wittrick-Williams idea), so that no
+root is missed between grid points.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg as sla
+
+from ..errors import ParameterError
+from .model import Shaft
+
+__all__ = ["PLANES", "WHIRLS", "plane_matrices", "count_below", "dense_frequencies"]
+
+PLANES = ("x", "y")
+#: Synchronous whirl direction and the sign of the polar inertia in the effective diametral inertia.
+WHIRLS = {"forward": -1.0, "backward": 1.0}
+
+
+def _check(plane: str, whirl: str) -> None:
+    if plane not in PLANES:
+        raise ParameterError("plane", plane, f"must be one of {', '.join(PLANES)}")
+    if whirl not in WHIRLS:
+        raise ParameterError("whirl", whirl, f"must be one of {', '.join(WHIRLS)}")
+
+
+def plane_matrices(shaft: Shaft, plane: str = "x", whirl: str = "forward", ratio: float = 1.0):
+    """``K`` and ``M`` of one plane, on ``(y_0, theta_0, y_1, ...)`` with pinned deflections removed.
+
+    Parameters
+    ----------
+    shaft : Shaft
+    plane : {"x", "y"}
+        Which direct bearing stiffness (``kxx`` or ``kyy``) acts.
+    whirl : {"forward", "backward"}
+        The disc's effective diametral inertia is ``I_d - I_p ratio`` (forward) or
+        ``I_d + I_p ratio`` (backward) (docs/shafts.md, eq. S4).
+    ratio : float
+        Spin over whirl speed (1 for critical speeds, synchronous whirl).
+
+    Returns
+    -------
+    K, M : ndarray
+        Symmetric; ``M`` is diagonal (station masses and effective inertias).
+    keep : ndarray of int
+        The kept degrees of freedom of the full ``2 (N + 1)`` list.
+    """
+    _check(plane, whirl)
+    n = shaft.stations
+    K = np.zeros((2 * n, 2 * n))
+    for i, s in enumerate(shaft.sections):
+        l, ei = s.length, s.bending_stiffness
+        k = ei / l**3 * np.array([[12, 6 * l, -12, 6 * l], [6 * l, 4 * l * l, -6 * l, 2 * l * l],
+                                  [-12, -6 * l, 12, -6 * l], [6 * l, 2 * l * l, -6 * l, 4 * l * l]])
+        K[2 * i:2 * i + 4, 2 * i:2 * i + 4] += k
+    pinned = []
+    for b in shaft.bearings:
+        if b.rigid:
+            pinned.append(2 * b.station)
+        else:
+            K[2 * b.station, 2 * b.station] += b.kxx if plane == "x" else b.kyy
+    ip, idm = shaft.station_inertias()
+    sign = WHIRLS[whirl]
+    m = np.zeros(2 * n)
+    m[0::2] = shaft.station_masses()
+    m[1::2] = np.asarray(idm) + sign * ratio * np.asarray(ip)
+    keep = np.array([d for d in range(2 * n) if d not in pinned])
+    return K[np.ix_(keep, keep)], np.diag(m[keep]), keep
+
+
+def count_below(K: np.ndarray, M: np.ndarray, omega: float) -> int:
+    """Number of natural frequencies below ``omega`` (Sylvester's inertia of ``K - omega^2 M``).
+
+    The inertia is read off the banded ``L D L^T`` factorisation (no pivoting; the matrix of a
+    shaft has bandwidth 3, so the cost grows linearly with the stations), the Sturm count of the
+    Wittrick-Williams algorithm.  Exact for a positive definite ``K`` (a supported shaft) with any
+    symmetric ``M``, and for a positive semidefinite ``K`` with ``M >= 0`` (rigid-body modes count as
+    frequencies 0).  A pivot that vanishes exactly (a frequency at ``omega`` itself) is not counted.
+
+    Parameters
+    ----------
+    K, M : ndarray
+        From :func:`plane_matrices`.
+    omega : float
+        Trial frequency [rad/s], >= 0.
+    """
+    A = K - omega * omega * M
+    n = A.shape[0]
+    p = _bandwidth(A)
+    band = [np.diagonal(A, -k).tolist() for k in range(p + 1)]   # band[k][j] = A[j + k, j]
+    scale = max(map(abs, band[0])) or 1.0
+    lb = [[0.0] * (n - k) for k in range(p + 1)]                 # lb[k][j] = L[j + k, j]
+    d = [0.0] * n
+    negative = 0
+    for j in range(n):
+        dj = band[0][j] - sum(lb[j - k][k] ** 2 * d[k] for k in range(max(0, j - p), j))
+        if dj == 0.0:
+            dj = 1e-300 * scale
+        d[j] = dj
+        negative += dj < 0.0
+        for i in range(j + 1, min(n, j + p + 1)):
+            lb[i - j][j] = (band[i - j][j] - sum(lb[i - k][k] * lb[j - k][k] * d[k]
+                                                 for k in range(max(0, i - p), j))) / dj
+    return int(negative)
+
+
+def _bandwidth(A: np.ndarray) -> int:
+    rows, cols = np.nonzero(A)
+    return int(np.max(np.abs(rows - cols))) if rows.size else 0
+
+
+def dense_frequencies(K: np.ndarray, M: np.ndarray) -> np.ndarray:
+    """Every positive natural frequency of ``K q = omega^2 M q`` [rad/s], ascending, by a dense eigensolver.
+
+    The same lumped model as Prohl's transfer matrices: the independent check in the tests and the
+    peer in ``benchmarks/bench_shaft.py``.
+
+    Parameters
+    ----------
+    K, M : ndarray
+        From :func:`plane_matrices`.
+    """
+    lam = sla.eigvals(K, M)
+    lam = lam[np.isfinite(lam)]
+    lam = lam.real[(np.abs(lam.imag) <= 1e-9 * np.abs(lam)) & (lam.real > 0)]
+    return np.sort(np.sqrt(lam))
