@@ -8,6 +8,8 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..rotor.nondimensional import Rotor
+from ..rotor.airframe import ModalRotor
+from .airframe import ModalPolynomial
 from .critical import point_e_speeds, shaft_critical_speeds
 from .polynomial import CharacteristicPolynomial
 from .ranges import FAST_XTOL, check_tolerance, unstable_ranges_on_grid
@@ -15,7 +17,7 @@ from .results import StabilityResult, UnstableRange, WhirlSpeeds
 from .tracking import _match, track_roots
 from .verdict import growth_tolerance
 
-__all__ = ["stability", "whirl_speeds", "critical_speeds", "unstable_ranges_on_grid", "check_speed_range",
+__all__ = ["stability", "whirl_speeds", "critical_speeds", "characteristic_polynomial", "unstable_ranges_on_grid", "check_speed_range",
            "MAX_POINTS", "MAX_OMEGA"]
 
 MAX_POINTS = 100_000
@@ -53,6 +55,22 @@ def check_speed_range(omega_min: float, omega_max: float, points: int, *, min_po
         raise ParameterError("points", points, f"must be an integer in [{min_points}, {max_points}]")
 
 
+def characteristic_polynomial(rotor: Rotor | ModalRotor) -> CharacteristicPolynomial | ModalPolynomial:
+    """The characteristic polynomial of a rotor: eq. 31 (or eqs. 33, 38) for a :class:`Rotor`,
+    the airframe-mode determinant (docs/airframe_modes.md) for a :class:`~coleman.rotor.airframe.ModalRotor`.
+
+    Parameters
+    ----------
+    rotor : Rotor or ModalRotor
+        The nondimensional rotor.
+
+    Returns
+    -------
+    CharacteristicPolynomial or ModalPolynomial
+    """
+    return ModalPolynomial(rotor) if isinstance(rotor, ModalRotor) else CharacteristicPolynomial(rotor)
+
+
 def _to_fixed(poly: CharacteristicPolynomial, roots: np.ndarray, omega: np.ndarray) -> np.ndarray:
     return roots if poly.frame == "fixed" else roots + omega[:, None]
 
@@ -77,7 +95,7 @@ def whirl_speeds(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0
         Branches in the fixed frame; ``.in_frame("rotating")`` gives eq. 33's ``w_a``.
     """
     check_speed_range(omega_min, omega_max, points)
-    poly = CharacteristicPolynomial(rotor)
+    poly = characteristic_polynomial(rotor)
     om, roots = track_roots(poly, omega_min, omega_max, points=points, extra=extra,
                             max_points=max(20_000, 4 * points))
     return WhirlSpeeds(om, _to_fixed(poly, roots, om), rotor, growth_tolerance(rotor.damped))
@@ -111,7 +129,7 @@ def critical_speeds(rotor: Rotor, omega_max: float, *, omega_min: float = 0.0, p
     """
     check_speed_range(omega_min, omega_max, points)
     check_tolerance(tolerance)
-    poly = CharacteristicPolynomial(rotor)
+    poly = characteristic_polynomial(rotor)
     sc = [w for w in shaft_critical_speeds(poly, omega_max) if w >= omega_min]
     om = np.union1d(np.linspace(omega_min, omega_max, points), [w for w in sc if w > omega_min])
     return sc, unstable_ranges_on_grid(poly, om, tolerance=tolerance)
@@ -138,8 +156,9 @@ def stability(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, p
 
     Parameters
     ----------
-    rotor : Rotor
-        Nondimensional rotor (eq. 25 parameters and damping ratios).
+    rotor : Rotor or ModalRotor
+        Nondimensional rotor (eq. 25 parameters and damping ratios), or
+        blades on an airframe given by modes (docs/airframe_modes.md).
     omega_max, omega_min : float
         Speed range in units of ``w_r``.
     points : int
@@ -178,7 +197,7 @@ def stability(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, p
     """
     check_speed_range(omega_min, omega_max, points)
     check_tolerance(tolerance)
-    poly = CharacteristicPolynomial(rotor)
+    poly = characteristic_polynomial(rotor)
     sc = [w for w in shaft_critical_speeds(poly, omega_max) if w >= omega_min]
     pe = [w for w in point_e_speeds(poly, omega_max) if w >= omega_min]
     most = max(20_000, 4 * points) if tolerance == "exact" else 2 * points + len(sc) + len(pe)

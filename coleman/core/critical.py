@@ -120,6 +120,6 @@ def point_e_speeds(poly: CharacteristicPolynomial, omega_max: float) -> list[flo
     list of float
         Increasing speeds.
     """
-    if poly.rotor.blades < 3 or poly.rotor.s == 0.0:
+    if poly.rotor.blades < 3 or getattr(poly.rotor, "s", None) == 0.0:  # a ModalRotor has no s
         return []
     return real_roots_in(poly.point_e_polynomial(), 0.0, omega_max)

@@ -1,0 +1,325 @@
+"""The characteristic polynomial of equal blades on an airframe given by modes (docs/airframe_modes.md).
+
+Coordinates: the ``N`` modal coordinates ``q_j`` and Coleman's ``zeta_1``,
+``conj(zeta_1)``; the hub moves as ``z_h = x_h + i y_h = sum_j p_j q_j``
+(``p_j`` the unit hub direction of mode ``j``).  With ``q = C e^{i w t}``
+the ``(N + 2)``-square matrix is
+
+    row j:      d_j q_j + 1/2 conj(p_j) [X_+ z_h - A3 w^2 zeta] + 1/2 p_j [X_- conj(z_h) - A3 w^2 conj(zeta)]
+    lag rows:   -w^2 z_h + L_+ zeta,      -w^2 conj(z_h) + L_- conj(zeta)
+
+with ``d_j = mu_j (Omega_j^2 - w^2) + i lambda_j w`` (the mode without the
+blades), ``X_pm = -e w^2 + i lambda_a (w -+ omega)`` (the blades as masses at
+the hub and the shaft damper) and ``L_pm = nu^2 - (w -+ omega)^2 + i
+lambda_beta (w -+ omega)``, the entries of eq. 31.  The blades reach the
+modes only through the two hub coordinates, so the determinant reduces
+exactly (Schur complement on the lag block, then the matrix determinant
+lemma on the rank-two hub coupling, docs/airframe_modes.md) to
+
+    det = l Delta + S (H_+ + H_-) + Sigma R,
+
+    l = L_+ L_-,   H_+ + H_- = l (X_+ + X_-) - A3 w^4 (L_+ + L_-),
+    R = l X_+ X_- - A3 w^4 (X_+ L_+ + X_- L_-) + A3^2 w^8,
+
+where the airframe enters through three polynomials in ``w`` that do not
+depend on the rotor speed: ``Delta = prod_j d_j``, ``S = 1/2 sum_j
+prod_{k != j} d_k`` and ``Sigma = sum_{j<k} sin^2(theta_j - theta_k)
+prod_{l != j,k} d_l`` (``theta_j`` the hub direction).  Every coefficient is
+formed by products and sums of polynomial coefficients, as exactly as the
+generated eq. 31; for two modes along ``x`` and ``y`` it is eq. 31 itself
+up to a constant factor.  The degree is ``2 N + 4``.
+
+:class:`ModalPolynomial` has the interface of
+:class:`~coleman.core.polynomial.CharacteristicPolynomial` that the analysis
+(:func:`coleman.stability`: tracking, exact range ends, sub-grid search,
+shaft-critical speeds and point E) uses.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import cached_property
+
+import numpy as np
+
+from ..rotor.airframe import ModalRotor
+from .critical import real_roots_in
+from .polynomial import batched_roots, deflate, polyder, polyval, structural_zeros
+
+__all__ = ["ModalPolynomial", "polymul"]
+
+
+def polymul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Product of polynomials with coefficients along the last axis (highest first), broadcast over the rest.
+
+    Parameters
+    ----------
+    a, b : ndarray
+        Coefficients, shapes ``(..., p)`` and ``(..., q)``.
+
+    Returns
+    -------
+    ndarray, shape ``(..., p + q - 1)``
+    """
+    a, b = np.asarray(a), np.asarray(b)
+    if a.shape[-1] > b.shape[-1]:
+        a, b = b, a
+    p, q = a.shape[-1], b.shape[-1]
+    shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1]) + (p + q - 1,)
+    out = np.zeros(shape, dtype=np.result_type(a, b))
+    for i in range(p):
+        out[..., i:i + q] += a[..., i:i + 1] * b
+    return out
+
+
+def _add(*polys: np.ndarray) -> np.ndarray:
+    """Sum of polynomials of any degrees (aligned at the constant term)."""
+    d = max(p.shape[-1] for p in polys)
+    shape = np.broadcast_shapes(*(p.shape[:-1] for p in polys)) + (d,)
+    out = np.zeros(shape, dtype=np.result_type(*polys))
+    for p in polys:
+        out[..., d - p.shape[-1]:] += p
+    return out
+
+
+def _shift(p: np.ndarray, k: int) -> np.ndarray:
+    """``p`` times ``w**k``."""
+    return np.concatenate([p, np.zeros(p.shape[:-1] + (k,), dtype=p.dtype)], axis=-1)
+
+
+def _prod(polys: list[np.ndarray]) -> np.ndarray:
+    out = np.ones(1, dtype=complex)
+    for p in polys:
+        out = polymul(out, p)
+    return out
+
+
+_TURN = np.array([1.0, -1j, -1.0, 1j])  # (-i)**k, exact
+
+
+class ModalPolynomial:
+    """The characteristic polynomial (fixed frame, whirl ``w_f``) of one :class:`~coleman.rotor.airframe.ModalRotor`.
+
+    Parameters
+    ----------
+    rotor : ModalRotor
+
+    Notes
+    -----
+    Same interface as :class:`~coleman.core.polynomial.CharacteristicPolynomial`
+    for the analysis (module notes).  The coefficients are projected onto
+    the real form the physics gives them (a real polynomial in ``lambda = i w``;
+    undamped, a real polynomial in ``w`` with only even powers of ``lambda``),
+    which removes rounding only.
+    """
+
+    frame = "fixed"
+    mirrored = False
+
+    def __init__(self, rotor: ModalRotor):
+        if not isinstance(rotor, ModalRotor):
+            raise TypeError("ModalPolynomial needs a ModalRotor")
+        self.rotor = rotor
+        self._cache: dict[tuple[float, bool], np.ndarray] = {}
+
+    # --- the airframe's polynomials (independent of the rotor speed) ------------
+    @staticmethod
+    def _airframe(rotor: ModalRotor, damped: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        d = [np.array([-m.mass, 1j * m.damping if damped else 0.0, m.mass * m.frequency**2], dtype=complex)
+             for m in rotor.modes]
+        th = [m.direction for m in rotor.modes]
+        N = len(d)
+        Delta = _prod(d)
+        S = _add(*[_prod([d[k] for k in range(N) if k != j]) for j in range(N)]) * 0.5
+        terms = [np.sin(th[j] - th[k]) ** 2 * _prod([d[m] for m in range(N) if m not in (j, k)])
+                 for j in range(N) for k in range(j + 1, N)]
+        Sigma = _add(*terms) if terms else np.zeros(1, dtype=complex)
+        return Delta, S, Sigma
+
+    @cached_property
+    def _constants(self):
+        return self._airframe(self.rotor, True)
+
+    @cached_property
+    def _constants_undamped(self):
+        return self._airframe(self.rotor, False)
+
+    # --- the rotor-speed-dependent entries -----------------------------------------
+    def _entries(self, om: np.ndarray):
+        r = self.rotor
+        om = om[..., None]
+        z = np.zeros_like(om)
+        one = np.ones_like(om)
+        lb, la, e = r.lambda_beta, r.lambda_a, r.blade_mass_ratio
+        nu2 = r.A2 + r.A1 * om * om
+        Lp = np.concatenate([-one, 2 * om + 1j * lb, nu2 - om * om - 1j * lb * om], axis=-1)
+        Lm = np.concatenate([-one, -2 * om + 1j * lb, nu2 - om * om + 1j * lb * om], axis=-1)
+        Xp = np.concatenate([-e * one, 1j * la * one + z, -1j * la * om], axis=-1)
+        Xm = np.concatenate([-e * one, 1j * la * one + z, 1j * la * om], axis=-1)
+        dLp = np.concatenate([z, 2 * one, 2 * r.A1 * om - 2 * om - 1j * lb], axis=-1)
+        dLm = np.concatenate([z, -2 * one, 2 * r.A1 * om - 2 * om + 1j * lb], axis=-1)
+        dXp = np.concatenate([z, z, -1j * la * one], axis=-1)
+        dXm = np.concatenate([z, z, 1j * la * one], axis=-1)
+        return (Lp, Lm, Xp, Xm), (dLp, dLm, dXp, dXm)
+
+    def _combine(self, entries, consts, w4: np.ndarray, derivative=None) -> np.ndarray:
+        """``l Delta + S (H_+ + H_-) + Sigma R`` (module notes), or its derivative given the entries'."""
+        Lp, Lm, Xp, Xm = entries
+        Delta, S, Sigma = consts
+        A3 = self.rotor.A3
+        w8 = polymul(w4, w4)
+        ell = polymul(Lp, Lm)
+        if derivative is None:
+            H = _add(polymul(ell, _add(Xp, Xm)), -A3 * polymul(w4, _add(Lp, Lm)))
+            R = _add(polymul(ell, polymul(Xp, Xm)), -A3 * polymul(w4, _add(polymul(Xp, Lp), polymul(Xm, Lm))),
+                     A3 * A3 * w8)
+            return _add(polymul(ell, Delta), polymul(S, H), polymul(Sigma, R))
+        dLp, dLm, dXp, dXm = derivative
+        dell = _add(polymul(dLp, Lm), polymul(Lp, dLm))
+        dH = _add(polymul(dell, _add(Xp, Xm)), polymul(ell, _add(dXp, dXm)), -A3 * polymul(w4, _add(dLp, dLm)))
+        dR = _add(polymul(dell, polymul(Xp, Xm)), polymul(ell, _add(polymul(dXp, Xm), polymul(Xp, dXm))),
+                  -A3 * polymul(w4, _add(polymul(dXp, Lp), polymul(Xp, dLp), polymul(dXm, Lm), polymul(Xm, dLm))))
+        return _add(polymul(dell, Delta), polymul(S, dH), polymul(Sigma, dR))
+
+    @cached_property
+    def _degree(self) -> int:
+        return 2 * len(self.rotor.modes) + 4
+
+    def _real_form(self, c: np.ndarray) -> np.ndarray:
+        """Project ``c`` (degree :attr:`_degree`, highest first) onto ``c_k = (-i)^-k r_k``, ``r`` real."""
+        turn = _TURN[np.arange(c.shape[-1]) % 4]
+        r = (c * turn).real
+        if not self.rotor.damped:  # only even powers of lambda = i w: odd powers of w vanish
+            r[..., (self._degree - np.arange(c.shape[-1])) % 2 == 1] = 0.0
+            return (r * np.conj(turn).real).astype(complex)  # the even-k turns are real (+-1)
+        return r * np.conj(turn)
+
+    def _coefficients(self, omega, domega: bool) -> np.ndarray:
+        omega = np.asarray(omega, dtype=float)
+        if omega.ndim == 0 or omega.size == 1:
+            key = (float(omega.ravel()[0]), domega)
+            hit = self._cache.get(key)
+            if hit is None:
+                if len(self._cache) > 4096:
+                    self._cache.clear()
+                hit = self._compute(np.array([key[0]]), domega)[0]
+                self._cache[key] = hit
+            return np.broadcast_to(hit, omega.shape + hit.shape).copy()
+        return self._compute(omega.ravel(), domega).reshape(omega.shape + (self._degree + 1,))
+
+    def _compute(self, om: np.ndarray, domega: bool) -> np.ndarray:
+        ent, dent = self._entries(om)
+        w4 = np.array([1.0, 0, 0, 0, 0], dtype=complex)
+        c = self._combine(ent, self._constants, w4, dent if domega else None)
+        c = _add(np.zeros(self._degree + 1, dtype=complex), c)  # pad derivatives to the full degree
+        c = c[..., c.shape[-1] - self._degree - 1:]  # one mode: Sigma = 0 times R leaves exact leading zeros
+        return self._real_form(c)
+
+    # --- the interface of CharacteristicPolynomial ----------------------------------
+    def coefficients(self, omega) -> np.ndarray:
+        """Coefficients in ``w_f`` (highest first) at rotor speed(s) ``omega``, shape ``omega.shape + (2N + 5,)``."""
+        return self._coefficients(omega, False)
+
+    def coefficients_domega(self, omega) -> np.ndarray:
+        """``d/d omega`` of :meth:`coefficients`, same layout."""
+        return self._coefficients(omega, True)
+
+    @cached_property
+    def deflation(self) -> int:
+        """Number of roots at exactly ``0`` removed (none for modes of nonzero frequency)."""
+        return int(structural_zeros(self.coefficients(np.array([1.0, 2.0]))))
+
+    def reduced_coefficients(self, omega) -> np.ndarray:
+        """Coefficients with structural zero roots deflated and unit leading term."""
+        return deflate(self.coefficients(omega), self.deflation)
+
+    def own_roots(self, omega) -> np.ndarray:
+        """All ``2 N + 4`` whirl speeds ``w_f`` at each speed, ``(len(omega), 2 N + 4)``."""
+        omega = np.atleast_1d(np.asarray(omega, dtype=float))
+        return batched_roots(self.reduced_coefficients(omega))
+
+    roots = own_roots
+
+    @property
+    def degree(self) -> int:
+        """Number of roots :meth:`roots` returns."""
+        return self._degree - self.deflation
+
+    def evaluate(self, w, omega, *, dw: int = 0, domega: bool = False) -> np.ndarray:
+        """``P``, its ``w``-derivatives (``dw``) or their ``omega``-derivative at ``(w, omega)``.
+
+        Parameters
+        ----------
+        w : complex or array_like
+            Fixed-frame whirl speed.
+        omega : float or array_like
+            Rotor speed(s) in units of ``w_r``.
+        dw : int
+            Order of the derivative in ``w``.
+        domega : bool
+            Also differentiate once in ``omega``.
+
+        Returns
+        -------
+        ndarray of complex
+        """
+        c = self.coefficients_domega(omega) if domega else self.coefficients(omega)
+        for _ in range(dw):
+            c = polyder(c)
+        return polyval(c, w)
+
+    def _static(self, Lp, Lm, X, consts, w4) -> np.ndarray:
+        c = self._combine((Lp, Lm, X, X), consts, w4)
+        return np.trim_zeros(np.real(c).astype(float), "f")
+
+    def shaft_critical_polynomial(self) -> np.ndarray:
+        """Undamped determinant at ``w_f = omega`` as a polynomial in ``omega`` (highest first).
+
+        Every root is a shaft-critical speed (forward and backward whirl couple
+        through an airframe without polar symmetry, as on an anisotropic pylon).
+        """
+        r = self.rotor
+        Lp = np.array([r.A1, 0.0, r.A2], dtype=complex)                # nu^2 - 0
+        Lm = np.array([r.A1 - 4.0, 0.0, r.A2], dtype=complex)          # nu^2 - (2 omega)^2
+        X = np.array([-r.blade_mass_ratio, 0.0, 0.0], dtype=complex)
+        w4 = np.array([1.0, 0, 0, 0, 0], dtype=complex)
+        full = self._static(Lp, Lm, X, self._constants_undamped, w4)
+        if not self.hub_isotropic:
+            return full
+        # isotropic at the hub: det = f_+ f_- / Delta (forward and backward whirl decouple, as eq. 32 and its
+        # mirror); only the forward whirl's roots are shaft-critical (unbalance does not excite the backward one)
+        Delta, S, _ = self._constants_undamped
+        keep = []
+        for om in real_roots_in(full, 0.0, math.inf):
+            nu2 = r.A2 + r.A1 * om * om
+            d, s_, x = polyval(Delta, om).real, polyval(S, om).real, -r.blade_mass_ratio * om * om
+            f = [abs(L * d + (L * x - r.A3 * om**4) * s_) / (abs(L * d) + abs(L * x * s_) + abs(r.A3 * om**4 * s_))
+                 for L in (nu2, nu2 - 4.0 * om * om)]
+            if f[0] <= f[1]:
+                keep.append(om)
+        return np.poly(keep) if keep else np.ones(1)
+
+    @cached_property
+    def hub_isotropic(self) -> bool:
+        """``True`` when the airframe is the same in every direction at the hub (``sum_j p_j^2 prod_{k!=j} d_k = 0``).
+
+        Then forward and backward whirl decouple, as on an isotropic pylon (eq. 32 and its mirror).
+        """
+        d = [np.array([-m.mass, 1j * m.damping, m.mass * m.frequency**2]) for m in self.rotor.modes]
+        p2 = [m.hub**2 for m in self.rotor.modes]
+        N = len(d)
+        parts = [_prod([d[k] for k in range(N) if k != j]) for j in range(N)]
+        S12 = _add(*[p2[j] * parts[j] for j in range(N)])
+        S11 = _add(*parts)
+        return bool(np.all(np.abs(S12) <= 1e-12 * np.abs(S11).max()))
+
+    def point_e_polynomial(self) -> np.ndarray:
+        """Undamped determinant at ``w_f = 0`` as a polynomial in ``omega`` (point E, Fig. 2).
+
+        At ``w_f = 0`` the hub is not forced, so this is ``(nu^2 - omega^2)^2 prod_j mu_j Omega_j^2``:
+        point E is where it is on a pylon, ``omega^2 = A2 / (1 - A1)``.
+        """
+        r = self.rotor
+        L = np.array([r.A1 - 1.0, 0.0, r.A2], dtype=complex)
+        consts = tuple(np.atleast_1d(polyval(c, 0.0)) for c in self._constants_undamped)
+        return self._static(L, L, np.zeros(1, dtype=complex), consts, np.zeros(1, dtype=complex))
