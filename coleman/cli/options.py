@@ -139,8 +139,12 @@ def resolve_example(args, *, required: bool = False) -> None:
     args.rotor_file = str(example_file(args.example))
 
 
-def rotor_from_options(args):
+def rotor_from_options(args, *, airframe: bool = False):
     """The rotor the options describe: ``(Rotor, RotorFile or None)``.
+
+    With ``airframe=True`` a rotor file with ``[[airframe_mode]]`` tables is
+    accepted too and gives a :class:`~coleman.rotor.airframe.ModalRotor`
+    (docs/airframe_modes.md); otherwise such a file is refused.
 
     With ``ROTOR.toml`` (or ``--example NAME``) the rotor is the file's, reduced to nondimensional form
     (:meth:`~coleman.rotor.physical.PhysicalRotor.to_rotor`), and the loaded
@@ -164,8 +168,8 @@ def rotor_from_options(args):
         if given:
             raise ColemanError(f"give ROTOR.toml or the nondimensional options, not both (got {args.rotor_file} "
                                f"and {', '.join('--' + n.replace('_', '-') for n in given)})")
-        cfg = load_rotor(args.rotor_file)
-        return cfg.rotor.to_rotor(), cfg
+        cfg = load_rotor(args.rotor_file, airframe=airframe)
+        return (cfg.airframe if cfg.airframe is not None else cfg.rotor).to_rotor(), cfg
     missing = [n for n in ("A1", "A2", "A3") if getattr(args, n) is None]
     if missing:
         raise ColemanError("give ROTOR.toml or all of --A1, --A2, --A3 "

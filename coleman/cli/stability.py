@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 
 from ..errors import ColemanError
+from ..io.files import plot_path as _plot_path
+from ..io.files import write_figure as _write_figure
 from .commands import HELP
 from .options import add_rotor_options, integer, number, rotor_from_options
 
@@ -18,7 +20,8 @@ def _stability(args) -> int:
     from ..core.analysis import stability
     from ..io.text import stability_text
 
-    rotor, cfg = rotor_from_options(args)
+    plot_path = None if args.plot is None else _plot_path(args.plot)
+    rotor, cfg = rotor_from_options(args, airframe=True)
     omega_min = 0.0
     omega_max = DEFAULT_OMEGA_MAX if args.omega_max is None else args.omega_max
     points = DEFAULT_POINTS if args.points is None else args.points
@@ -30,8 +33,18 @@ def _stability(args) -> int:
         if cfg.points is not None and args.points is not None:
             raise ColemanError(f"--points conflicts with points in {args.rotor_file}")
         points = next((p for p in (cfg.points, args.points) if p is not None), DEFAULT_POINTS)
-    d = stability(rotor, omega_max, omega_min=omega_min, points=points).to_dict()
+    res = stability(rotor, omega_max, omega_min=omega_min, points=points)
+    d = res.to_dict()
+    if plot_path is not None:
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=(7.5, 5.5), layout="constrained")
+        res.plot(ax=fig.subplots())
+        _write_figure(fig, plot_path)
+        d["plot"] = str(plot_path)
     print(json.dumps(d, indent=2, allow_nan=False) if args.json else stability_text(d))
+    if plot_path is not None and not args.json:
+        print(f"Plot written to {plot_path}")
     return 0
 
 
@@ -39,10 +52,13 @@ def add_stability_parser(sub) -> None:
     """Register ``coleman stability`` on the subparsers ``sub`` (from ``ArgumentParser.add_subparsers``)."""
     st = sub.add_parser("stability", help=HELP["stability"],
                         description="Shaft-critical speeds, point E and unstable (ground-resonance) ranges. "
-                        "Give either ROTOR.toml (physical units) or the nondimensional parameters.")
+                        "Give either ROTOR.toml (physical units; a pylon or [[airframe_mode]] tables) or the "
+                        "nondimensional parameters.")
     add_rotor_options(st)
     st.add_argument("--omega-max", dest="omega_max", type=number("omega-max"),
                     help="largest speed omega/w_r (default 3)")
     st.add_argument("--points", type=integer("points"), help="initial speed grid (default 401, max 100000)")
     st.add_argument("--json", action="store_true", help="print one JSON object")
+    st.add_argument("--plot", metavar="FILE", help="write the whirl-speed diagram (Fig. 2; every branch, every "
+                    "airframe mode) to FILE (.png/.svg/.pdf)")
     st.set_defaults(func=_stability)

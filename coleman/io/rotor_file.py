@@ -59,6 +59,12 @@ kg m^2).  A string carries its own unit; angular speeds accept ``rad/s``,
 :mod:`coleman.io.units`).  ``stiffness_y = inf`` (the TOML float) or ``"inf"``
 means rigid in y.
 
+Airframe modes
+--------------
+``[[airframe_mode]]`` tables may replace the pylon keys (the airframe at the
+hub by its modes, docs/airframe_modes.md); such a file is read by
+:mod:`coleman.io.airframe_file` into :attr:`RotorConfig.airframe`.
+
 Errors
 ------
 * unreadable file, not UTF-8, invalid TOML (with the line), empty file
@@ -81,6 +87,7 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 
 from ..errors import ConfigError, ParameterError, SuspiciousInput, short_repr
+from ..rotor.airframe import AirframeRotor
 from ..rotor.physical import PhysicalRotor
 from ..rotor.speed import to_rpm
 from .files import read_text_file
@@ -112,7 +119,7 @@ KEY_DIMENSIONS: dict[str, str] = {
 ROTOR_KEYS: tuple[str, ...] = tuple(f.name for f in fields(PhysicalRotor))
 _REQUIRED = ("blades", "blade_mass", "hinge_offset", "blade_cg_offset", "pylon_mass_x", "stiffness_x")
 _ANALYSIS_KEYS = ("range", "points", "name")
-_ALL_KEYS = ROTOR_KEYS + _ANALYSIS_KEYS + ("blade",)
+_ALL_KEYS = ROTOR_KEYS + _ANALYSIS_KEYS + ("blade", "airframe_mode")
 #: Keys of a ``[[blade]]`` table.
 BLADE_KEYS: tuple[str, ...] = ("index", "blade_mass", "hinge_offset", "blade_cg_offset", "blade_radius_of_gyration",
                                "blade_inertia", "lag_spring", "lag_damper", "azimuth")
@@ -138,13 +145,17 @@ class RotorConfig:
     blade_overrides : tuple of dict
         One dict per ``[[blade]]`` table, SI floats keyed like the file
         (``index`` an int); empty without overrides.
+    airframe : AirframeRotor or None
+        The rotor of a file with ``[[airframe_mode]]`` tables
+        (:mod:`coleman.io.airframe_file`); ``rotor`` is then ``None``.
     """
 
-    rotor: PhysicalRotor
+    rotor: PhysicalRotor | None
     speed_range: tuple[float, float] | None = None
     points: int | None = None
     name: str | None = None
     blade_overrides: tuple[dict, ...] = ()
+    airframe: AirframeRotor | None = None
 
     def bladed_rotor(self):
         """The individual-blade :class:`~coleman.floquet.BladedRotor` with the ``[[blade]]`` overrides applied."""
@@ -319,7 +330,7 @@ def _parse_blade_overrides(tables, n: int, source: str) -> tuple[dict, ...]:
     return tuple(sorted(out, key=lambda d: d["index"]))
 
 
-def _from_document(doc: dict, source: str, per_blade: bool = False) -> RotorConfig:
+def _from_document(doc: dict, source: str, per_blade: bool = False, airframe: bool = False) -> RotorConfig:
     if not doc:
         raise ConfigError(f"{source}: no rotor parameters (the file is empty)")
 
@@ -332,6 +343,14 @@ def _from_document(doc: dict, source: str, per_blade: bool = False) -> RotorConf
                 hint = " (tables are not used: put the rotor keys at the top level of the file)"
             parts.append(f"unknown key {k!r}{hint}")
         raise ConfigError(f"{source}: " + "; ".join(parts))
+
+    if "airframe_mode" in doc:  # the airframe at the hub by its modes (coleman.io.airframe_file)
+        from .airframe_file import airframe_config
+
+        if not airframe:
+            raise ConfigError(f"{source}: [[airframe_mode]] tables: airframe modes are analysed by "
+                              "coleman stability (coleman.stability); this reader needs the pylon keys")
+        return airframe_config(doc, source)
 
     if "blade" in doc and not per_blade:
         raise ConfigError(f"{source}: [[blade]] overrides make the blades differ (no polar symmetry); "
@@ -371,7 +390,8 @@ def _from_document(doc: dict, source: str, per_blade: bool = False) -> RotorConf
     return cfg
 
 
-def loads_rotor(text: str, *, source: str = "<string>", per_blade: bool = False) -> RotorConfig:
+def loads_rotor(text: str, *, source: str = "<string>", per_blade: bool = False,
+                airframe: bool = False) -> RotorConfig:
     """Parse rotor-file text (TOML); ``source`` names it in error messages.
 
     Parameters
@@ -382,6 +402,9 @@ def loads_rotor(text: str, *, source: str = "<string>", per_blade: bool = False)
         Name used in error messages.
     per_blade : bool
         Accept ``[[blade]]`` overrides (refused with a ConfigError otherwise).
+    airframe : bool
+        Accept ``[[airframe_mode]]`` tables (:mod:`coleman.io.airframe_file`;
+        refused with a ConfigError otherwise).
 
     Returns
     -------
@@ -397,10 +420,10 @@ def loads_rotor(text: str, *, source: str = "<string>", per_blade: bool = False)
         # tomllib parses nested arrays / inline tables recursively; no rotor
         # file needs more than one level, so a deep nest is refused as such.
         raise ConfigError(f"{source}: invalid TOML: arrays or inline tables nested too deeply") from None
-    return _from_document(doc, source, per_blade)
+    return _from_document(doc, source, per_blade, airframe)
 
 
-def load_rotor(path: str | os.PathLike, *, per_blade: bool = False) -> RotorConfig:
+def load_rotor(path: str | os.PathLike, *, per_blade: bool = False, airframe: bool = False) -> RotorConfig:
     """Read and validate a rotor file (layout in the module docstring).
 
     Parameters
@@ -409,6 +432,8 @@ def load_rotor(path: str | os.PathLike, *, per_blade: bool = False) -> RotorConf
         The rotor file.
     per_blade : bool
         Accept ``[[blade]]`` overrides (refused with a ConfigError otherwise).
+    airframe : bool
+        Accept ``[[airframe_mode]]`` tables (refused with a ConfigError otherwise).
 
     Returns
     -------
@@ -416,4 +441,4 @@ def load_rotor(path: str | os.PathLike, *, per_blade: bool = False) -> RotorConf
     """
     p = Path(path)
     text = read_text_file(p, "rotor file")
-    return loads_rotor(text, source=str(p), per_blade=per_blade)
+    return loads_rotor(text, source=str(p), per_blade=per_blade, airframe=airframe)

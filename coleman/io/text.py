@@ -176,7 +176,10 @@ def stability_text(d: dict, *, compact: bool = False, note: str | None = None) -
     p = d["parameters"]
     lines = ["Coleman ground-resonance analysis",
              "  " + ", ".join(f"{k} = {sig(v, 6) if isinstance(v, float) else v}" for k, v in p.items()
-                              if v is not None)]
+                              if v is not None and not isinstance(v, list))]
+    for j, m in enumerate(p.get("modes", [])):  # airframe modes (docs/airframe_modes.md), nondimensional
+        lines.append(f"  airframe mode {j}: mass = {sig(m['mass'], 6)}, frequency = {sig(m['frequency'], 6)}, "
+                     f"damping = {sig(m['damping'], 6)}, hub direction = {sig(m['direction_deg'], 6)} deg")
     if p.get("w_r") is not None:
         lines.append(f"  w_r = {with_unit(p['w_r'], 'rad/s')} = {with_unit(p['w_r'] / CPM, 'cpm')}")
     lo, hi = d["speed_range"]

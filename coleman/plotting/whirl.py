@@ -176,5 +176,6 @@ def plot_stability(result, ax=None, frame: str = "fixed", annotate: bool = True)
     ax.set_ylim(-min(span, 4.0) * 1.05, min(span, 4.0) * 1.05)
     ax.set_xlim(lo, hi)
     r = result.rotor
-    ax.set_title(rf"$A_1={r.A1:g},\ A_2={r.A2:g},\ A_3={r.A3:g},\ s={r.s:g},\ n={r.blades}$", fontsize=10)
+    support = rf"s={r.s:g}" if hasattr(r, "s") else rf"{len(r.modes)}\ airframe\ modes"
+    ax.set_title(rf"$A_1={r.A1:g},\ A_2={r.A2:g},\ A_3={r.A3:g},\ {support},\ n={r.blades}$", fontsize=10)
     return artists

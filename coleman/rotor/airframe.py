@@ -441,7 +441,7 @@ class AirframeRotor:
                 continue
             px, py = m.hub_shape
             modes.append(ModalMode(mass=m.modal_mass / (p2 * M), frequency=m.frequency / wr,
-                                   damping=m.damping_coefficient / (p2 * M * wr), direction=math.atan2(py, px)))
+                                   damping=m.damping_coefficient / (p2 * M * wr), direction=math.atan2(py, px) + 0.0))
         return ModalRotor(A1=mb * self.hinge_offset * b / I, A2=self.lag_spring / (I * wr * wr),
                           A3=self.blades * mb * mb * b * b / (2.0 * M * I), blade_mass_ratio=self.blades * mb / M,
                           modes=tuple(modes), lambda_beta=self.lag_damper / (I * wr),

@@ -20,7 +20,7 @@ def test_every_listed_example_is_shipped_and_loads():
     for name in EXAMPLE_FILES:
         path = example_file(name)
         assert path.is_file() and path.parent.name == "examples" and path.parent.parent.name == "coleman"
-        load_rotor(path, per_blade=True)
+        load_rotor(path, per_blade=True, airframe=True)
 
 
 def test_hammond_file_is_the_model():
