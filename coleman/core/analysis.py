@@ -17,7 +17,8 @@ from .results import StabilityResult, UnstableRange, WhirlSpeeds
 from .tracking import _match, track_roots
 from .verdict import growth_tolerance
 
-__all__ = ["stability", "whirl_speeds", "critical_speeds", "characteristic_polynomial", "unstable_ranges_on_grid", "check_speed_range",
+__all__ = ["stability", "whirl_speeds", "critical_speeds", "characteristic_polynomial", "unstable_ranges_on_grid",
+           "check_speed_range",
            "MAX_POINTS", "MAX_OMEGA"]
 
 MAX_POINTS = 100_000

@@ -499,7 +499,6 @@ def blades_off_modes(modes_on, blades: int, blade_mass: float) -> tuple[Airframe
     modes_on = _check_modes(modes_on)
     n = _real("blades", blades, positive=True)
     mb = _real("blade_mass", blade_mass, positive=True)
-    N = len(modes_on)
     shapes = np.array([m.hub_shape for m in modes_on])          # (N, 2)
     Mon = np.diag([m.modal_mass for m in modes_on])
     K = np.diag([m.stiffness for m in modes_on])

@@ -75,7 +75,8 @@ def test_two_modes_isotropic_three_blades():
     """Equal frequencies in x and y (two distinct modes, not a duplicate): the isotropic pylon, eq. 32's mirror."""
     pr = PhysicalRotor(blades=3, **BLADES, pylon_mass_x=2500.0, stiffness_x=420e3)
     f = math.sqrt(420e3 / 2500.0)
-    ar = AirframeRotor(blades=3, **BLADES, modes=(AirframeMode(f, 2500.0, hub_x=1.0), AirframeMode(f, 2500.0, hub_y=1.0)))
+    modes = (AirframeMode(f, 2500.0, hub_x=1.0), AirframeMode(f, 2500.0, hub_y=1.0))
+    ar = AirframeRotor(blades=3, **BLADES, modes=modes)
     a, b = stability(pr.to_rotor(), 3.0), stability(ar.to_rotor(), 3.0)
     assert len(a.unstable_ranges) == 1
     _same_results(a, b, tol=1e-10)  # eq. 32 is solved alone on the pylon side: agreement to the roots' rounding
