@@ -82,9 +82,23 @@ def _add(*polys: np.ndarray) -> np.ndarray:
     return out
 
 
-def _shift(p: np.ndarray, k: int) -> np.ndarray:
-    """``p`` times ``w**k``."""
-    return np.concatenate([p, np.zeros(p.shape[:-1] + (k,), dtype=p.dtype)], axis=-1)
+def _mul2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Product of polynomials in two variables, ``a[i, j]`` the coefficient of ``x^(p-i) y^(q-j)``."""
+    out = np.zeros((a.shape[0] + b.shape[0] - 1, a.shape[1] + b.shape[1] - 1), dtype=complex)
+    for i in range(a.shape[0]):
+        for j in range(a.shape[1]):
+            if a[i, j] != 0:
+                out[i:i + b.shape[0], j:j + b.shape[1]] += a[i, j] * b
+    return out
+
+
+def _add2(*polys: np.ndarray) -> np.ndarray:
+    """Sum of polynomials in two variables (aligned at the constant term)."""
+    shape = (max(p.shape[0] for p in polys), max(p.shape[1] for p in polys))
+    out = np.zeros(shape, dtype=complex)
+    for p in polys:
+        out[shape[0] - p.shape[0]:, shape[1] - p.shape[1]:] += p
+    return out
 
 
 def _prod(polys: list[np.ndarray]) -> np.ndarray:
@@ -120,7 +134,6 @@ class ModalPolynomial:
         if not isinstance(rotor, ModalRotor):
             raise TypeError("ModalPolynomial needs a ModalRotor")
         self.rotor = rotor
-        self._cache: dict[tuple[float, bool], np.ndarray] = {}
 
     # --- the airframe's polynomials (independent of the rotor speed) ------------
     @staticmethod
@@ -144,49 +157,49 @@ class ModalPolynomial:
     def _constants_undamped(self):
         return self._airframe(self.rotor, False)
 
-    # --- the rotor-speed-dependent entries -----------------------------------------
-    def _entries(self, om: np.ndarray):
-        r = self.rotor
-        om = om[..., None]
-        z = np.zeros_like(om)
-        one = np.ones_like(om)
-        lb, la, e = r.lambda_beta, r.lambda_a, r.blade_mass_ratio
-        nu2 = r.A2 + r.A1 * om * om
-        Lp = np.concatenate([-one, 2 * om + 1j * lb, nu2 - om * om - 1j * lb * om], axis=-1)
-        Lm = np.concatenate([-one, -2 * om + 1j * lb, nu2 - om * om + 1j * lb * om], axis=-1)
-        Xp = np.concatenate([-e * one, 1j * la * one + z, -1j * la * om], axis=-1)
-        Xm = np.concatenate([-e * one, 1j * la * one + z, 1j * la * om], axis=-1)
-        dLp = np.concatenate([z, 2 * one, 2 * r.A1 * om - 2 * om - 1j * lb], axis=-1)
-        dLm = np.concatenate([z, -2 * one, 2 * r.A1 * om - 2 * om + 1j * lb], axis=-1)
-        dXp = np.concatenate([z, z, -1j * la * one], axis=-1)
-        dXm = np.concatenate([z, z, 1j * la * one], axis=-1)
-        return (Lp, Lm, Xp, Xm), (dLp, dLm, dXp, dXm)
+    # --- the determinant as a polynomial in (omega, w) -------------------------------
+    @cached_property
+    def _bivariate(self) -> np.ndarray:
+        """Coefficients ``C[a, b]`` of ``omega^(K-a) w^(d-b)`` (highest first in both), the real form projected.
 
-    def _combine(self, entries, consts, w4: np.ndarray, derivative=None) -> np.ndarray:
-        """``l Delta + S (H_+ + H_-) + Sigma R`` (module notes), or its derivative given the entries'."""
-        Lp, Lm, Xp, Xm = entries
-        Delta, S, Sigma = consts
-        A3 = self.rotor.A3
-        w8 = polymul(w4, w4)
-        ell = polymul(Lp, Lm)
-        if derivative is None:
-            H = _add(polymul(ell, _add(Xp, Xm)), -A3 * polymul(w4, _add(Lp, Lm)))
-            R = _add(polymul(ell, polymul(Xp, Xm)), -A3 * polymul(w4, _add(polymul(Xp, Lp), polymul(Xm, Lm))),
-                     A3 * A3 * w8)
-            return _add(polymul(ell, Delta), polymul(S, H), polymul(Sigma, R))
-        dLp, dLm, dXp, dXm = derivative
-        dell = _add(polymul(dLp, Lm), polymul(Lp, dLm))
-        dH = _add(polymul(dell, _add(Xp, Xm)), polymul(ell, _add(dXp, dXm)), -A3 * polymul(w4, _add(dLp, dLm)))
-        dR = _add(polymul(dell, polymul(Xp, Xm)), polymul(ell, _add(polymul(dXp, Xm), polymul(Xp, dXm))),
-                  -A3 * polymul(w4, _add(polymul(dXp, Lp), polymul(Xp, dLp), polymul(dXm, Lm), polymul(Xm, dLm))))
-        return _add(polymul(dell, Delta), polymul(S, dH), polymul(Sigma, dR))
+        The entries are polynomials in both variables (rows ``omega^2, omega, 1``; columns ``w^2, w, 1``):
+        ``L_pm = -w^2 +- 2 w omega + (A1 - 1) omega^2 + A2 + i lambda_beta (w -+ omega)`` and
+        ``X_pm = -e w^2 + i lambda_a (w -+ omega)``; the airframe's ``Delta, S, Sigma`` do not depend on
+        ``omega``.  Products are two-dimensional convolutions, so each coefficient is formed once, exactly
+        as the generated eq. 31's, and the coefficients at any speed follow by Horner's rule in ``omega``.
+        """
+        r = self.rotor
+        lb, la, e, A3 = r.lambda_beta, r.lambda_a, r.blade_mass_ratio, r.A3
+        Lp = np.array([[0, 0, r.A1 - 1], [0, 2, -1j * lb], [-1, 1j * lb, r.A2]], dtype=complex)
+        Lm = np.array([[0, 0, r.A1 - 1], [0, -2, 1j * lb], [-1, 1j * lb, r.A2]], dtype=complex)
+        Xp = np.array([[0, 0, -1j * la], [-e, 1j * la, 0]], dtype=complex)
+        Xm = np.array([[0, 0, 1j * la], [-e, 1j * la, 0]], dtype=complex)
+        w4 = np.array([[1.0, 0, 0, 0, 0]], dtype=complex)
+        Delta, S, Sigma = (c[None, :] for c in self._constants)
+        ell = _mul2(Lp, Lm)
+        H = _add2(_mul2(ell, _add2(Xp, Xm)), -A3 * _mul2(w4, _add2(Lp, Lm)))
+        R = _add2(_mul2(ell, _mul2(Xp, Xm)), -A3 * _mul2(w4, _add2(_mul2(Xp, Lp), _mul2(Xm, Lm))),
+                  A3 * A3 * _mul2(w4, w4))
+        C = _add2(_mul2(ell, Delta), _mul2(S, H), _mul2(Sigma, R))
+        C = C[:, C.shape[1] - self._degree - 1:]  # one mode: Sigma = 0 times R leaves exact leading zeros
+        while C.shape[0] > 1 and not np.any(C[0]):
+            C = C[1:]
+        return self._real_form(C)
+
+    @cached_property
+    def _bivariate_domega(self) -> np.ndarray:
+        C = self._bivariate
+        K = C.shape[0] - 1
+        if K == 0:
+            return np.zeros_like(C)
+        return C[:-1] * np.arange(K, 0, -1)[:, None]
 
     @cached_property
     def _degree(self) -> int:
         return 2 * len(self.rotor.modes) + 4
 
     def _real_form(self, c: np.ndarray) -> np.ndarray:
-        """Project ``c`` (degree :attr:`_degree`, highest first) onto ``c_k = (-i)^-k r_k``, ``r`` real."""
+        """Project ``c`` (last axis: degree :attr:`_degree` in ``w``) onto ``c_k = (-i)^-k r_k``, ``r`` real."""
         turn = _TURN[np.arange(c.shape[-1]) % 4]
         r = (c * turn).real
         if not self.rotor.damped:  # only even powers of lambda = i w: odd powers of w vanish
@@ -195,25 +208,13 @@ class ModalPolynomial:
         return r * np.conj(turn)
 
     def _coefficients(self, omega, domega: bool) -> np.ndarray:
+        C = self._bivariate_domega if domega else self._bivariate
         omega = np.asarray(omega, dtype=float)
-        if omega.ndim == 0 or omega.size == 1:
-            key = (float(omega.ravel()[0]), domega)
-            hit = self._cache.get(key)
-            if hit is None:
-                if len(self._cache) > 4096:
-                    self._cache.clear()
-                hit = self._compute(np.array([key[0]]), domega)[0]
-                self._cache[key] = hit
-            return np.broadcast_to(hit, omega.shape + hit.shape).copy()
-        return self._compute(omega.ravel(), domega).reshape(omega.shape + (self._degree + 1,))
-
-    def _compute(self, om: np.ndarray, domega: bool) -> np.ndarray:
-        ent, dent = self._entries(om)
-        w4 = np.array([1.0, 0, 0, 0, 0], dtype=complex)
-        c = self._combine(ent, self._constants, w4, dent if domega else None)
-        c = _add(np.zeros(self._degree + 1, dtype=complex), c)  # pad derivatives to the full degree
-        c = c[..., c.shape[-1] - self._degree - 1:]  # one mode: Sigma = 0 times R leaves exact leading zeros
-        return self._real_form(c)
+        om = omega[..., None]
+        out = np.broadcast_to(C[0], omega.shape + C.shape[1:]).astype(complex)
+        for row in C[1:]:
+            out = out * om + row
+        return out
 
     # --- the interface of CharacteristicPolynomial ----------------------------------
     def coefficients(self, omega) -> np.ndarray:
@@ -268,36 +269,47 @@ class ModalPolynomial:
             c = polyder(c)
         return polyval(c, w)
 
-    def _static(self, Lp, Lm, X, consts, w4) -> np.ndarray:
-        c = self._combine((Lp, Lm, X, X), consts, w4)
-        return np.trim_zeros(np.real(c).astype(float), "f")
+    @cached_property
+    def _undamped_bivariate(self) -> np.ndarray:
+        return self._bivariate if not self.rotor.damped else ModalPolynomial(self.rotor.undamped())._bivariate
 
     def shaft_critical_polynomial(self) -> np.ndarray:
         """Undamped determinant at ``w_f = omega`` as a polynomial in ``omega`` (highest first).
 
         Every root is a shaft-critical speed (forward and backward whirl couple
-        through an airframe without polar symmetry, as on an anisotropic pylon).
+        through an airframe without polar symmetry, as on an anisotropic pylon);
+        on an airframe that is the same in every direction at the hub
+        (:attr:`hub_isotropic`) only the forward whirl's, as eq. 39.
         """
-        r = self.rotor
-        Lp = np.array([r.A1, 0.0, r.A2], dtype=complex)                # nu^2 - 0
-        Lm = np.array([r.A1 - 4.0, 0.0, r.A2], dtype=complex)          # nu^2 - (2 omega)^2
-        X = np.array([-r.blade_mass_ratio, 0.0, 0.0], dtype=complex)
-        w4 = np.array([1.0, 0, 0, 0, 0], dtype=complex)
-        full = self._static(Lp, Lm, X, self._constants_undamped, w4)
+        C = self._undamped_bivariate.real
+        K, d = C.shape[0] - 1, C.shape[1] - 1
+        full = np.zeros(K + d + 1)
+        for a in range(K + 1):  # omega^(K-a) w^(d-b) at w = omega: omega^(K+d-a-b)
+            full[a:a + d + 1] += C[a]
+        full = np.trim_zeros(full, "f")
         if not self.hub_isotropic:
             return full
         # isotropic at the hub: det = f_+ f_- / Delta (forward and backward whirl decouple, as eq. 32 and its
         # mirror); only the forward whirl's roots are shaft-critical (unbalance does not excite the backward one)
+        r = self.rotor
         Delta, S, _ = self._constants_undamped
         keep = []
         for om in real_roots_in(full, 0.0, math.inf):
             nu2 = r.A2 + r.A1 * om * om
-            d, s_, x = polyval(Delta, om).real, polyval(S, om).real, -r.blade_mass_ratio * om * om
-            f = [abs(L * d + (L * x - r.A3 * om**4) * s_) / (abs(L * d) + abs(L * x * s_) + abs(r.A3 * om**4 * s_))
+            d_, s_, x = polyval(Delta, om).real, polyval(S, om).real, -r.blade_mass_ratio * om * om
+            f = [abs(L * d_ + (L * x - r.A3 * om**4) * s_) / (abs(L * d_) + abs(L * x * s_) + abs(r.A3 * om**4 * s_))
                  for L in (nu2, nu2 - 4.0 * om * om)]
             if f[0] <= f[1]:
                 keep.append(om)
         return np.poly(keep) if keep else np.ones(1)
+
+    def point_e_polynomial(self) -> np.ndarray:
+        """Undamped determinant at ``w_f = 0`` as a polynomial in ``omega`` (point E, Fig. 2).
+
+        At ``w_f = 0`` the hub is not forced, so this is ``(nu^2 - omega^2)^2 prod_j mu_j Omega_j^2``:
+        point E is where it is on a pylon, ``omega^2 = A2 / (1 - A1)``.
+        """
+        return np.trim_zeros(self._undamped_bivariate[:, -1].real.copy(), "f")
 
     @cached_property
     def hub_isotropic(self) -> bool:
@@ -312,14 +324,3 @@ class ModalPolynomial:
         S12 = _add(*[p2[j] * parts[j] for j in range(N)])
         S11 = _add(*parts)
         return bool(np.all(np.abs(S12) <= 1e-12 * np.abs(S11).max()))
-
-    def point_e_polynomial(self) -> np.ndarray:
-        """Undamped determinant at ``w_f = 0`` as a polynomial in ``omega`` (point E, Fig. 2).
-
-        At ``w_f = 0`` the hub is not forced, so this is ``(nu^2 - omega^2)^2 prod_j mu_j Omega_j^2``:
-        point E is where it is on a pylon, ``omega^2 = A2 / (1 - A1)``.
-        """
-        r = self.rotor
-        L = np.array([r.A1 - 1.0, 0.0, r.A2], dtype=complex)
-        consts = tuple(np.atleast_1d(polyval(c, 0.0)) for c in self._constants_undamped)
-        return self._static(L, L, np.zeros(1, dtype=complex), consts, np.zeros(1, dtype=complex))
