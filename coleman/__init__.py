@@ -4,7 +4,8 @@ Importing the package is light: no numpy, sympy, matplotlib, pint or scipy.  The
 subpackages, in the order data flows through them (README, "Layout"):
 
 * :mod:`coleman.symbolic` -- sympy derivation and code generation (never imported at run time);
-* :mod:`coleman.rotor` -- the nondimensional :class:`Rotor` and the :class:`PhysicalRotor`;
+* :mod:`coleman.rotor` -- the nondimensional :class:`Rotor`, the :class:`PhysicalRotor` and the
+  :class:`AirframeRotor` (blades on an airframe given by its modes);
 * :mod:`coleman.core` -- characteristic polynomial, roots, branches, ranges, verdicts, results;
 * :mod:`coleman.theory` -- the report's charts and criteria;
 * :mod:`coleman.floquet` -- rotors without polar symmetry;
@@ -26,6 +27,8 @@ from .errors import ColemanError, ConfigError, FloquetRequired, ParameterError
 _LAZY = (
     "Rotor",
     "PhysicalRotor",
+    "AirframeRotor",
+    "AirframeMode",
     "stability",
     "whirl_speeds",
     "CharacteristicPolynomial",
@@ -79,6 +82,10 @@ def __getattr__(name: str):
             from .rotor.nondimensional import Rotor as value
         case "PhysicalRotor":
             from .rotor.physical import PhysicalRotor as value
+        case "AirframeRotor":
+            from .rotor.airframe import AirframeRotor as value
+        case "AirframeMode":
+            from .rotor.airframe import AirframeMode as value
         case "stability":
             from .core.analysis import stability as value
         case "whirl_speeds":

@@ -110,6 +110,25 @@ def _prod(polys: list[np.ndarray]) -> np.ndarray:
 
 _TURN = np.array([1.0, -1j, -1.0, 1j])  # (-i)**k, exact
 
+# Jets: Taylor coefficients (1, a, a^2, b, a b, a^2 b) of a function of (w0 + a, om0 + b), truncated at a^2 and b.
+_ONE = (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+_ZERO = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+def _jmul(x: tuple, y: tuple) -> tuple:
+    x0, x1, x2, x3, x4, x5 = x
+    y0, y1, y2, y3, y4, y5 = y
+    return (x0 * y0, x0 * y1 + x1 * y0, x0 * y2 + x1 * y1 + x2 * y0, x0 * y3 + x3 * y0,
+            x0 * y4 + x1 * y3 + x3 * y1 + x4 * y0, x0 * y5 + x1 * y4 + x2 * y3 + x3 * y2 + x4 * y1 + x5 * y0)
+
+
+def _jadd(*xs: tuple) -> tuple:
+    return tuple(sum(c) for c in zip(*xs))
+
+
+def _jscale(k, x: tuple) -> tuple:
+    return tuple(k * c for c in x)
+
 
 class ModalPolynomial:
     """The characteristic polynomial (fixed frame, whirl ``w_f``) of one :class:`~coleman.rotor.airframe.ModalRotor`.
@@ -134,6 +153,7 @@ class ModalPolynomial:
         if not isinstance(rotor, ModalRotor):
             raise TypeError("ModalPolynomial needs a ModalRotor")
         self.rotor = rotor
+        self._last = None  # the last point of _jet and its Taylor coefficients
 
     # --- the airframe's polynomials (independent of the rotor speed) ------------
     @staticmethod
@@ -249,6 +269,10 @@ class ModalPolynomial:
     def evaluate(self, w, omega, *, dw: int = 0, domega: bool = False) -> np.ndarray:
         """``P``, its ``w``-derivatives (``dw``) or their ``omega``-derivative at ``(w, omega)``.
 
+        At one point (``w`` and ``omega`` scalars, ``dw <= 2``: the Newton steps of the range ends) ``P``
+        is evaluated from its factors (:meth:`_jet`), which keeps the residual at the rounding of the
+        factors rather than of the expanded degree ``2 N + 4`` polynomial; elsewhere from the coefficients.
+
         Parameters
         ----------
         w : complex or array_like
@@ -264,10 +288,63 @@ class ModalPolynomial:
         -------
         ndarray of complex
         """
+        if np.ndim(w) == 0 and np.ndim(omega) == 0 and dw <= 2:
+            jet = self._jet(complex(w), float(omega))
+            k = dw + (3 if domega else 0)
+            return np.asarray(jet[k] * (2.0 if dw == 2 else 1.0))
         c = self.coefficients_domega(omega) if domega else self.coefficients(omega)
         for _ in range(dw):
             c = polyder(c)
         return polyval(c, w)
+
+    def _jet(self, w0: complex, om0: float) -> tuple:
+        """Taylor coefficients of ``P(w0 + a, om0 + b)``: ``(1, a, a^2, b, a b, a^2 b)`` (module notes' formula)."""
+        key = (w0, om0)
+        if self._last is not None and self._last[0] == key:
+            return self._last[1]
+        r = self.rotor
+        lb, la, e, A3 = r.lambda_beta, r.lambda_a, r.blade_mass_ratio, r.A3
+        W = (w0, 1.0, 0.0, 0.0, 0.0, 0.0)
+        W2 = _jmul(W, W)
+        W4 = _jmul(W2, W2)
+        nu2 = (r.A2 + r.A1 * om0 * om0, 0.0, 0.0, 2.0 * r.A1 * om0, 0.0, 0.0)
+        ent = []
+        for sgn in (1.0, -1.0):
+            u = (w0 - sgn * om0, 1.0, 0.0, -sgn, 0.0, 0.0)
+            L = _jadd(nu2, _jscale(-1.0, _jmul(u, u)), _jscale(1j * lb, u))
+            X = _jadd(_jscale(-e, W2), _jscale(1j * la, u))
+            ent.append((L, X))
+        (Lp, Xp), (Lm, Xm) = ent
+        d = [_jadd(_jscale(m.mass * m.frequency**2, _ONE), _jscale(-m.mass, W2), _jscale(1j * m.damping, W))
+             for m in r.modes]
+        N = len(d)
+        Delta = _ONE
+        for dj in d:
+            Delta = _jmul(Delta, dj)
+        pre, suf = [_ONE], [_ONE]
+        for j in range(N):
+            pre.append(_jmul(pre[-1], d[j]))
+            suf.append(_jmul(suf[-1], d[N - 1 - j]))
+        S = _jscale(0.5, _jadd(*[_jmul(pre[j], suf[N - 1 - j]) for j in range(N)]))
+        th = [m.direction for m in r.modes]
+        Sigma = _ZERO
+        for j in range(N):
+            for k in range(j + 1, N):
+                s2 = math.sin(th[j] - th[k]) ** 2
+                if s2 == 0.0:
+                    continue
+                t = _ONE
+                for m in range(N):
+                    if m != j and m != k:
+                        t = _jmul(t, d[m])
+                Sigma = _jadd(Sigma, _jscale(s2, t))
+        ell = _jmul(Lp, Lm)
+        H = _jadd(_jmul(ell, _jadd(Xp, Xm)), _jscale(-A3, _jmul(W4, _jadd(Lp, Lm))))
+        R = _jadd(_jmul(ell, _jmul(Xp, Xm)), _jscale(-A3, _jmul(W4, _jadd(_jmul(Xp, Lp), _jmul(Xm, Lm)))),
+                  _jscale(A3 * A3, _jmul(W4, W4)))
+        jet = _jadd(_jmul(ell, Delta), _jmul(S, H), _jmul(Sigma, R))
+        self._last = (key, jet)
+        return jet
 
     @cached_property
     def _undamped_bivariate(self) -> np.ndarray:

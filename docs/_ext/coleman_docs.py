@@ -3,7 +3,7 @@
 * ``builder-inited`` writes ``docs/commands/<command>.rst`` (one page per entry of
   :data:`coleman.cli.commands.COMMANDS`, each an ``argparse`` directive on
   :func:`coleman.cli.app.build_parser`) and ``docs/commands/index.rst``.
-* ``.. coleman-keys:: rotor | blade | analysis | uncertainty | uncertainty-parameter | dimensions``
+* ``.. coleman-keys:: rotor | blade | airframe-mode | analysis | uncertainty | uncertainty-parameter | dimensions``
   renders the keys of a file format with their units and defaults, read from
   :data:`coleman.io.rotor_file.KEY_DIMENSIONS`, :data:`coleman.io.units.DIMENSIONS`,
   the fields of :class:`~coleman.rotor.physical.PhysicalRotor` and
@@ -114,6 +114,37 @@ def _blade_rows():
     return rows
 
 
+_AIRFRAME_MODE_KEYS = {  # key: (SI unit, what, default)
+    "name": ("--", "any string", "none"),
+    "frequency": ("rad/s", "natural frequency, blades excluded, > 0 (``rpm``, ``cpm``, ``Hz`` accepted)",
+                  "**required**"),
+    "modal_mass": ("kg, or kg m^2", "modal mass, blades excluded, > 0 (an inertia for a rotation mode)",
+                   "**required**"),
+    "damping_ratio": ("--", "modal damping ratio ``zeta >= 0``, damper ``2 zeta m w``", "0 (or ``damping``)"),
+    "damping": ("N s/m, or N m s/rad", "modal damper ``c >= 0`` (per unit rotation for a rotation mode)",
+                "0 (or ``damping_ratio``)"),
+    "hub_x": ("--", "hub displacement in x per unit modal coordinate (translation mode)", "0"),
+    "hub_y": ("--", "hub displacement in y per unit modal coordinate (translation mode)", "0"),
+    "hub_roll": ("rad", "rotation about x per unit modal coordinate; moves the hub by ``-hub_height hub_roll`` "
+                 "in y", "0"),
+    "hub_pitch": ("rad", "rotation about y per unit modal coordinate; moves the hub by ``hub_height hub_pitch`` "
+                  "in x", "0"),
+    "hub_height": ("m", "height of the hub above the mode's rotation axis", "**required** with a rotation"),
+}
+
+
+def _airframe_mode_rows():
+    from coleman.io.airframe_file import AIRFRAME_MODE_KEYS
+
+    rows = []
+    for key in AIRFRAME_MODE_KEYS:
+        if key not in _AIRFRAME_MODE_KEYS:
+            raise ExtensionError(f"coleman-keys: no description of [[airframe_mode]] key {key!r}")
+        unit, what, default = _AIRFRAME_MODE_KEYS[key]
+        rows.append([f"``{key}``", unit, what, default])
+    return rows
+
+
 def _uncertainty_rows():
     from coleman.io.uncertainty_file import TOP_KEYS
     from coleman.uncertainty.spec import UncertaintySpec
@@ -174,6 +205,7 @@ _KINDS = {
     "rotor": (["key", "SI unit (plain numbers)", "what", "default"], _rotor_rows, [22, 14, 34, 30]),
     "analysis": (["key", "SI unit (plain numbers)", "meaning", "default"], _analysis_rows, [12, 14, 44, 30]),
     "blade": (["key", "SI unit (plain numbers)", "what", "default"], _blade_rows, [22, 14, 40, 24]),
+    "airframe-mode": (["key", "SI unit (plain numbers)", "what", "default"], _airframe_mode_rows, [16, 16, 44, 24]),
     "uncertainty": (["key", "SI unit", "meaning", "default"], _uncertainty_rows, [12, 10, 48, 30]),
     "uncertainty-parameter": (["key", "meaning", "default"], _parameter_rows, [14, 50, 36]),
     "dimensions": (["dimension", "SI unit", "meaning", "rotor-file keys"], _dimension_rows, [16, 12, 36, 36]),
