@@ -3,7 +3,7 @@
 Coordinates: the ``N`` modal coordinates ``q_j`` and Coleman's ``zeta_1``,
 ``conj(zeta_1)``; the hub moves as ``z_h = x_h + i y_h = sum_j p_j q_j``
 (``p_j`` the unit hub direction of mode ``j``).  With ``q = C e^{i w t}``
-the ``(N + 2)``-square matrix is
+the ``(N + 2)``-square matrix is::
 
     row j:      d_j q_j + 1/2 conj(p_j) [X_+ z_h - A3 w^2 zeta] + 1/2 p_j [X_- conj(z_h) - A3 w^2 conj(zeta)]
     lag rows:   -w^2 z_h + L_+ zeta,      -w^2 conj(z_h) + L_- conj(zeta)
@@ -14,7 +14,7 @@ the hub and the shaft damper) and ``L_pm = nu^2 - (w -+ omega)^2 + i
 lambda_beta (w -+ omega)``, the entries of eq. 31.  The blades reach the
 modes only through the two hub coordinates, so the determinant reduces
 exactly (Schur complement on the lag block, then the matrix determinant
-lemma on the rank-two hub coupling, docs/airframe_modes.md) to
+lemma on the rank-two hub coupling, docs/airframe_modes.md) to::
 
     det = l Delta + S (H_+ + H_-) + Sigma R,
 
@@ -24,10 +24,13 @@ lemma on the rank-two hub coupling, docs/airframe_modes.md) to
 where the airframe enters through three polynomials in ``w`` that do not
 depend on the rotor speed: ``Delta = prod_j d_j``, ``S = 1/2 sum_j
 prod_{k != j} d_k`` and ``Sigma = sum_{j<k} sin^2(theta_j - theta_k)
-prod_{l != j,k} d_l`` (``theta_j`` the hub direction).  Every coefficient is
-formed by products and sums of polynomial coefficients, as exactly as the
-generated eq. 31; for two modes along ``x`` and ``y`` it is eq. 31 itself
-up to a constant factor.  The degree is ``2 N + 4``.
+prod_{l != j,k} d_l`` (``theta_j`` the hub direction).  The determinant is formed once per rotor
+as a polynomial in both ``omega`` and ``w`` (products and sums of polynomial
+coefficients, as exactly as the generated eq. 31) and its coefficients at a
+speed follow by Horner's rule in ``omega``; at one point ``(w, omega)`` the
+Newton steps of the range ends evaluate it from the factors instead.  For
+two modes along ``x`` and ``y`` it is eq. 31 itself up to a constant factor.
+The degree is ``2 N + 4``.
 
 :class:`ModalPolynomial` has the interface of
 :class:`~coleman.core.polynomial.CharacteristicPolynomial` that the analysis

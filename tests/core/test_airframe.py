@@ -108,12 +108,16 @@ def test_mode_without_hub_participation_changes_nothing():
     extra = AirframeMode(7.7, 900.0, damping_ratio=0.02)  # moves nothing at the hub
     ar2 = AirframeRotor(blades=4, **BLADES, lag_damper=ar.lag_damper, modes=ar.modes[:1] + (extra,) + ar.modes[1:])
     assert ar2.to_rotor() == ar.to_rotor()
-    # and as the limit of a vanishing participation: the roots of the coupled mode tend to the uncoupled ones
-    tiny = AirframeMode(7.7, 900.0, damping_ratio=0.02, hub_x=0.3, hub_y=0.4)
-    ar3 = AirframeRotor(blades=4, **BLADES, lag_damper=ar.lag_damper, modes=ar.modes + (tiny,))
+    # and as the limit of a vanishing participation: the other roots tend to the uncoupled ones, and the extra
+    # pair to the mode's own d_j = 0 (frequency and damping in units of w_r)
     base = ModalPolynomial(ar.to_rotor()).roots([1.3])[0]
-    roots = ModalPolynomial(ar3.to_rotor()).roots([1.3])[0]
-    assert roots.size == base.size + 2
+    for eps in (1e-2, 1e-3):
+        tiny = AirframeMode(7.7, 900.0, damping_ratio=0.02, hub_x=0.6 * eps, hub_y=0.8 * eps)
+        rot3 = AirframeRotor(blades=4, **BLADES, lag_damper=ar.lag_damper, modes=ar.modes + (tiny,)).to_rotor()
+        roots = ModalPolynomial(rot3).roots([1.3])[0]
+        wr, z = rot3.w_r, 0.02
+        own = 7.7 / wr * np.array([math.sqrt(1 - z * z) + 1j * z, -math.sqrt(1 - z * z) + 1j * z])
+        _assert_same_roots(roots, np.concatenate([base, own]), 30 * eps**2)
     _same_results(stability(ar.to_rotor(), 3.0), stability(ar2.to_rotor(), 3.0), tol=0.0)
 
 
