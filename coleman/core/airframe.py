@@ -133,6 +133,19 @@ def _jscale(k, x: tuple) -> tuple:
     return tuple(k * c for c in x)
 
 
+def _wmul(x: tuple, y: tuple) -> tuple:
+    """Product of Taylor coefficients ``(1, a, a^2)``, truncated."""
+    return (x[0] * y[0], x[0] * y[1] + x[1] * y[0], x[0] * y[2] + x[1] * y[1] + x[2] * y[0])
+
+
+def _wadd(*xs: tuple) -> tuple:
+    return (sum(x[0] for x in xs), sum(x[1] for x in xs), sum(x[2] for x in xs))
+
+
+def _wsc(k, x: tuple) -> tuple:
+    return (k * x[0], k * x[1], k * x[2])
+
+
 class ModalPolynomial:
     """The characteristic polynomial (fixed frame, whirl ``w_f``) of one :class:`~coleman.rotor.airframe.ModalRotor`.
 
@@ -300,6 +313,27 @@ class ModalPolynomial:
             c = polyder(c)
         return polyval(c, w)
 
+    def _airframe_jet(self, w0: complex) -> tuple[tuple, tuple, tuple]:
+        """``Delta, S, Sigma`` at ``w0 + a`` as Taylor coefficients ``(1, a, a^2)``, by one pass over the modes.
+
+        With ``u_j`` the unit hub direction, ``E0 = prod d_j``, ``E1 = sum_j u_j u_j^T prod_{k!=j} d_k`` (2x2)
+        and ``E2 = Sigma``; adding a mode ``(d, u)``: ``E2 <- E2 d + (J u)^T E1 (J u)`` (``J`` the quarter
+        turn, ``(u_j x u)^2 = ((J u)^T u_j)^2``), ``E1 <- E1 d + u u^T E0``, ``E0 <- E0 d``; ``S = tr(E1) / 2``.
+        Products and sums only: no division by a ``d_j`` that may vanish.
+        """
+        E0, E11, E12, E22, E2 = (1.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
+        for m in self.rotor.modes:
+            k, c = m.mass, 1j * m.damping
+            d = (k * m.frequency**2 + c * w0 - k * w0 * w0, c - 2.0 * k * w0, -k)
+            ux, uy = math.cos(m.direction), math.sin(m.direction)
+            vx, vy = -uy, ux  # J u
+            E2 = _wadd(_wmul(E2, d), _wsc(vx * vx, E11), _wsc(2.0 * vx * vy, E12), _wsc(vy * vy, E22))
+            E11 = _wadd(_wmul(E11, d), _wsc(ux * ux, E0))
+            E12 = _wadd(_wmul(E12, d), _wsc(ux * uy, E0))
+            E22 = _wadd(_wmul(E22, d), _wsc(uy * uy, E0))
+            E0 = _wmul(E0, d)
+        return E0, _wsc(0.5, _wadd(E11, E22)), E2
+
     def _jet(self, w0: complex, om0: float) -> tuple:
         """Taylor coefficients of ``P(w0 + a, om0 + b)``: ``(1, a, a^2, b, a b, a^2 b)`` (module notes' formula)."""
         key = (w0, om0)
@@ -318,29 +352,7 @@ class ModalPolynomial:
             X = _jadd(_jscale(-e, W2), _jscale(1j * la, u))
             ent.append((L, X))
         (Lp, Xp), (Lm, Xm) = ent
-        d = [_jadd(_jscale(m.mass * m.frequency**2, _ONE), _jscale(-m.mass, W2), _jscale(1j * m.damping, W))
-             for m in r.modes]
-        N = len(d)
-        Delta = _ONE
-        for dj in d:
-            Delta = _jmul(Delta, dj)
-        pre, suf = [_ONE], [_ONE]
-        for j in range(N):
-            pre.append(_jmul(pre[-1], d[j]))
-            suf.append(_jmul(suf[-1], d[N - 1 - j]))
-        S = _jscale(0.5, _jadd(*[_jmul(pre[j], suf[N - 1 - j]) for j in range(N)]))
-        th = [m.direction for m in r.modes]
-        Sigma = _ZERO
-        for j in range(N):
-            for k in range(j + 1, N):
-                s2 = math.sin(th[j] - th[k]) ** 2
-                if s2 == 0.0:
-                    continue
-                t = _ONE
-                for m in range(N):
-                    if m != j and m != k:
-                        t = _jmul(t, d[m])
-                Sigma = _jadd(Sigma, _jscale(s2, t))
+        Delta, S, Sigma = (c + (0.0, 0.0, 0.0) for c in self._airframe_jet(w0))
         ell = _jmul(Lp, Lm)
         H = _jadd(_jmul(ell, _jadd(Xp, Xm)), _jscale(-A3, _jmul(W4, _jadd(Lp, Lm))))
         R = _jadd(_jmul(ell, _jmul(Xp, Xm)), _jscale(-A3, _jmul(W4, _jadd(_jmul(Xp, Lp), _jmul(Xm, Lm)))),
@@ -361,12 +373,7 @@ class ModalPolynomial:
         on an airframe that is the same in every direction at the hub
         (:attr:`hub_isotropic`) only the forward whirl's, as eq. 39.
         """
-        C = self._undamped_bivariate.real
-        K, d = C.shape[0] - 1, C.shape[1] - 1
-        full = np.zeros(K + d + 1)
-        for a in range(K + 1):  # omega^(K-a) w^(d-b) at w = omega: omega^(K+d-a-b)
-            full[a:a + d + 1] += C[a]
-        full = np.trim_zeros(full, "f")
+        full = self._shaft_full()
         if not self.hub_isotropic:
             return full
         # isotropic at the hub: det = f_+ f_- / Delta (forward and backward whirl decouple, as eq. 32 and its
@@ -382,6 +389,58 @@ class ModalPolynomial:
             if f[0] <= f[1]:
                 keep.append(om)
         return np.poly(keep) if keep else np.ones(1)
+
+    def shaft_critical_speeds(self, omega_max: float) -> list[float]:
+        """Shaft-critical speeds in ``(0, omega_max]``: the real roots of :meth:`shaft_critical_polynomial`.
+
+        The undamped determinant at ``w_f = omega`` is even in ``omega``: its roots in ``omega^2`` are
+        found as companion eigenvalues and each positive one is polished by Newton's method on
+        ``P(omega, omega)`` evaluated from its factors (:meth:`_jet`, derivative ``P_w + P_omega``),
+        to rounding.  Used by :func:`coleman.core.critical.shaft_critical_speeds`.
+
+        Parameters
+        ----------
+        omega_max : float
+            Highest speed searched (units of ``w_r``).
+
+        Returns
+        -------
+        list of float
+            Increasing speeds.
+        """
+        full = self.shaft_critical_polynomial() if self.hub_isotropic else self._shaft_full()
+        if self.hub_isotropic or full.size < 2:
+            return real_roots_in(full, 0.0, omega_max)
+        c = np.trim_zeros(full, "b")
+        if (full.size - c.size) % 2 or np.any(c[1::2]):  # not even in omega: the general search
+            return real_roots_in(full, 0.0, omega_max)
+        x = np.roots(c[::2])
+        x = x[(np.abs(x.imag) <= 1e-6 * (1.0 + np.abs(x))) & (x.real > 0.0)].real
+        poly = self if not self.rotor.damped else ModalPolynomial(self.rotor.undamped())
+        out = []
+        for om in np.sqrt(np.sort(x)):
+            last = math.inf
+            for _ in range(40):
+                j = poly._jet(complex(om), float(om))
+                slope = (j[1] + j[3]).real
+                if slope == 0.0:
+                    break
+                step = j[0].real / slope
+                om -= step
+                if abs(step) <= 4.0 * np.finfo(float).eps * abs(om) or abs(step) >= last:
+                    break
+                last = abs(step)
+            if 0.0 < om <= omega_max and not any(abs(om - o) <= 1e-9 * om for o in out):
+                out.append(float(om))
+        return sorted(out)
+
+    def _shaft_full(self) -> np.ndarray:
+        C = self._undamped_bivariate.real
+        K, d = C.shape[0] - 1, C.shape[1] - 1
+        full = np.zeros(K + d + 1)
+        for a in range(K + 1):  # omega^(K-a) w^(d-b) at w = omega: omega^(K+d-a-b)
+            full[a:a + d + 1] += C[a]
+        return np.trim_zeros(full, "f")
 
     def point_e_polynomial(self) -> np.ndarray:
         """Undamped determinant at ``w_f = 0`` as a polynomial in ``omega`` (point E, Fig. 2).

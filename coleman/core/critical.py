@@ -99,6 +99,9 @@ def shaft_critical_speeds(poly: CharacteristicPolynomial, omega_max: float) -> l
     list of float
         Increasing speeds.
     """
+    own = getattr(poly, "shaft_critical_speeds", None)  # a polynomial that locates them itself (airframe modes)
+    if own is not None:
+        return own(omega_max)
     return real_roots_in(poly.shaft_critical_polynomial(), 0.0, omega_max)
 
 

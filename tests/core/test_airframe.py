@@ -265,3 +265,20 @@ def test_blades_off_modes_reproduce_the_shake_test():
     assert all(o.frequency > m.frequency for o, m in zip(off, on))  # lighter without the blades
     with pytest.raises(ParameterError, match=r"^modes\[0\]\.modal_mass"):
         blades_off_modes([AirframeMode(11.0, 100.0, hub_x=1.0)], 4, 60.0)
+
+
+def test_shaft_critical_speeds_against_the_reference_model():
+    """Each shaft-critical speed is a speed where the reference model has the whirl ``w_f = omega`` (undamped),
+    and the polished roots are those of the undamped determinant at ``w_f = omega`` (the general search)."""
+    from coleman.core.critical import real_roots_in
+
+    ar = _three_modes(4, True)
+    rot = ar.to_rotor()
+    poly = ModalPolynomial(rot)
+    sc = stability(rot, 3.0).shaft_critical
+    assert len(sc) >= 3
+    np.testing.assert_allclose(sc, real_roots_in(poly._shaft_full(), 0.0, 3.0), rtol=1e-12)
+    kw = _reference_kwargs(_three_modes(4, False))
+    for om in sc:
+        w = ref.whirl_speeds(om * rot.w_r, **kw)
+        assert np.min(np.abs(w - om * rot.w_r)) <= 1e-7 * rot.w_r
