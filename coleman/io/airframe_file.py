@@ -153,6 +153,7 @@ def airframe_config(doc: dict, source: str):
                     parse_quantity(key, doc[key], KEY_DIMENSIONS[key])
         try:
             rotor = AirframeRotor(modes=modes, **kw)
+            rotor.to_rotor()  # validate the reduction now, naming the file's field
         except ParameterError as err:
             name = err.name.replace("modes[", "airframe_mode[")
             if name == "hub_x":

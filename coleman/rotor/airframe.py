@@ -234,6 +234,10 @@ class ModalMode:
         for k in ("mass", "frequency", "damping"):
             if getattr(self, k) > MAX_PARAMETER:
                 raise ParameterError(k, getattr(self, k), f"must be <= {MAX_PARAMETER:g}")
+        for k in ("mass", "frequency"):
+            if getattr(self, k) < 1.0 / MAX_PARAMETER:
+                raise ParameterError(k, getattr(self, k), f"must be >= {1.0 / MAX_PARAMETER:g} (relative to the "
+                                     "reference mode: beyond that the determinant loses the digits of its roots)")
 
     @property
     def hub(self) -> complex:
@@ -287,6 +291,8 @@ class ModalRotor:
                 raise ParameterError(k, v, f"must be <= {MAX_PARAMETER:g}")
             setf(k, v)
         e = _real("blade_mass_ratio", self.blade_mass_ratio, positive=True)
+        if e < 1.0 / MAX_PARAMETER:
+            raise ParameterError("blade_mass_ratio", e, f"must be >= {1.0 / MAX_PARAMETER:g} (n m_b / M_ref)")
         if e >= 1.0:
             raise ParameterError("blade_mass_ratio", e, "must be < 1 (n m_b / M_ref, M_ref includes the blades)")
         setf("blade_mass_ratio", e)
@@ -434,18 +440,37 @@ class AirframeRotor:
             raise ParameterError("frequency", self.modes[self.reference_mode].frequency,
                                  f"gives w_r = {wr:.3g} rad/s, out of (0, {MAX_W_R:g}]")
         mb, b, I = self.blade_mass, self.blade_cg_offset, self.inertia
+        physical = {"mass": "modal_mass", "frequency": "frequency", "damping": "damping", "direction": "hub_x"}
         modes = []
-        for m in self.modes:
+        for j, m in enumerate(self.modes):
             p2 = m.participation
             if p2 == 0.0:
                 continue
             px, py = m.hub_shape
-            modes.append(ModalMode(mass=m.modal_mass / (p2 * M), frequency=m.frequency / wr,
-                                   damping=m.damping_coefficient / (p2 * M * wr), direction=math.atan2(py, px) + 0.0))
-        return ModalRotor(A1=mb * self.hinge_offset * b / I, A2=self.lag_spring / (I * wr * wr),
-                          A3=self.blades * mb * mb * b * b / (2.0 * M * I), blade_mass_ratio=self.blades * mb / M,
-                          modes=tuple(modes), lambda_beta=self.lag_damper / (I * wr),
-                          lambda_a=self.shaft_damping / (M * wr), blades=self.blades, w_r=wr)
+            try:
+                modes.append(ModalMode(mass=m.modal_mass / (p2 * M), frequency=m.frequency / wr,
+                                       damping=m.damping_coefficient / (p2 * M * wr),
+                                       direction=math.atan2(py, px) + 0.0))
+            except ParameterError as err:  # name the field of this rotor, with what it gave
+                key = physical[err.name]
+                if key == "damping" and m.damping is None:
+                    key = "damping_ratio"
+                raise ParameterError(f"modes[{j}].{key}", getattr(m, key), f"gives the nondimensional "
+                                     f"{err.name} = {err.value!r}, which {err.reason}") from None
+        ref = f"modes[{self.reference_mode}].modal_mass"
+        blame = {"A1": "hinge_offset", "A2": "lag_spring", "lambda_beta": "lag_damper", "lambda_a": "shaft_damping",
+                 "A3": ref, "blade_mass_ratio": ref}
+        try:
+            return ModalRotor(A1=mb * self.hinge_offset * b / I, A2=self.lag_spring / (I * wr * wr),
+                              A3=self.blades * mb * mb * b * b / (2.0 * M * I), blade_mass_ratio=self.blades * mb / M,
+                              modes=tuple(modes), lambda_beta=self.lag_damper / (I * wr),
+                              lambda_a=self.shaft_damping / (M * wr), blades=self.blades, w_r=wr)
+        except ParameterError as err:
+            key = blame.get(err.name)
+            if key is None:
+                raise
+            value = self.modes[self.reference_mode].modal_mass if key == ref else getattr(self, key)
+            raise ParameterError(key, value, f"gives {err.name} = {err.value!r}, which {err.reason}") from None
 
     def to_dict(self) -> dict:
         """SI floats keyed by field name, ``modes`` as a list of :meth:`AirframeMode.to_dict`."""

@@ -124,3 +124,15 @@ def test_cli_bad_input_is_one_line(argv, says, capsys, tmp_path):
         argv = [argv[0], str(bad)]
     line = _assert_one_line_error(_main(argv, capsys))
     assert says in line, line
+
+
+@pytest.mark.parametrize("old, new, field", [
+    ('"4.6 Hz"', '"1e300 Hz"', r"airframe_mode\[1\]\.frequency"),
+    ('"1400 kg"', '"1e-300 kg"', r"airframe_mode\[1\]\.modal_mass"),
+    ("damping_ratio = 0.04", "damping_ratio = 1e200", r"airframe_mode\[0\]\.damping_ratio"),
+    ('"9000 kg*m^2"', '"1e300 kg*m^2"', r"airframe_mode\[1\]\.modal_mass"),  # tiny beside the reference
+])
+def test_extreme_values_name_the_field(old, new, field):
+    """Values whose nondimensional form is out of range: refused on reading, naming the file's field."""
+    with pytest.raises(ParameterError, match=rf"^{field} = .*gives"):
+        loads_rotor(HEAD + MODES.replace(old, new), airframe=True)
