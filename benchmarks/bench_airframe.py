@@ -8,11 +8,13 @@ Both are :func:`coleman.stability` with the same settings (``omega_max``, ``poin
   translations, roll, pitch, two fuselage bending modes; docs/airframe_modes.md), degree 16,
   whose first two modes are the pylon's.
 
-Each runs in this process, after a warm-up, ``--repeats`` times, alternating; the medians of
-``time.perf_counter`` and their ratio ``6 modes / pylon`` are printed (the issue asks for at
-most 3).  Run with one BLAS thread: ``OPENBLAS_NUM_THREADS=1 python benchmarks/bench_airframe.py``.
+Two sets of dampers: the README's (the pylon rotor is stable, the six-mode one has a range) and
+lighter ones (:data:`LIGHT`: unstable ranges on both sides).  Each rotor runs in this process,
+after a warm-up, ``--repeats`` times, alternating; the medians of ``time.perf_counter`` and
+their ratio ``6 modes / pylon`` are printed (the issue asks for at most 3).  Run with one BLAS
+thread: ``OPENBLAS_NUM_THREADS=1 python benchmarks/bench_airframe.py``.
 The load average is printed: on a shared machine the ratio means more than the times.
-Exit status 1 if the ratio exceeds ``--limit`` (default 3).
+Exit status 1 if a ratio exceeds ``--limit`` (default 3).
 """
 
 from __future__ import annotations
@@ -34,11 +36,21 @@ PYLON = dict(pylon_mass_x=2500.0, pylon_mass_y=3500.0, stiffness_x=420e3, stiffn
              damping_y=1.2e4)
 
 
-def rotors():
-    """The pylon rotor and the six-mode rotor, both nondimensional."""
-    pylon = PhysicalRotor(**BLADES, **PYLON)
-    modes = (AirframeMode(math.sqrt(420e3 / 2500.0), 2500.0, damping=1e4, hub_x=1.0, name="gear, fore-aft"),
-             AirframeMode(math.sqrt(900e3 / 3500.0), 3500.0, damping=1.2e4, hub_y=1.0, name="gear, lateral"),
+#: Lighter dampers (lag damper, pylon/gear dampers): unstable ranges on both sides, so both analyses
+#: refine range ends and maxima, not only the branches.
+LIGHT = dict(lag_damper=600.0, damping_x=2e3, damping_y=2.4e3)
+
+
+def rotors(light: bool = False):
+    """The pylon rotor and the six-mode rotor, both nondimensional (``light``: the :data:`LIGHT` dampers)."""
+    blades, pylon_kw = dict(BLADES), dict(PYLON)
+    if light:
+        blades["lag_damper"] = LIGHT["lag_damper"]
+        pylon_kw.update(damping_x=LIGHT["damping_x"], damping_y=LIGHT["damping_y"])
+    pylon = PhysicalRotor(**blades, **pylon_kw)
+    bx, by = pylon_kw["damping_x"], pylon_kw["damping_y"]
+    modes = (AirframeMode(math.sqrt(420e3 / 2500.0), 2500.0, damping=bx, hub_x=1.0, name="gear, fore-aft"),
+             AirframeMode(math.sqrt(900e3 / 3500.0), 3500.0, damping=by, hub_y=1.0, name="gear, lateral"),
              AirframeMode(2 * math.pi * 2.6, 9000.0, damping_ratio=0.04, hub_roll=1.0, hub_height=2.1, name="roll"),
              AirframeMode(2 * math.pi * 3.1, 26000.0, damping_ratio=0.05, hub_pitch=1.0, hub_height=2.3,
                           name="pitch"),
@@ -46,7 +58,7 @@ def rotors():
                           name="fuselage, lateral bending"),
              AirframeMode(2 * math.pi * 6.2, 1100.0, damping_ratio=0.02, hub_x=0.7, hub_y=-0.1,
                           name="fuselage, vertical bending (tail)"))
-    airframe = AirframeRotor(**BLADES, modes=modes)
+    airframe = AirframeRotor(**blades, modes=modes)
     return pylon.to_rotor(), airframe.to_rotor()
 
 
@@ -57,28 +69,32 @@ def main(argv=None) -> int:
     ap.add_argument("--points", type=int, default=401)
     ap.add_argument("--limit", type=float, default=3.0)
     args = ap.parse_args(argv)
-    pylon, six = rotors()
-    cases = {"pylon (2 modes)": pylon, "6 airframe modes": six}
-    results, times = {}, {k: [] for k in cases}
-    for k, r in cases.items():  # warm-up
-        results[k] = stability(r, args.omega_max, points=args.points)
-    for _ in range(args.repeats):
-        for k, r in cases.items():
-            t = time.perf_counter()
-            stability(r, args.omega_max, points=args.points)
-            times[k].append(time.perf_counter() - t)
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print(f"stability(omega_max={args.omega_max:g}, points={args.points}), median of {args.repeats}, "
           f"load average {load:.2f}, OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}")
-    med = {k: statistics.median(v) for k, v in times.items()}
-    for k, res in results.items():
-        ranges = ", ".join(f"{r.start.omega if r.start else 0:.4f}-{r.end.omega if r.end else math.inf:.4f}"
-                           for r in res.unstable_ranges) or "none"
-        print(f"  {k:18s} {med[k] * 1e3:8.1f} ms   roots {res.whirl.roots.shape[1]:2d}   "
-              f"shaft-critical {len(res.shaft_critical)}   unstable ranges: {ranges}")
-    ratio = med["6 airframe modes"] / med["pylon (2 modes)"]
-    print(f"ratio 6 modes / pylon = {ratio:.2f} (limit {args.limit:g})")
-    return 0 if ratio <= args.limit else 1
+    worst = 0.0
+    for title, light in (("README dampers", False), ("light dampers", True)):
+        pylon, six = rotors(light)
+        cases = {"pylon (2 modes)": pylon, "6 airframe modes": six}
+        results, times = {}, {k: [] for k in cases}
+        for k, r in cases.items():  # warm-up
+            results[k] = stability(r, args.omega_max, points=args.points)
+        for _ in range(args.repeats):
+            for k, r in cases.items():
+                t = time.perf_counter()
+                stability(r, args.omega_max, points=args.points)
+                times[k].append(time.perf_counter() - t)
+        med = {k: statistics.median(v) for k, v in times.items()}
+        print(f"{title}:")
+        for k, res in results.items():
+            ranges = ", ".join(f"{r.start.omega if r.start else 0:.4f}-{r.end.omega if r.end else math.inf:.4f}"
+                               for r in res.unstable_ranges) or "none"
+            print(f"  {k:18s} {med[k] * 1e3:8.1f} ms   roots {res.whirl.roots.shape[1]:2d}   "
+                  f"shaft-critical {len(res.shaft_critical)}   unstable ranges: {ranges}")
+        ratio = med["6 airframe modes"] / med["pylon (2 modes)"]
+        worst = max(worst, ratio)
+        print(f"  ratio 6 modes / pylon = {ratio:.2f} (limit {args.limit:g})")
+    return 0 if worst <= args.limit else 1
 
 
 if __name__ == "__main__":
