@@ -376,19 +376,32 @@ class ModalPolynomial:
         full = self._shaft_full()
         if not self.hub_isotropic:
             return full
-        # isotropic at the hub: det = f_+ f_- / Delta (forward and backward whirl decouple, as eq. 32 and its
-        # mirror); only the forward whirl's roots are shaft-critical (unbalance does not excite the backward one)
+        return np.poly(self._forward_shaft_critical()) if self._forward_shaft_critical() else np.ones(1)
+
+    def _forward_shaft_critical(self) -> list[float]:
+        """Isotropic at the hub: the positive roots of the forward factor at ``w_f = omega``.
+
+        Then ``det Delta = f_+ f_-`` with ``f_pm = L_pm Delta + (L_pm X_pm - A3 w^4) S`` (forward and
+        backward whirl decouple, as eq. 32 and its mirror), and only the forward whirl's roots are
+        shaft-critical: unbalance does not excite the backward one.  ``Delta`` and ``S`` share the
+        factors ``d_j`` of modes that are repeated in another direction (an isotropic pair); they are
+        cancelled first (exact polynomial division), so that ``f_+`` keeps only roots of the determinant.
+        At ``w_f = omega``, undamped, ``f_+`` is a polynomial in ``omega``.
+        """
         r = self.rotor
-        Delta, S, _ = self._constants_undamped
-        keep = []
-        for om in real_roots_in(full, 0.0, math.inf):
-            nu2 = r.A2 + r.A1 * om * om
-            d_, s_, x = polyval(Delta, om).real, polyval(S, om).real, -r.blade_mass_ratio * om * om
-            f = [abs(L * d_ + (L * x - r.A3 * om**4) * s_) / (abs(L * d_) + abs(L * x * s_) + abs(r.A3 * om**4 * s_))
-                 for L in (nu2, nu2 - 4.0 * om * om)]
-            if f[0] <= f[1]:
-                keep.append(om)
-        return np.poly(keep) if keep else np.ones(1)
+        S = np.real(self._constants_undamped[1])
+        left = []
+        for m in r.modes:  # cancel each mode's d_j that divides S (and Delta = prod d_j) exactly
+            d = np.array([-m.mass, 0.0, m.mass * m.frequency**2])
+            q, rem = np.polydiv(S, d)
+            if S.size > 1 and np.all(np.abs(rem) <= 1e-12 * np.abs(S).max()):
+                S = q
+            else:
+                left.append(d)
+        Delta = np.real(_prod(left)) if left else np.ones(1)
+        Lp = np.array([r.A1, 0.0, r.A2])                          # nu^2 at w = omega
+        LX = _add(polymul(Lp, np.array([-r.blade_mass_ratio, 0.0, 0.0])), -r.A3 * np.array([1.0, 0, 0, 0, 0]))
+        return real_roots_in(np.real(_add(polymul(Lp, Delta), polymul(LX, S))), 0.0, math.inf)
 
     def shaft_critical_speeds(self, omega_max: float) -> list[float]:
         """Shaft-critical speeds in ``(0, omega_max]``: the real roots of :meth:`shaft_critical_polynomial`.
@@ -408,8 +421,10 @@ class ModalPolynomial:
         list of float
             Increasing speeds.
         """
-        full = self.shaft_critical_polynomial() if self.hub_isotropic else self._shaft_full()
-        if self.hub_isotropic or full.size < 2:
+        if self.hub_isotropic:
+            return [om for om in self._forward_shaft_critical() if om <= omega_max]
+        full = self._shaft_full()
+        if full.size < 2:
             return real_roots_in(full, 0.0, omega_max)
         c = np.trim_zeros(full, "b")
         if (full.size - c.size) % 2 or np.any(c[1::2]):  # not even in omega: the general search

@@ -39,7 +39,9 @@ def _assert_same_roots(mine, theirs, rtol):
     assert np.all(cost[i, j] <= rtol * (1.0 + np.abs(theirs[j]))), (mine, theirs)
 
 
-def _same_results(a, b, tol=1e-12):
+def _same_results(a, b, tol=1e-12, mirror_ok=False):
+    """``mirror_ok``: an end's whirl may be the mirror root ``-conj(w)`` (same mode; an isotropic pylon solves
+    eq. 32 alone and reports its own root)."""
     assert len(a.shaft_critical) == len(b.shaft_critical)
     np.testing.assert_allclose(b.shaft_critical, a.shaft_critical, rtol=tol, atol=tol)
     np.testing.assert_allclose(b.point_e, a.point_e, rtol=tol, atol=tol)
@@ -50,7 +52,8 @@ def _same_results(a, b, tol=1e-12):
             assert (ea is None) == (eb is None)
             if ea is not None:
                 assert eb.omega == pytest.approx(ea.omega, rel=tol, abs=tol)
-                assert eb.frequency == pytest.approx(ea.frequency, rel=1e-9, abs=1e-9)
+                fb = abs(eb.frequency) if mirror_ok else eb.frequency
+                assert fb == pytest.approx(abs(ea.frequency) if mirror_ok else ea.frequency, rel=1e-9, abs=1e-9)
         # the largest growth is exact to rounding; its speed only to sqrt(eps) (a flat maximum)
         assert rb.max_growth == pytest.approx(ra.max_growth, rel=tol, abs=tol)
         assert rb.omega_max_growth == pytest.approx(ra.omega_max_growth, rel=1e-7)
@@ -79,7 +82,7 @@ def test_two_modes_isotropic_three_blades():
     ar = AirframeRotor(blades=3, **BLADES, modes=modes)
     a, b = stability(pr.to_rotor(), 3.0), stability(ar.to_rotor(), 3.0)
     assert len(a.unstable_ranges) == 1
-    _same_results(a, b, tol=1e-10)  # eq. 32 is solved alone on the pylon side: agreement to the roots' rounding
+    _same_results(a, b, tol=1e-10, mirror_ok=True)  # eq. 32 is solved alone on the pylon side: to rounding
 
 
 @pytest.mark.parametrize("kind", ["hub_roll", "hub_pitch"])
@@ -282,3 +285,25 @@ def test_shaft_critical_speeds_against_the_reference_model():
     for om in sc:
         w = ref.whirl_speeds(om * rot.w_r, **kw)
         assert np.min(np.abs(w - om * rot.w_r)) <= 1e-7 * rot.w_r
+
+
+def test_narrow_range_found_between_grid_points():
+    """The sub-grid search works on the airframe polynomial: a range far narrower than the grid (A3 = 1e-6,
+    the pylon model's narrow-range example) is found, with the pylon model's ends."""
+    from coleman import Rotor, whirl_speeds
+    from coleman.core.analysis import critical_speeds
+
+    e = 2e-6
+    pylon = Rotor(A1=0.07, A2=0.22, A3=1e-6, s=1.0, blades=4)
+    mode = dict(mass=1.0 - e, frequency=1.0 / math.sqrt(1.0 - e), damping=0.0)
+    modal = ModalRotor(A1=0.07, A2=0.22, A3=1e-6, blade_mass_ratio=e,
+                       modes=(ModalMode(direction=0.0, **mode), ModalMode(direction=math.pi / 2, **mode)))
+    a, b = stability(pylon, 3.0), stability(modal, 3.0)
+    assert len(b.unstable_ranges) == 1
+    width = b.unstable_ranges[0].end.omega - b.unstable_ranges[0].start.omega
+    assert width < 0.5 * 3.0 / 400  # under half the grid spacing
+    _same_results(a, b, mirror_ok=True)
+    # the other entry points take a ModalRotor too
+    sc, ranges = critical_speeds(modal, 3.0)
+    assert sc == pytest.approx(b.shaft_critical, rel=1e-12) and len(ranges) == 1
+    assert whirl_speeds(modal, 3.0).roots.shape[1] == 8
