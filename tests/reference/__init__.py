@@ -6,6 +6,8 @@
   real state-space models (multiblade coordinates in the fixed frame for three or more
   equal blades; rotating pylon coordinates for any rotor on an isotropic pylon), whose
   eigenvalues give exact growth rates.
+* :mod:`reference.airframe_model` -- the same blades on an airframe given by modes at the hub
+  (the hub constrained to ``[x, y] = Phi q``), in multiblade coordinates, for the airframe-mode model.
 * :mod:`reference.isotropic_mp` -- the damped isotropic characteristic equation solved
   with mpmath at 40 digits.
 
