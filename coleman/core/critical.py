@@ -99,6 +99,9 @@ def shaft_critical_speeds(poly: CharacteristicPolynomial, omega_max: float) -> l
     list of float
         Increasing speeds.
     """
+    own = getattr(poly, "shaft_critical_speeds", None)  # a polynomial that locates them itself (airframe modes)
+    if own is not None:
+        return own(omega_max)
     return real_roots_in(poly.shaft_critical_polynomial(), 0.0, omega_max)
 
 
@@ -120,6 +123,6 @@ def point_e_speeds(poly: CharacteristicPolynomial, omega_max: float) -> list[flo
     list of float
         Increasing speeds.
     """
-    if poly.rotor.blades < 3 or poly.rotor.s == 0.0:
+    if poly.rotor.blades < 3 or getattr(poly.rotor, "s", None) == 0.0:  # a ModalRotor has no s
         return []
     return real_roots_in(poly.point_e_polynomial(), 0.0, omega_max)
