@@ -142,7 +142,7 @@ def _harmonic_matrices(rotor: BladedRotor, omega: float):
     return X0, X1, X2
 
 
-def _linear_rhs(rotor: BladedRotor, omega: float):
+def _linear_rhs(rotor: BladedRotor, omega: float, law=None):
     X0, X1, X2 = _harmonic_matrices(rotor, omega)          # each (3, N, N): M, C, K
     N = rotor.dof
 
@@ -150,12 +150,14 @@ def _linear_rhs(rotor: BladedRotor, omega: float):
         th = omega * t
         W = X0 + math.cos(th) * X1 + math.sin(th) * X2
         f = W[1] @ z[N:] + W[2] @ z[:N]
+        if law is not None:
+            f[2:] += law.moment(z[N + 2:])
         return np.concatenate((z[N:], -np.linalg.solve(W[0], f)))
 
     return rhs
 
 
-def _nonlinear_rhs(rotor: BladedRotor, omega: float):
+def _nonlinear_rhs(rotor: BladedRotor, omega: float, law=None):
     N, n = rotor.dof, rotor.n
     Mp, Cp, Kp = rotor._pylon(omega)
     args = [np.array(col) for col in zip(*(bl.args for bl in rotor.blades))]
@@ -173,6 +175,8 @@ def _nonlinear_rhs(rotor: BladedRotor, omega: float):
         rest = np.empty(N)
         rest[:2] = rb[:, :2].sum(axis=0) + Cp @ v[:2] + Kp @ q[:2]
         rest[2:] = rb[:, 2]
+        if law is not None:
+            rest[2:] += law.moment(v[2:])
         return np.concatenate((v, -np.linalg.solve(M, rest)))
 
     return rhs
@@ -184,7 +188,7 @@ class _TooMuchWork(Exception):
 
 
 def simulate(rotor: BladedRotor, omega: float, duration: float, *, initial=None, linear: bool = True,
-             samples_per_rev: int = 64, rtol: float = 1e-10) -> Simulation:
+             samples_per_rev: int = 64, rtol: float = 1e-10, lag_damper_law=None) -> Simulation:
     """Integrate the individual-blade equations from an initial disturbance.
 
     Parameters
@@ -206,6 +210,14 @@ def simulate(rotor: BladedRotor, omega: float, duration: float, *, initial=None,
         Relative tolerance of DOP853 (1e-13 .. 1e-3); the absolute tolerance
         is ``rtol * 1e-8`` times the scale of the disturbance in each
         coordinate, so the result does not depend on the units.
+    lag_damper_law : DamperLaw, optional
+        A nonlinear lag damper (:mod:`coleman.rotor.damper_law`) at every
+        hinge: each blade's lag equation gets the moment
+        ``law.moment(betadot_k)`` in parallel with its linear
+        ``B_beta betadot_k`` (set the blades' ``lag_damper`` to 0 for the law
+        alone), in the linear and the finite-lag-angle equations alike
+        (docs/limit_cycles.md).  The law's units must be the rotor's.  An
+        elastomeric law has no time-domain form and is refused.
 
     Returns
     -------
@@ -241,6 +253,14 @@ def simulate(rotor: BladedRotor, omega: float, duration: float, *, initial=None,
                              f"gives {count} samples; the limit is {MAX_SAMPLES} (use fewer per revolution)")
     if count < 2:
         raise ParameterError("duration", duration, "is shorter than one output sample")
+    if lag_damper_law is not None:
+        from ..rotor.damper_law import DamperLaw
+
+        if not isinstance(lag_damper_law, DamperLaw):
+            raise ParameterError("lag_damper_law", lag_damper_law, "must be a DamperLaw (coleman.rotor.damper_law)")
+        if not lag_damper_law.time_domain:
+            raise ParameterError("lag_damper_law", lag_damper_law.kind, "has no time-domain form (a table of the "
+                                 "response to harmonic motion); simulate a linear, friction or relief-valve law")
     x0 = initial_state(rotor, initial)
     N = rotor.dof
 
@@ -256,7 +276,7 @@ def simulate(rotor: BladedRotor, omega: float, duration: float, *, initial=None,
     floor = 1e-15 * np.r_[bmean, bmean, np.ones(rotor.n)]
     atol = np.maximum(rtol * 1e-8 * np.r_[qscale, qscale * fscale], np.r_[floor, floor * fscale])
 
-    rhs = (_linear_rhs if linear else _nonlinear_rhs)(rotor, omega)
+    rhs = (_linear_rhs if linear else _nonlinear_rhs)(rotor, omega, lag_damper_law)
     calls = [0]
     budget = min(MAX_EVALUATIONS, int(MAX_EVALUATIONS_PER_REV * max(revs, 1.0)))
 
