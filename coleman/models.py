@@ -42,10 +42,11 @@ __all__ = ["CPM", "worked_example", "two_blade_example", "example_helicopter", "
            "hammond_1974", "one_damper_inoperative", "degraded_damper", "mistuned_lag_spring",
            "two_blade_anisotropic", "HAMMOND_1974", "EXAMPLE_FILES", "example_file"]
 
-EXAMPLE_FILES = ("rotor", "hammond", "one_damper_inoperative")
+EXAMPLE_FILES = ("rotor", "hammond", "one_damper_inoperative", "friction_damped")
 """Rotor files shipped with the package (``coleman/examples/NAME.toml``; ``--example NAME`` on the command line):
-the README's illustrative 4-blade rotor, Hammond's (1974) rotor (:data:`HAMMOND_1974`), and Hammond's rotor
-with the lag damper of blade 0 removed (``[[blade]]`` override, for ``coleman floquet``)."""
+the README's illustrative 4-blade rotor, Hammond's (1974) rotor (:data:`HAMMOND_1974`), Hammond's rotor
+with the lag damper of blade 0 removed (``[[blade]]`` override, for ``coleman floquet``), and a friction-damped
+rotor (``[lag_damper_law]`` table, for ``coleman limit-cycle``)."""
 
 
 def example_file(name: str):
@@ -54,7 +55,7 @@ def example_file(name: str):
     Parameters
     ----------
     name : str
-        ``"rotor"``, ``"hammond"`` or ``"one_damper_inoperative"``.
+        ``"rotor"``, ``"hammond"``, ``"one_damper_inoperative"`` or ``"friction_damped"``.
 
     Returns
     -------

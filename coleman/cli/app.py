@@ -69,6 +69,8 @@ def _registrar(module: str):
             from .floquet import add_floquet_parsers as add
         case "report":
             from .report import add_report_parser as add
+        case "limit_cycle":
+            from .limit_cycle import add_limit_cycle_parser as add
     return add
 
 

@@ -21,6 +21,7 @@ COMMANDS = (
     ("sweep", "sweep"),
     ("floquet", "floquet"),
     ("simulate", "floquet"),
+    ("limit-cycle", "limit_cycle"),
     ("report", "report"),
 )
 
@@ -33,5 +34,6 @@ HELP = {
     "sweep": "worst case over a tolerance box and Monte Carlo over parameter distributions",
     "floquet": "Floquet growth rates of a rotor without polar symmetry",
     "simulate": "time-domain response of the individual-blade equations",
+    "limit-cycle": "limit cycles and threshold amplitudes with a nonlinear lag damper",
     "report": "ground-resonance compliance report (HTML, JSON, PDF) of one rotor",
 }

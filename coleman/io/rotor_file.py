@@ -30,6 +30,14 @@ more keys describe the analysis::
     range = ["0 rpm", "400 rpm"]       # optional rotor-speed range to analyse
     points = 801                       # optional, 10 <= points <= 100000
 
+Nonlinear lag damper
+--------------------
+An optional ``[lag_damper_law]`` table (``kind = "linear" | "friction" |
+"relief-valve" | "elastomeric"`` and its parameters) describes a nonlinear lag
+damper at every hinge, in parallel with ``lag_damper``; its keys are those of
+:mod:`coleman.io.damper_law_file` (:attr:`RotorConfig.lag_damper_law`).  Only
+the limit-cycle analysis uses it (``coleman limit-cycle``).
+
 Per-blade overrides
 -------------------
 A rotor whose blades differ (one lag damper inoperative, a mistuned lag
@@ -112,7 +120,7 @@ KEY_DIMENSIONS: dict[str, str] = {
 ROTOR_KEYS: tuple[str, ...] = tuple(f.name for f in fields(PhysicalRotor))
 _REQUIRED = ("blades", "blade_mass", "hinge_offset", "blade_cg_offset", "pylon_mass_x", "stiffness_x")
 _ANALYSIS_KEYS = ("range", "points", "name")
-_ALL_KEYS = ROTOR_KEYS + _ANALYSIS_KEYS + ("blade",)
+_ALL_KEYS = ROTOR_KEYS + _ANALYSIS_KEYS + ("blade",) + ("lag_damper_law",)
 #: Keys of a ``[[blade]]`` table.
 BLADE_KEYS: tuple[str, ...] = ("index", "blade_mass", "hinge_offset", "blade_cg_offset", "blade_radius_of_gyration",
                                "blade_inertia", "lag_spring", "lag_damper", "azimuth")
@@ -138,6 +146,9 @@ class RotorConfig:
     blade_overrides : tuple of dict
         One dict per ``[[blade]]`` table, SI floats keyed like the file
         (``index`` an int); empty without overrides.
+    lag_damper_law : DamperLaw or None
+        From the ``[lag_damper_law]`` table (:mod:`coleman.io.damper_law_file`), in
+        parallel with ``rotor.lag_damper``; ``None`` without one.
     """
 
     rotor: PhysicalRotor
@@ -145,6 +156,7 @@ class RotorConfig:
     points: int | None = None
     name: str | None = None
     blade_overrides: tuple[dict, ...] = ()
+    lag_damper_law: object = None
 
     def bladed_rotor(self):
         """The individual-blade :class:`~coleman.floquet.BladedRotor` with the ``[[blade]]`` overrides applied."""
@@ -364,6 +376,12 @@ def _from_document(doc: dict, source: str, per_blade: bool = False) -> RotorConf
             raise ParameterError("name", name, "must be a string")
         overrides = _parse_blade_overrides(doc["blade"], rotor.blades, source) if "blade" in doc else ()
         cfg = RotorConfig(rotor=rotor, speed_range=speed_range, points=points, name=name, blade_overrides=overrides)
+        if "lag_damper_law" in doc:
+            from dataclasses import replace as _replace
+
+            from .damper_law_file import parse_damper_law
+
+            cfg = _replace(cfg, lag_damper_law=parse_damper_law(doc["lag_damper_law"]))
         if "blade" in doc:
             cfg.bladed_rotor()  # validate the blades now (I >= m_b b^2, finite stiffness_y), naming the file
     except ParameterError as err:

@@ -39,6 +39,9 @@ Dimensions accepted by :func:`parse_quantity`
 ``"lag_damping"``        N m s/rad        ``"3000 ft*lbf*s/rad"``
 ``"angular_speed"``      rad/s            ``"400 rpm"``, ``"155 cpm"``, ``"2.58 Hz"``
 ``"inertia"``            kg m^2           ``"350 kg*m^2"``, ``"8300 lb*ft**2"``
+``"moment"``             N m              ``"150 N*m"``, ``"110 ft*lbf"``
+``"force"``              N                ``"2 kN"``, ``"450 lbf"``
+``"angle"``              rad              ``"2 deg"``, ``"0.035 rad"``
 =======================  ===============  ==================================
 
 Because the radian is dimensionless, ``"N*m/rad"`` and ``"N*m"`` are the same
@@ -81,6 +84,9 @@ DIMENSIONS: dict[str, tuple[str, str]] = {
     "lag_damping": ("N*m*s/rad", "a torsional (lag) damping [N m s/rad]"),
     "angular_speed": ("rad/s", "an angular speed [rad/s, rpm, cpm or Hz]"),
     "inertia": ("kg*m^2", "a moment of inertia [kg m^2]"),
+    "moment": ("N*m", "a moment [N m]"),
+    "force": ("N", "a force [N]"),
+    "angle": ("rad", "an angle [rad or deg]"),
 }
 
 # Definitions added to (or replacing those of) the private registry.
@@ -152,7 +158,7 @@ def parse_quantity(name: str, value, dimension: str, *, allow_inf: bool = False,
     dimension : str
         One of :data:`DIMENSIONS` (``"mass"``, ``"length"``, ``"stiffness"``,
         ``"damping"``, ``"lag_stiffness"``, ``"lag_damping"``,
-        ``"angular_speed"``, ``"inertia"``).
+        ``"angular_speed"``, ``"inertia"``, ``"moment"``, ``"force"``, ``"angle"``).
     allow_inf : bool
         Accept ``+inf`` (a float, or the string ``"inf"``, with or without a
         unit of the right dimension); used for a rigid ``stiffness_y``.

@@ -551,9 +551,9 @@ def limit_cycle_map(rotor: PhysicalRotor, law: DamperLaw, speeds, *, amplitudes=
     >>> from coleman.io.rotor_file import load_rotor
     >>> from coleman.models import example_file
     >>> cfg = load_rotor(example_file("friction_damped"))
-    >>> m = limit_cycle_map(cfg.rotor, cfg.lag_damper_law, [25.0], amplitude_points=13)
-    >>> m.status[0], round(float(m.threshold[0]) * 57.29578, 3)
-    ('threshold', 0.925)
+    >>> m = limit_cycle_map(cfg.rotor, cfg.lag_damper_law, [18.0], amplitude_points=13)
+    >>> m.status[0], round(float(np.degrees(m.threshold[0])), 3)
+    ('threshold', 1.774)
     """
     eq = _Equivalent(rotor, law)
     sp = np.atleast_1d(np.asarray(speeds, dtype=float))
