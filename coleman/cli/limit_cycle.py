@@ -59,7 +59,8 @@ def _text(cfg, d: dict) -> str:
                        if isinstance(v, dict) and "unit" in v and not isinstance(v["value"], list))
     lines = [f"Limit cycles{' of ' + cfg.name if cfg.name else ''}: {law['kind']} lag damper"
              + (f" ({params})" if params else "")
-             + (f", in parallel with lag_damper = {sig(cfg.rotor.lag_damper)} N*m*s/rad" if cfg.rotor.lag_damper else ""),
+             + (f", in parallel with lag_damper = {sig(cfg.rotor.lag_damper)} N*m*s/rad"
+                if cfg.rotor.lag_damper else ""),
              f"  {len(d['speeds'])} speeds {sig(d['speeds'][0]['rpm'])} .. {sig(d['speeds'][-1]['rpm'])} rpm, "
              f"{len(d['amplitudes']['deg'])} amplitudes {sig(d['amplitudes']['deg'][0], 3)} .. "
              f"{sig(d['amplitudes']['deg'][-1], 3)} deg (log-spaced); cycles by root-finding"]

@@ -204,7 +204,10 @@ class FrictionLaw(DamperLaw):
         return self.friction_moment * np.tanh(np.asarray(rate, dtype=float) / self.regularisation)
 
     def equivalent(self, amplitude, frequency):
-        """``(4 M_f / (pi A nu), 0)`` (see :meth:`DamperLaw.equivalent` and the class notes)."""
+        """``(4 M_f / (pi A nu), 0)`` for ``amplitude`` ``A`` [rad] and ``frequency`` ``nu`` [rad/s].
+
+        See :meth:`DamperLaw.equivalent` and the class notes.
+        """
         a, f = _harmonic_args(amplitude, frequency)
         return 4.0 * self.friction_moment / (math.pi * a * f), np.zeros(a.shape)
 
@@ -276,7 +279,10 @@ class ReliefValveLaw(DamperLaw):
         return self.relief_slope * v + (self.slope - self.relief_slope) * np.clip(v, -vr, vr)
 
     def equivalent(self, amplitude, frequency):
-        """``(C_2 + (C_1 - C_2) N(v_r / (A nu)), 0)`` (see :meth:`DamperLaw.equivalent`)."""
+        """``(C_2 + (C_1 - C_2) N(v_r / (A nu)), 0)`` for ``amplitude`` ``A`` [rad] and ``frequency`` ``nu`` [rad/s].
+
+        See :meth:`DamperLaw.equivalent`.
+        """
         a, f = _harmonic_args(amplitude, frequency)
         n = saturation_describing_function(self.relief_rate / (a * f))
         return self.relief_slope + (self.slope - self.relief_slope) * n, np.zeros(a.shape)
@@ -342,7 +348,10 @@ class ElastomericLaw(DamperLaw):
                              "harmonic motion); simulate a linear, friction or relief-valve law")
 
     def equivalent(self, amplitude, frequency):
-        """``(K''(A) / nu, K'(A))``, interpolated in the table (see :meth:`DamperLaw.equivalent`)."""
+        """``(K''(A) / nu, K'(A))`` for ``amplitude`` ``A`` [rad] and ``frequency`` ``nu`` [rad/s], from the table.
+
+        See :meth:`DamperLaw.equivalent`.
+        """
         a, f = _harmonic_args(amplitude, frequency)
         amp = np.array(self.amplitude)
         k1 = np.interp(a, amp, np.array(self.storage_stiffness))

@@ -183,7 +183,8 @@ def _modes(eq: _Equivalent, omega: float, amplitude: float) -> tuple[np.ndarray,
     return np.array([o[0] for o in out]), np.array([o[1] for o in out])
 
 
-def mode_growth(rotor: PhysicalRotor, law: DamperLaw, speed: float, amplitude: float) -> tuple[np.ndarray, np.ndarray]:
+def mode_growth(rotor: PhysicalRotor, law: DamperLaw, speed: float,
+                amplitude: float) -> tuple[np.ndarray, np.ndarray]:
     """Growth rates and lag frequencies of the self-consistent modes at one speed and lag amplitude.
 
     For each mode ``j`` the lag frequency ``nu_j = |Re w_f - omega| w_r`` is
@@ -494,7 +495,9 @@ class LimitCycleMap:
         }
 
     def plot(self, ax=None, **kwargs):
-        """Draw the growth-rate map and the limit-cycle branches (:func:`coleman.plotting.limit_cycle.plot_limit_cycle_map`).
+        """Draw the growth-rate map and the limit-cycle branches.
+
+        Calls :func:`coleman.plotting.limit_cycle.plot_limit_cycle_map`.
 
         Parameters
         ----------
