@@ -33,6 +33,9 @@ def _load(path: str):
     from ..io.rotor_file import load_rotor
 
     cfg = load_rotor(path, per_blade=True)
+    from ..io.damper_law_file import warn_law_unused
+
+    warn_law_unused(cfg, path)
     return cfg, cfg.bladed_rotor()
 
 

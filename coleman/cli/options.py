@@ -165,14 +165,9 @@ def rotor_from_options(args):
             raise ColemanError(f"give ROTOR.toml or the nondimensional options, not both (got {args.rotor_file} "
                                f"and {', '.join('--' + n.replace('_', '-') for n in given)})")
         cfg = load_rotor(args.rotor_file)
-        if cfg.lag_damper_law is not None:
-            import warnings
+        from ..io.damper_law_file import warn_law_unused
 
-            from ..errors import SuspiciousInput
-
-            warnings.warn(f"{args.rotor_file}: the [lag_damper_law] table ({cfg.lag_damper_law.kind}) is used only by "
-                          f"coleman limit-cycle; this analysis has the linear lag_damper = {cfg.rotor.lag_damper:g} "
-                          "N*m*s/rad alone", SuspiciousInput, stacklevel=2)
+        warn_law_unused(cfg, args.rotor_file)
         return cfg.rotor.to_rotor(), cfg
     missing = [n for n in ("A1", "A2", "A3") if getattr(args, n) is None]
     if missing:

@@ -79,6 +79,9 @@ def _report(args) -> int:
     rated = None if args.rated is None else parse_quantity("rated", args.rated, "angular_speed", plain_numbers=False)
     out = ensure_dir(Path(args.out))
     cfg = load_rotor(args.rotor_file, per_blade=True)
+    from ..io.damper_law_file import warn_law_unused
+
+    warn_law_unused(cfg, args.rotor_file)
     spec = None
     if args.uncertainty is not None:
         from ..io.uncertainty_file import load_uncertainty

@@ -93,6 +93,9 @@ def _sweep(args) -> int:
 
     resolve_example(args, required=True)
     cfg = load_rotor(args.rotor_file)
+    from ..io.damper_law_file import warn_law_unused
+
+    warn_law_unused(cfg, args.rotor_file)
     spec = load_uncertainty(args.uncertainty, cfg)
     speed_range = spec.speed_range or cfg.speed_range
     if speed_range is None:

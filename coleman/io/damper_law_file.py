@@ -39,12 +39,13 @@ dimension, a negative value (:class:`~coleman.errors.ParameterError`).
 from __future__ import annotations
 
 import difflib
+import warnings
 
-from ..errors import ParameterError
+from ..errors import ParameterError, SuspiciousInput
 from ..rotor.damper_law import (LAW_KINDS, DamperLaw, ElastomericLaw, FrictionLaw, LinearLaw, ReliefValveLaw)
 from .units import parse_quantity
 
-__all__ = ["parse_damper_law", "LAW_KEYS", "LAW_KEY_DIMENSIONS"]
+__all__ = ["parse_damper_law", "warn_law_unused", "LAW_KEYS", "LAW_KEY_DIMENSIONS"]
 
 #: The keys of each kind (besides ``kind``); ``relief_moment`` or ``relief_force`` with ``arm``.
 LAW_KEYS: dict[str, tuple[str, ...]] = {
@@ -159,3 +160,23 @@ def parse_damper_law(table) -> DamperLaw:
         if err.name.startswith(_PREFIX):
             raise
         raise ParameterError(_name(err.name), err.value, err.reason) from None
+
+
+def warn_law_unused(cfg, source: str) -> None:
+    """Warn (:class:`~coleman.errors.SuspiciousInput`) that an analysis leaves the file's damper law out.
+
+    The linear analyses read a rotor file with a ``[lag_damper_law]`` table but use its linear
+    ``lag_damper`` alone; one line says so, so that the law is never ignored silently.
+
+    Parameters
+    ----------
+    cfg : RotorConfig
+        The loaded file (:func:`coleman.io.rotor_file.load_rotor`); nothing is said without a law.
+    source : str
+        Names the file in the warning.
+    """
+    law = getattr(cfg, "lag_damper_law", None)
+    if law is not None:
+        warnings.warn(f"{source}: the [lag_damper_law] table ({law.kind}) is used only by coleman limit-cycle; "
+                      f"this analysis has the linear lag_damper = {cfg.rotor.lag_damper:g} N*m*s/rad alone",
+                      SuspiciousInput, stacklevel=2)
