@@ -87,8 +87,6 @@ def _text(cfg, d: dict) -> str:
 
 
 def _limit_cycle(args) -> int:
-    import time
-
     from ..io.rotor_file import load_rotor
     from ..theory.limit_cycle import limit_cycle_map
 
@@ -114,15 +112,12 @@ def _limit_cycle(args) -> int:
         amp_range = (lo, hi)
     if not 2 <= args.amplitudes <= MAX_AMPLITUDES:
         raise ColemanError(f"amplitudes = {args.amplitudes}: must be between 2 and {MAX_AMPLITUDES}")
-    t0 = time.perf_counter()
     result = limit_cycle_map(cfg.rotor, cfg.lag_damper_law, speeds, amplitude_range=amp_range,
                              amplitude_points=args.amplitudes,
                              progress=not args.no_progress and sys.stderr.isatty())
-    elapsed = time.perf_counter() - t0
     d = {"name": cfg.name, "rotor_file": args.rotor_file, "blades": cfg.rotor.blades,
          "linear_lag_damper": {"value": cfg.rotor.lag_damper, "unit": "N*m*s/rad"}}
     d.update(result.to_dict())
-    d["seconds"] = elapsed
     if plot_path is not None:
         from matplotlib.figure import Figure
 

@@ -176,8 +176,12 @@ def _settle(eq: _Equivalent, omega: float, amplitude: float, rank: int, nu: floa
 
 
 def _modes(eq: _Equivalent, omega: float, amplitude: float) -> tuple[np.ndarray, np.ndarray]:
-    """Self-consistent modes at ``(omega [w_r], amplitude [rad])``: whirl speeds ``w_f`` and lag frequencies [w_r]."""
-    nu0 = max(math.sqrt(eq.base.nu2(omega)), omega, _NU_FLOOR)  # hub-held lag frequency, or omega without a spring
+    """Self-consistent modes at ``(omega [w_r], amplitude [rad])``: whirl speeds ``w_f`` and lag frequencies [w_r].
+
+    Every call starts from the same guess (the modes of the equivalent rotor at the hub-held lag
+    frequency), so the result is a function of ``(omega, amplitude)`` alone.
+    """
+    nu0 = max(math.sqrt(eq.base.nu2(omega)), omega, _NU_FLOOR)  # hub-held lag frequency, or omega
     w0 = np.sort_complex(eq.candidates(_own_roots(eq.nondimensional(amplitude, nu0), omega)))
     out = [_settle(eq, omega, amplitude, j, max(abs(wj.real - omega), _NU_FLOOR)) for j, wj in enumerate(w0)]
     return np.array([o[0] for o in out]), np.array([o[1] for o in out])
@@ -234,6 +238,14 @@ def _growth(eq: _Equivalent, omega: float, amplitude: float) -> tuple[float, flo
     w, nu = _modes(eq, omega, amplitude)
     k = int(np.argmax(-w.imag))
     return float(-w.imag[k]), float(nu[k])
+
+
+def _growth_row(eq: _Equivalent, omega: float, amps: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Growth [per w_r] and frequency [w_r] along an amplitude grid."""
+    g, f = np.empty(amps.size), np.empty(amps.size)
+    for k, a in enumerate(amps):  # each point started afresh: h(nu) may have several roots, so a
+        g[k], f[k] = _growth(eq, omega, float(a))  # continuation would make g depend on the path
+    return g, f
 
 
 def growth_at(rotor: PhysicalRotor, law: DamperLaw, speed: float, amplitude: float) -> tuple[float, float]:
@@ -299,7 +311,10 @@ class LimitCycle:
                 "growth_slope_per_s_per_rad": self.slope}
 
 
-def _roots_on_grid(eq: _Equivalent, speed: float, amps: np.ndarray, g: np.ndarray) -> list[LimitCycle]:
+def _roots_on_grid(eq: _Equivalent, speed: float, amps: np.ndarray, g: np.ndarray,
+                   jumps: list | None = None) -> list[LimitCycle]:
+    """Limit cycles between grid points of opposite growth; a sign change that is a jump of ``g`` (no root:
+    the self-consistent frequency of the critical mode switches between two solutions) goes to ``jumps``."""
     from scipy.optimize import brentq
 
     out = []
@@ -318,11 +333,16 @@ def _roots_on_grid(eq: _Equivalent, speed: float, amps: np.ndarray, g: np.ndarra
             root = brentq(lambda a: _growth(eq, omega, a)[0], lo, hi, xtol=1e-15 * lo, rtol=1e-13, maxiter=200)
         else:
             continue
+        g_root, nu_root = _growth(eq, omega, root)
+        if abs(g_root) > 1e-9 * max(abs(glo), abs(ghi)) + 1e-14:
+            if jumps is not None:
+                jumps.append((float(speed), float(root)))
+            continue
         h = 1e-5 * root
         slope = (_growth(eq, omega, root + h)[0] - _growth(eq, omega, root - h)[0]) / (2 * h) * w_r
         rising = ghi > glo if slope == 0.0 else slope > 0
         out.append(LimitCycle(speed=float(speed), amplitude=float(root), stable=not rising,
-                              frequency=_growth(eq, omega, root)[1] * w_r, slope=float(slope)))
+                              frequency=nu_root * w_r, slope=float(slope)))
     return out
 
 
@@ -372,7 +392,7 @@ def limit_cycles_at(rotor: PhysicalRotor, law: DamperLaw, speed: float, *, ampli
     eq = _Equivalent(rotor, law)
     speed = _check_speed(speed)
     amps = _amplitude_grid(law, amplitudes, amplitude_range, amplitude_points)
-    g = np.array([_growth(eq, speed / eq.w_r, a)[0] for a in amps])
+    g, _ = _growth_row(eq, speed / eq.w_r, amps)
     return _roots_on_grid(eq, speed, amps, g)
 
 
@@ -382,6 +402,7 @@ _STATUS = {
     "threshold": "disturbances above the threshold amplitude (the smallest unstable limit cycle) diverge",
     "bounded": "small disturbances grow to a stable limit cycle; no unstable cycle in the range",
     "unstable": "unstable at every amplitude in the range (no limit cycle)",
+    "jump": "the growth rate changes sign only by a jump (see growth_jumps), not through a limit cycle",
 }
 
 
@@ -406,7 +427,12 @@ class LimitCycleMap:
     threshold : ndarray, shape (S,)
         Smallest unstable-cycle amplitude [rad] per speed; ``nan`` where there is none.
     status : tuple of str
-        Per speed: ``"stable"``, ``"threshold"``, ``"bounded"`` or ``"unstable"`` (see :meth:`to_dict`).
+        Per speed: ``"stable"``, ``"threshold"``, ``"bounded"``, ``"unstable"`` or ``"jump"`` (see
+        :meth:`to_dict`).
+    jumps : tuple of (float, float)
+        ``(speed [rad/s], amplitude [rad])`` where the growth rate changes sign by a jump, not through
+        zero (the critical mode's self-consistent frequency switches between two solutions): not a
+        limit cycle, and not used for the status.
     """
 
     rotor: PhysicalRotor
@@ -418,6 +444,7 @@ class LimitCycleMap:
     cycles: tuple
     threshold: np.ndarray
     status: tuple
+    jumps: tuple = ()
 
     @property
     def w_r(self) -> float:
@@ -492,6 +519,8 @@ class LimitCycleMap:
             "limit_cycles": [c.to_dict(w_r) for c in self.cycles],
             "thresholds": thr,
             "status_meaning": dict(_STATUS),
+            "growth_jumps": [{"speed": speed_record(sp / w_r, w_r), "amplitude": {"rad": a, "deg": math.degrees(a)}}
+                             for sp, a in self.jumps],
         }
 
     def plot(self, ax=None, **kwargs):
@@ -515,13 +544,17 @@ class LimitCycleMap:
         return plot_limit_cycle_map(self, ax=ax, **kwargs)
 
 
-def _status(g_row: np.ndarray, cycles: list[LimitCycle]) -> tuple[str, float]:
+def _status(g_row: np.ndarray, cycles: list[LimitCycle], jumped: bool) -> tuple[str, float]:
     unstable = [c.amplitude for c in cycles if not c.stable]
     if unstable:
         return "threshold", min(unstable)
-    if cycles:
+    if np.all(g_row < 0):
+        return "stable", math.nan
+    if np.all(g_row > 0):
+        return "unstable", math.nan
+    if cycles and not jumped:
         return "bounded", math.nan
-    return ("unstable" if g_row[0] > 0 else "stable"), math.nan
+    return "jump", math.nan
 
 
 def limit_cycle_map(rotor: PhysicalRotor, law: DamperLaw, speeds, *, amplitudes=None, amplitude_range=None,
@@ -573,14 +606,13 @@ def limit_cycle_map(rotor: PhysicalRotor, law: DamperLaw, speeds, *, amplitudes=
         it = tqdm(sp, desc="limit cycles", unit="speed", leave=False)
     G = np.empty((sp.size, amps.size))
     F = np.empty_like(G)
-    cycles, thr, status = [], np.full(sp.size, math.nan), []
+    cycles, thr, status, jumps = [], np.full(sp.size, math.nan), [], []
     for i, s in enumerate(it):
         om = s / eq.w_r
-        for k, a in enumerate(amps):
-            G[i, k], F[i, k] = _growth(eq, om, a)
-        found = _roots_on_grid(eq, float(s), amps, G[i])
+        G[i], F[i] = _growth_row(eq, om, amps)
+        found = _roots_on_grid(eq, float(s), amps, G[i], jumps)
         cycles += found
-        st, thr[i] = _status(G[i], found)
+        st, thr[i] = _status(G[i], found, any(j[0] == float(s) for j in jumps))
         status.append(st)
     return LimitCycleMap(rotor=rotor, law=law, speeds=sp, amplitudes=amps, growth=G * eq.w_r, frequency=F * eq.w_r,
-                         cycles=tuple(cycles), threshold=thr, status=tuple(status))
+                         cycles=tuple(cycles), threshold=thr, status=tuple(status), jumps=tuple(jumps))

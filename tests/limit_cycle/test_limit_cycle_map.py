@@ -147,3 +147,17 @@ def test_bad_arguments_name_the_parameter(example, call, name):
 def test_friction_law_needs_a_positive_friction_moment():
     with pytest.raises(ParameterError, match="friction_moment"):
         FrictionLaw(0.0, 0.01)
+
+
+def test_a_jump_of_the_growth_rate_is_not_a_limit_cycle(example, monkeypatch):
+    """Where g changes sign by a jump (two self-consistent solutions), Brent's method ends at the jump:
+    the root check finds |g| large there and reports a jump, not a cycle."""
+    import coleman.theory.limit_cycle as lc
+
+    rotor, law = example
+    step = math.radians(1.0)
+    monkeypatch.setattr(lc, "_growth", lambda eq, omega, a: (-0.1 if a < step else 0.1, 0.4))
+    m = lc.limit_cycle_map(rotor, law, [18.0], amplitude_points=9)
+    assert m.cycles == () and m.status == ("jump",) and math.isnan(m.threshold[0])
+    assert len(m.jumps) == 1 and m.jumps[0][1] == pytest.approx(step, rel=1e-9)
+    assert m.to_dict()["growth_jumps"][0]["amplitude"]["deg"] == pytest.approx(1.0, rel=1e-9)
