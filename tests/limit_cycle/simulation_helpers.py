@@ -51,3 +51,27 @@ def run(rotor, law, speed, amplitude, frequency, revolutions):
     sim = simulate(br, speed, revolutions * 2 * math.pi / speed, initial=x0, samples_per_rev=32, rtol=1e-8,
                    lag_damper_law=law)
     return sim, lag_envelope(sim, frequency)
+
+
+def floquet_mode_state(rotor, law, speed: float, amplitude: float, frequency: float) -> np.ndarray:
+    """State ``[q, q']`` at ``t = 0`` on the least stable Floquet mode of the equivalent rotor (any pylon).
+
+    The eigenvector of the monodromy matrix with the largest multiplier, scaled so that the largest blade
+    lag is ``amplitude``; its real part.
+    """
+    from coleman.floquet.monodromy import monodromy
+
+    br = BladedRotor.from_physical(equivalent_rotor(rotor, law, amplitude, frequency))
+    mu, vec = np.linalg.eig(monodromy(br, speed))
+    v = vec[:, int(np.argmax(np.abs(mu)))]
+    v = v / np.max(np.abs(v[2:br.dof])) * amplitude
+    return v.real.copy()
+
+
+def run_floquet(rotor, law, speed, amplitude, frequency, revolutions):
+    """As :func:`run`, started on the Floquet mode (an anisotropic pylon)."""
+    br = BladedRotor.from_physical(rotor)
+    x0 = floquet_mode_state(rotor, law, speed, amplitude, frequency)
+    sim = simulate(br, speed, revolutions * 2 * math.pi / speed, initial=x0, samples_per_rev=32, rtol=1e-8,
+                   lag_damper_law=law)
+    return sim, lag_envelope(sim, frequency)
