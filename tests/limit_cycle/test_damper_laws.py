@@ -11,6 +11,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.integrate import quad
 
 from coleman.errors import ParameterError
@@ -162,3 +164,28 @@ def test_equivalent_refuses_zero_amplitude_and_elastomeric_has_no_moment():
     assert not law.time_domain
     with pytest.raises(ParameterError, match="time-domain"):
         law.moment(0.1)
+
+_pos = st.floats(1e-3, 1e3)
+
+
+@settings(max_examples=100, deadline=None, derandomize=True)
+@given(c1=_pos, c2=st.floats(0.0, 1e3), mr=_pos, a1=st.floats(1e-4, 1.0), a2=st.floats(1e-4, 1.0), nu=_pos)
+def test_relief_valve_damping_moves_monotonically_from_c1_towards_c2(c1, c2, mr, a1, a2, nu):
+    """Between the two slopes; monotone in amplitude (towards C2); a function of A nu alone."""
+    law = ReliefValveLaw(c1, c2, mr)
+    lo, hi = sorted((a1, a2))
+    b_lo, b_hi = (float(law.equivalent(a, nu)[0]) for a in (lo, hi))
+    eps = 1e-12 * max(c1, c2)
+    for b in (b_lo, b_hi):
+        assert min(c1, c2) - eps <= b <= max(c1, c2) + eps
+    assert (b_hi - b_lo) * (c2 - c1) >= -eps  # moves towards C2 as the amplitude grows
+    assert float(law.equivalent(lo * 2.0, nu / 2.0)[0]) == pytest.approx(float(law.equivalent(lo, nu)[0]),
+                                                                      rel=1e-12, abs=eps)
+
+
+@settings(max_examples=100, deadline=None, derandomize=True)
+@given(mf=_pos, a=st.floats(1e-5, 1.0), nu=_pos)
+def test_friction_dissipates_four_mf_a_per_cycle(mf, a, nu):
+    """Energy per cycle of the equivalent damper, pi B_eq A^2 nu, is the Coulomb work 4 M_f A."""
+    b, _ = FrictionLaw(mf, 1e-6).equivalent(a, nu)
+    assert math.pi * float(b) * a * a * nu == pytest.approx(4 * mf * a, rel=1e-13)
