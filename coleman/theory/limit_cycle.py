@@ -93,8 +93,14 @@ class _Equivalent:
         return Rotor(**params, blades=self.rotor.blades, w_r=wr)
 
     def candidates(self, roots: np.ndarray) -> np.ndarray:
-        """The roots standing for distinct modes: all own roots (isotropic), else those with ``Re w >= 0``."""
-        return roots if self.isotropic else roots[roots.real >= 0.0]
+        """The roots standing for distinct modes, sorted by real part.
+
+        All own roots on an isotropic pylon (eq. 32); otherwise the half of eq. 31's roots with the larger
+        real parts: the roots come in exact mirror pairs ``w, -conj(w)``, so that half is the member with
+        ``Re w >= 0`` of every pair, and always the same number of roots.
+        """
+        r = np.sort_complex(roots)
+        return r if self.isotropic else r[r.size // 2:]
 
 
 def equivalent_rotor(rotor: PhysicalRotor, law: DamperLaw, amplitude: float, frequency: float) -> PhysicalRotor:
@@ -115,6 +121,11 @@ def equivalent_rotor(rotor: PhysicalRotor, law: DamperLaw, amplitude: float, fre
     -------
     PhysicalRotor
         ``rotor`` with ``lag_damper + B_eq(A, nu)`` and ``lag_spring + K_eq(A, nu)``.
+
+    Notes
+    -----
+    The analysis itself (:func:`growth_at`, :func:`limit_cycle_map`) also holds ``B_eq`` at most
+    :data:`MAX_LAMBDA_BETA` times ``I w_r`` (a locked hinge); this function does not.
     """
     from dataclasses import replace
 
@@ -138,7 +149,7 @@ def _settle(eq: _Equivalent, omega: float, amplitude: float, rank: int, nu: floa
     """
     def at(nu_k: float) -> tuple[complex, float]:
         r = eq.candidates(_own_roots(eq.nondimensional(amplitude, nu_k), omega))
-        w_k = complex(np.sort_complex(r)[rank])
+        w_k = complex(r[rank])
         return w_k, max(abs(w_k.real - omega), _NU_FLOOR) - nu_k
 
     def close(nu_k, h_k):
@@ -182,7 +193,7 @@ def _modes(eq: _Equivalent, omega: float, amplitude: float) -> tuple[np.ndarray,
     frequency), so the result is a function of ``(omega, amplitude)`` alone.
     """
     nu0 = max(math.sqrt(eq.base.nu2(omega)), omega, _NU_FLOOR)  # hub-held lag frequency, or omega
-    w0 = np.sort_complex(eq.candidates(_own_roots(eq.nondimensional(amplitude, nu0), omega)))
+    w0 = eq.candidates(_own_roots(eq.nondimensional(amplitude, nu0), omega))
     out = [_settle(eq, omega, amplitude, j, max(abs(wj.real - omega), _NU_FLOOR)) for j, wj in enumerate(w0)]
     return np.array([o[0] for o in out]), np.array([o[1] for o in out])
 
