@@ -35,14 +35,14 @@ def example():
 
 @pytest.mark.parametrize("rpm", [160.0, 180.0, 200.0])
 def test_friction_unstable_cycle_divides_decay_from_growth(example, rpm):
-    """Just below the unstable limit cycle a disturbance decays; just above it grows (30 revolutions)."""
+    """Just below the unstable limit cycle (-5 %) a disturbance decays; just above it (+5 %) grows (40 revolutions)."""
     rotor, law = example
     (c,) = limit_cycles_at(rotor, law, rpm * RPM)
     assert not c.stable
-    _, below = run(rotor, law, c.speed, 0.9 * c.amplitude, c.frequency, 30)
-    _, above = run(rotor, law, c.speed, 1.1 * c.amplitude, c.frequency, 30)
-    assert below[0] == pytest.approx(0.9 * c.amplitude, rel=0.02)
-    assert above[0] == pytest.approx(1.1 * c.amplitude, rel=0.02)
+    _, below = run(rotor, law, c.speed, 0.95 * c.amplitude, c.frequency, 40)
+    _, above = run(rotor, law, c.speed, 1.05 * c.amplitude, c.frequency, 40)
+    assert below[0] == pytest.approx(0.95 * c.amplitude, rel=0.02)
+    assert above[0] == pytest.approx(1.05 * c.amplitude, rel=0.02)
     assert np.mean(below[-SPR:]) < 0.5 * below[0], f"{rpm} rpm: started below the cycle, did not decay"
     assert np.mean(above[-SPR:]) > 1.5 * above[0], f"{rpm} rpm: started above the cycle, did not grow"
 
@@ -50,15 +50,15 @@ def test_friction_unstable_cycle_divides_decay_from_growth(example, rpm):
 @pytest.mark.parametrize("rpm", [160.0, 180.0, 200.0])
 def test_friction_unstable_cycle_on_an_anisotropic_pylon(example, rpm):
     """The example on an anisotropic pylon (K_y = 1.5 K_x, m_y = 1.3 m_x): the describing function uses the
-    root with Re w_f >= 0 of each mirror pair; started on the Floquet mode at 0.9 and 1.1 times the cycle,
-    the simulation decays and grows (the divide holds to 5 % at these speeds, checked by hand)."""
+    root with Re w_f >= 0 of each mirror pair; started on the Floquet mode at 0.95 and 1.05 times the cycle,
+    the simulation decays and grows."""
     base, law = example
     rotor = replace(base, stiffness_y=1.5 * base.stiffness_x, pylon_mass_y=1.3 * base.pylon_mass_x, damping_y=12e3)
     assert not rotor.to_rotor().isotropic
     (c,) = limit_cycles_at(rotor, law, rpm * RPM)
     assert not c.stable
-    _, below = run_floquet(rotor, law, c.speed, 0.9 * c.amplitude, c.frequency, 30)
-    _, above = run_floquet(rotor, law, c.speed, 1.1 * c.amplitude, c.frequency, 30)
+    _, below = run_floquet(rotor, law, c.speed, 0.95 * c.amplitude, c.frequency, 40)
+    _, above = run_floquet(rotor, law, c.speed, 1.05 * c.amplitude, c.frequency, 40)
     assert np.mean(below[-SPR:]) < 0.5 * np.mean(below[:SPR]), f"{rpm} rpm: started below the cycle, did not decay"
     assert np.mean(above[-SPR:]) > 1.5 * np.mean(above[:SPR]), f"{rpm} rpm: started above the cycle, did not grow"
 
