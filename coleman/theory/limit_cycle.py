@@ -189,10 +189,13 @@ def _settle(eq: _Equivalent, omega: float, amplitude: float, rank: int, nu: floa
 def _modes(eq: _Equivalent, omega: float, amplitude: float) -> tuple[np.ndarray, np.ndarray]:
     """Self-consistent modes at ``(omega [w_r], amplitude [rad])``: whirl speeds ``w_f`` and lag frequencies [w_r].
 
-    Every call starts from the same guess (the modes of the equivalent rotor at the hub-held lag
-    frequency), so the result is a function of ``(omega, amplitude)`` alone.
+    Every call starts from the same guess, so the result is a function of ``(omega, amplitude)``
+    alone.  ``h`` may have several roots (docs/limit_cycles.md, "Which frequency, and why"); the one
+    reached from a light first ``B_eq`` is the mode's oscillating branch.
     """
-    nu0 = max(math.sqrt(eq.base.nu2(omega)), omega, _NU_FLOOR)  # hub-held lag frequency, or omega
+    # the first equivalent rotor: B_eq at the larger of the hub-held lag frequency and omega, a high
+    # frequency and so a light B_eq, so that every mode starts on its oscillating (slipping) branch
+    nu0 = max(math.sqrt(eq.base.nu2(omega)), omega, _NU_FLOOR)
     w0 = eq.candidates(_own_roots(eq.nondimensional(amplitude, nu0), omega))
     out = [_settle(eq, omega, amplitude, j, max(abs(wj.real - omega), _NU_FLOOR)) for j, wj in enumerate(w0)]
     return np.array([o[0] for o in out]), np.array([o[1] for o in out])
