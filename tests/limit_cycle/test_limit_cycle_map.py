@@ -161,3 +161,45 @@ def test_a_jump_of_the_growth_rate_is_not_a_limit_cycle(example, monkeypatch):
     assert m.cycles == () and m.status == ("jump",) and math.isnan(m.threshold[0])
     assert len(m.jumps) == 1 and m.jumps[0][1] == pytest.approx(step, rel=1e-9)
     assert m.to_dict()["growth_jumps"][0]["amplitude"]["deg"] == pytest.approx(1.0, rel=1e-9)
+
+
+def _all_self_consistent_growths(rotor, law, speed, amplitude):
+    """Growth of every self-consistent solution of every mode, by a scan of h(nu) over 1e-4 .. 10 w_r.
+
+    Written on the public pieces only (equivalent_rotor, the one-rotor polynomial), with its own ranking
+    of the modes by real part; each sign change of h is refined by bisection.
+    """
+    w_r = rotor.reference_frequency
+    om = speed / w_r
+
+    def modes(nu):
+        nd = equivalent_rotor(rotor, law, amplitude, nu * w_r).to_rotor()
+        return np.sort_complex(CharacteristicPolynomial(nd).own_roots(np.array([om]))[0])
+
+    grid = np.geomspace(1e-4, 10.0, 60)
+    W = np.array([modes(nu) for nu in grid])
+    H = np.abs(W.real - om) - grid[:, None]
+    out = []
+    for j in range(W.shape[1]):
+        for k in np.flatnonzero(np.sign(H[:-1, j]) != np.sign(H[1:, j])):
+            lo, hi = grid[k], grid[k + 1]
+            for _ in range(60):
+                mid = math.sqrt(lo * hi)
+                if (abs(modes(mid)[j].real - om) - mid > 0) == (H[k, j] > 0):
+                    lo = mid
+                else:
+                    hi = mid
+            out.append(-modes(lo)[j].imag * w_r)
+    return out
+
+
+@pytest.mark.parametrize("rpm", [160.0, 180.0, 200.0])
+def test_below_the_threshold_every_self_consistent_solution_is_stable(example, rpm):
+    """The threshold is not masked: at 0.9 of it no solution of any mode grows; at 1.1 of it one does."""
+    rotor, law = example
+    (c,) = limit_cycles_at(rotor, law, rpm * RPM)
+    below = _all_self_consistent_growths(rotor, law, c.speed, 0.9 * c.amplitude)
+    above = _all_self_consistent_growths(rotor, law, c.speed, 1.1 * c.amplitude)
+    assert below and max(below) < 0, (rpm, below)
+    assert max(above) > 0
+    assert max(above) == pytest.approx(growth_at(rotor, law, c.speed, 1.1 * c.amplitude)[0], rel=1e-6)
