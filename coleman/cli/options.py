@@ -169,6 +169,9 @@ def rotor_from_options(args, *, airframe: bool = False):
             raise ColemanError(f"give ROTOR.toml or the nondimensional options, not both (got {args.rotor_file} "
                                f"and {', '.join('--' + n.replace('_', '-') for n in given)})")
         cfg = load_rotor(args.rotor_file, airframe=airframe)
+        from ..io.damper_law_file import warn_law_unused
+
+        warn_law_unused(cfg, args.rotor_file)
         return (cfg.airframe if cfg.airframe is not None else cfg.rotor).to_rotor(), cfg
     missing = [n for n in ("A1", "A2", "A3") if getattr(args, n) is None]
     if missing:

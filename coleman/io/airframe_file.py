@@ -131,10 +131,10 @@ def airframe_config(doc: dict, source: str):
     if pylon:
         raise ConfigError(f"{source}: {', '.join(pylon)}: the pylon keys describe the hub's support, which "
                           "[[airframe_mode]] tables replace; give one or the other (shaft_damping may stay)")
-    ib = [k for k in ("interblade_damper", "interblade2_damper") if k in doc]
+    ib = [k for k in ("interblade_damper", "interblade2_damper", "lag_damper_law") if k in doc]
     if ib:
-        raise ConfigError(f"{source}: {', '.join(ib)}: inter-blade lag dampers are not read with [[airframe_mode]] "
-                          "tables yet (give the equivalent hub damper lag_damper + 4 sin^2(pi/n) C_1 + "
+        raise ConfigError(f"{source}: {', '.join(ib)}: not read with [[airframe_mode]] tables yet "
+                          "(for inter-blade dampers give the equivalent hub damper lag_damper + 4 sin^2(pi/n) C_1 + "
                           "4 sin^2(2 pi/n) C_2, docs/theory.md eq. D2)")
     if "blade" in doc:
         raise ConfigError(f"{source}: [[blade]] overrides cannot be combined with [[airframe_mode]] "

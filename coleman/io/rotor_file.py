@@ -46,6 +46,14 @@ which is read as ``c (R - a)^2 cos^2(pi j / n)`` N m s/rad (eq. D3).  On
 equal blades the constant-coefficient analysis uses the equivalent hub damper
 ``lag_damper + 4 sin^2(pi/n) C_1 + 4 sin^2(2 pi/n) C_2`` (eq. D2).
 
+Nonlinear lag damper
+--------------------
+An optional ``[lag_damper_law]`` table (``kind = "linear" | "friction" |
+"relief-valve" | "elastomeric"`` and its parameters) describes a nonlinear lag
+damper at every hinge, in parallel with ``lag_damper``; its keys are those of
+:mod:`coleman.io.damper_law_file` (:attr:`RotorConfig.lag_damper_law`).  Only
+the limit-cycle analysis uses it (``coleman limit-cycle``).
+
 Per-blade overrides
 -------------------
 A rotor whose blades differ (one lag damper inoperative, a mistuned lag
@@ -140,7 +148,7 @@ KEY_DIMENSIONS: dict[str, str] = {
 ROTOR_KEYS: tuple[str, ...] = tuple(f.name for f in fields(PhysicalRotor))
 _REQUIRED = ("blades", "blade_mass", "hinge_offset", "blade_cg_offset", "pylon_mass_x", "stiffness_x")
 _ANALYSIS_KEYS = ("range", "points", "name")
-_ALL_KEYS = ROTOR_KEYS + _ANALYSIS_KEYS + ("blade", "airframe_mode")
+_ALL_KEYS = ROTOR_KEYS + _ANALYSIS_KEYS + ("blade", "airframe_mode", "lag_damper_law")
 #: Keys of a ``[[blade]]`` table.
 BLADE_KEYS: tuple[str, ...] = ("index", "blade_mass", "hinge_offset", "blade_cg_offset", "blade_radius_of_gyration",
                                "blade_inertia", "lag_spring", "lag_damper", "interblade_damper",
@@ -170,6 +178,9 @@ class RotorConfig:
     airframe : AirframeRotor or None
         The rotor of a file with ``[[airframe_mode]]`` tables
         (:mod:`coleman.io.airframe_file`); ``rotor`` is then ``None``.
+    lag_damper_law : DamperLaw or None
+        From the ``[lag_damper_law]`` table (:mod:`coleman.io.damper_law_file`), in
+        parallel with ``rotor.lag_damper``; ``None`` without one.
     """
 
     rotor: PhysicalRotor | None
@@ -178,6 +189,7 @@ class RotorConfig:
     name: str | None = None
     blade_overrides: tuple[dict, ...] = ()
     airframe: AirframeRotor | None = None
+    lag_damper_law: object = None
 
     def bladed_rotor(self):
         """The individual-blade :class:`~coleman.floquet.BladedRotor` with the ``[[blade]]`` overrides applied."""
@@ -445,6 +457,12 @@ def _from_document(doc: dict, source: str, per_blade: bool = False, airframe: bo
         overrides = _parse_blade_overrides(doc["blade"], rotor.blades, source, rotor.hinge_offset) \
             if "blade" in doc else ()
         cfg = RotorConfig(rotor=rotor, speed_range=speed_range, points=points, name=name, blade_overrides=overrides)
+        if "lag_damper_law" in doc:
+            from dataclasses import replace as _replace
+
+            from .damper_law_file import parse_damper_law
+
+            cfg = _replace(cfg, lag_damper_law=parse_damper_law(doc["lag_damper_law"]))
         if "blade" in doc:
             cfg.bladed_rotor()  # validate the blades now (I >= m_b b^2, finite stiffness_y), naming the file
     except ParameterError as err:

@@ -144,5 +144,5 @@ def test_interblade_dampers_with_airframe_modes_are_refused_not_ignored():
     from coleman.models import example_file
 
     text = example_file("helicopter_modes").read_text()
-    with pytest.raises(ConfigError, match="interblade_damper: inter-blade lag dampers are not read"):
+    with pytest.raises(ConfigError, match="interblade_damper: not read with"):
         loads_rotor("interblade_damper = 100\n" + text, airframe=True)
