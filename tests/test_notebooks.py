@@ -42,7 +42,9 @@ EXPECTED = {
                                       "worked example: update"],
     "05_rotorcraft_configurations.ipynb": ["damper 0-1 inoperative   [(195.75, 214.63)]",
                                            "spread over four (eq. D2) stable",
-                                           "| 200.0 | -0.344875917 | -0.344875917 |"],
+                                           "| 200.0 | -0.344875917 | -0.344875917 |",
+                                           "unstable ranges [rpm]: [(122.1, 161.1), (334.2, 'beyond')]",
+                                           "smallest threshold 1.792 deg at 180 rpm"],
 }
 
 MISSING = [m for m in ("nbformat", "nbclient", "ipykernel") if importlib.util.find_spec(m) is None]
