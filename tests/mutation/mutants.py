@@ -107,4 +107,18 @@ MUTANTS: list[Mutant] = [
     Mutant("damping-scan-probe", "coleman/theory/damping.py", "if gp.max() > 10.0 * DAMPED_GROWTH_TOL:",
            "if gp.max() > -1.0:", ("tests/core/test_root_methods.py", "tests/theory/test_stability_chart.py"),
            "every probe of the damping scan taken as proof of instability"),
+    # --- inter-blade lag dampers (issue 14) and shafts (issue 15) ---
+    Mutant("interblade-cyclic-factor", "coleman/rotor/lag_dampers.py",
+           "return 4.0 * math.sin(math.pi * step / blades) ** 2",
+           "return 4.0 * math.sin(0.5 * math.pi * step / blades) ** 2", ("tests/floquet/test_interblade.py",),
+           "eq. D2: the inter-blade damper's weight on the cyclic lag modes with half the blade angle"),
+    Mutant("interblade-pair-sign", "coleman/_generated/blades.py", "    _x0 = -C_d\n", "    _x0 = C_d\n",
+           ("tests/floquet/test_interblade.py",),
+           "eq. D1: the damper between two blades acting on the sum of their lag rates"),
+    Mutant("prohl-point-moment-sign", "coleman/shaft/prohl.py", "            c[2] -= pm * c[1]",
+           "            c[2] += pm * c[1]", ("tests/shaft/test_prohl.py",),
+           "eq. S2: the disc's inertia couple with the wrong sign"),
+    Mutant("prohl-field-shear", "coleman/shaft/prohl.py", "L * L / 2 * M + L**3 / 6 * V",
+           "L * L / 2 * M + L**3 / 3 * V", ("tests/shaft/test_prohl.py",),
+           "eq. S1: the shear's deflection over a section with l^3/3 for l^3/6"),
 ]
