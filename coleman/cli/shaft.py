@@ -1,8 +1,10 @@
-"""``coleman shaft critical-speeds``: critical speeds of a shaft on bearings (Prohl; docs/shafts.md)."""
+"""``coleman shaft critical-speeds|campbell``: critical speeds (Prohl) and damped frequencies (Lund) of a shaft on
+bearings (docs/shafts.md)."""
 
 from __future__ import annotations
 
 import json
+import sys
 
 from ..errors import ColemanError
 from ..io.files import plot_path as _plot_path
@@ -12,14 +14,10 @@ from .commands import HELP
 __all__ = ["add_shaft_parser"]
 
 
-def _critical_speeds(args) -> int:
-    from ..io.shaft_file import load_shaft
-    from ..io.text import speed_point_text
+def _speed_range(args, cfg):
+    """The speed range [rad/s] from the file's ``range`` and ``--rpm-min/--rpm-max``."""
     from ..rotor.speed import RAD_S_PER_RPM
-    from ..shaft import critical_speeds
 
-    plot = None if args.plot is None else _plot_path(args.plot)
-    cfg = load_shaft(args.shaft_file)
     lo, hi = cfg.speed_range or (None, None)
     if args.rpm_max is not None:
         hi = args.rpm_max * RAD_S_PER_RPM
@@ -31,6 +29,18 @@ def _critical_speeds(args) -> int:
     if not lo < hi:
         raise ColemanError(f"speed range {lo / RAD_S_PER_RPM:g} .. {hi / RAD_S_PER_RPM:g} rpm: the lower speed "
                            "must be below the upper")
+    return lo, hi
+
+
+def _critical_speeds(args) -> int:
+    from ..io.shaft_file import load_shaft
+    from ..io.text import speed_point_text
+    from ..rotor.speed import RAD_S_PER_RPM
+    from ..shaft import critical_speeds
+
+    plot = None if args.plot is None else _plot_path(args.plot)
+    cfg = load_shaft(args.shaft_file)
+    lo, hi = _speed_range(args, cfg)
     shaft = cfg.shaft
     planes = ("x",) if shaft.isotropic else ("x", "y")
     whirls = ("forward", "backward") if args.whirl == "both" else (args.whirl,)
@@ -64,12 +74,61 @@ def _critical_speeds(args) -> int:
     return 0
 
 
+def _campbell(args) -> int:
+    import numpy as np
+
+    from ..io.shaft_file import load_shaft
+    from ..rotor.speed import RAD_S_PER_RPM
+    from ..shaft import campbell
+
+    plot = None if args.plot is None else _plot_path(args.plot)
+    cfg = load_shaft(args.shaft_file)
+    lo, hi = _speed_range(args, cfg)
+    spins = np.linspace(lo, hi, args.points)
+    if args.no_progress or not sys.stderr.isatty():
+        result = campbell(cfg.shaft, spins, hi)
+    else:
+        from tqdm import tqdm
+
+        from ..shaft.lund import Campbell, damped_modes
+
+        result = Campbell(tuple(damped_modes(cfg.shaft, hi, float(w))
+                                for w in tqdm(spins, desc="Lund", unit="speed", leave=False)), hi)
+    d = {"name": cfg.shaft.name, "stations": cfg.shaft.stations, **result.to_dict()}
+    d["method"] = result.modes[0].method
+    if plot is not None:
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=(8, 6.5), layout="constrained")
+        result.plot(fig.subplots(2, 1, sharex=True))
+        _write_figure(fig, plot)
+        d["plot"] = str(plot)
+    if args.json:
+        print(json.dumps(d, indent=2, allow_nan=False))
+        return 0
+    name = cfg.shaft.name
+    print(f"Damped natural frequencies{' of ' + name if name else ''} (Lund's transfer matrices), "
+          f"frequencies up to {hi / RAD_S_PER_RPM:g} cpm")
+    for m in result.modes:
+        cells = ", ".join(f"{z.imag / RAD_S_PER_RPM:.1f} cpm (log dec {ld if abs(ld) > 2e-8 else 0.0:.4g})"
+                          for z, ld in zip(m.eigenvalues, m.log_decrements)) or "none"
+        print(f"  {m.spin / RAD_S_PER_RPM:8.1f} rpm: {cells}")
+    unstable = [(m.spin, z) for m in result.modes for z, g in zip(m.eigenvalues, m.growing) if g]
+    if unstable:
+        w, z = unstable[0]
+        print(f"Growing mode from {w / RAD_S_PER_RPM:.1f} rpm on the grid: {z.imag / RAD_S_PER_RPM:.1f} cpm, "
+              f"growth {z.real:.4g} 1/s")
+    if plot is not None:
+        print(f"Plot written to {plot}")
+    return 0
+
+
 def add_shaft_parser(sub) -> None:
     """Register ``coleman shaft`` on the subparsers ``sub`` (from ``ArgumentParser.add_subparsers``)."""
-    from .options import number
+    from .options import integer, number
 
     sp = sub.add_parser("shaft", help=HELP["shaft"], description=HELP["shaft"] + " (docs/shafts.md).")
-    ss = sp.add_subparsers(dest="shaft_command", required=True, metavar="{critical-speeds}")
+    ss = sp.add_subparsers(dest="shaft_command", required=True, metavar="{critical-speeds,campbell}")
     cs = ss.add_parser("critical-speeds", help="undamped critical speeds by Prohl's transfer-matrix method",
                        description="Every undamped critical speed (synchronous whirl) of the shaft in the speed "
                                    "range, by Prohl's transfer matrices: roots of the boundary residual, "
@@ -85,3 +144,19 @@ def add_shaft_parser(sub) -> None:
     cs.add_argument("--plot", metavar="FILE", help="write the mode shapes (.png/.svg/.pdf)")
     cs.add_argument("--json", action="store_true", help="print one JSON object")
     cs.set_defaults(func=_critical_speeds)
+    cp = ss.add_parser("campbell", help="damped natural frequencies and log decrements against speed (Lund)",
+                       description="Damped natural frequencies and logarithmic decrements at each speed of a grid "
+                                   "by Lund's transfer matrices with complex frequency (both planes together: "
+                                   "bearing damping and cross-coupled stiffness, the discs' gyroscopic couples), "
+                                   "every root with damped frequency up to the top of the speed range and a "
+                                   "damping ratio below 0.707 counted by the argument principle. Elastic bearings "
+                                   "only (no pinned support).")
+    cp.add_argument("shaft_file", metavar="SHAFT.toml", help="shaft file (sections, discs, bearings)")
+    cp.add_argument("--rpm-min", type=number("rpm-min", at_least=0.0), help="lowest speed [rpm] (default: the file's)")
+    cp.add_argument("--rpm-max", type=number("rpm-max", above=0.0),
+                    help="highest speed and frequency [rpm, cpm] (default: the file's)")
+    cp.add_argument("--points", type=integer("points", at_least=1), default=9, help="speeds (default 9)")
+    cp.add_argument("--plot", metavar="FILE", help="write the Campbell diagram (.png/.svg/.pdf)")
+    cp.add_argument("--json", action="store_true", help="print one JSON object")
+    cp.add_argument("--no-progress", action="store_true", help="no progress bar")
+    cp.set_defaults(func=_campbell)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from .axes import axes_or_new
 
-__all__ = ["plot_mode_shapes"]
+__all__ = ["plot_mode_shapes", "plot_campbell"]
 
 
 def plot_mode_shapes(result, ax=None):
@@ -32,3 +32,38 @@ def plot_mode_shapes(result, ax=None):
     if lines:
         ax.legend(fontsize=7, loc="best", ncol=2)
     return lines
+
+
+def plot_campbell(result, axes=None):
+    """Campbell diagram of :class:`coleman.shaft.lund.Campbell`: damped frequencies against spin with the
+    1x (synchronous) line, and the logarithmic decrements, rpm and cycles per minute.
+
+    Parameters
+    ----------
+    result : coleman.shaft.lund.Campbell
+    axes : pair of matplotlib Axes, optional
+
+    Returns
+    -------
+    pair of Axes
+    """
+    import numpy as np
+
+    from ..rotor.speed import to_rpm
+
+    axes = axes_or_new(axes, 2, 1, figsize=(7.0, 6.0), sharex=True)
+    top, bottom = axes
+    for m in result.modes:
+        rpm = to_rpm(m.spin)
+        top.plot(np.full(m.frequencies.shape, rpm), to_rpm(m.frequencies), "o", ms=3, color="tab:blue")
+        bottom.plot(np.full(m.frequencies.shape, rpm), m.log_decrements, "o", ms=3, color="tab:blue")
+    spin_max = to_rpm(max(result.spins.max(), 1e-9))
+    top.plot([0, spin_max], [0, spin_max], color="tab:red", lw=1.2, label="1x (synchronous)")
+    top.set_ylim(0, to_rpm(result.omega_max))
+    top.set_ylabel("damped natural frequency [cpm]")
+    top.legend(loc="upper left", fontsize=8)
+    top.set_title("Campbell diagram (Lund's transfer matrices)", fontsize=9)
+    bottom.axhline(0.0, color="0.5", lw=0.8)
+    bottom.set_xlabel("rotor speed [rpm]")
+    bottom.set_ylabel("logarithmic decrement")
+    return axes

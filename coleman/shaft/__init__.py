@@ -7,6 +7,8 @@ model as matrices, with the exact count of natural frequencies below a trial fre
 """
 
 from .model import Bearing, Disc, Section, Shaft
+from .lund import Campbell, DampedModes, campbell, damped_modes
 from .prohl import CriticalSpeeds, critical_speeds
 
-__all__ = ["Section", "Disc", "Bearing", "Shaft", "CriticalSpeeds", "critical_speeds"]
+__all__ = ["Section", "Disc", "Bearing", "Shaft", "CriticalSpeeds", "critical_speeds", "DampedModes",
+           "damped_modes", "Campbell", "campbell"]

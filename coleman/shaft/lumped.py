@@ -16,7 +16,8 @@ import scipy.linalg as sla
 from ..errors import ParameterError
 from .model import Shaft
 
-__all__ = ["PLANES", "WHIRLS", "plane_matrices", "count_below", "dense_frequencies"]
+__all__ = ["PLANES", "WHIRLS", "plane_matrices", "count_below", "dense_frequencies", "coupled_matrices",
+           "dense_eigenvalues"]
 
 PLANES = ("x", "y")
 #: Synchronous whirl direction and the sign of the polar inertia in the effective diametral inertia.
@@ -130,3 +131,65 @@ def dense_frequencies(K: np.ndarray, M: np.ndarray) -> np.ndarray:
     lam = lam[np.isfinite(lam)]
     lam = lam.real[(np.abs(lam.imag) <= 1e-9 * np.abs(lam)) & (lam.real > 0)]
     return np.sort(np.sqrt(lam))
+
+
+def coupled_matrices(shaft: Shaft, spin: float = 0.0):
+    """``M``, ``C + Omega G``, ``K`` of both planes on ``(x_0, theta_x0, y_0, theta_y0, x_1, ...)`` (eq. S5).
+
+    Bearings add their direct and cross-coupled stiffness and damping on the deflections; a disc's
+    gyroscopic couple ``I_p Omega`` couples the two slopes (``+I_p Omega`` in the ``theta_x`` row on
+    ``theta_y'``, ``-I_p Omega`` in the ``theta_y`` row on ``theta_x'``).  Pinned supports are not allowed.
+
+    Parameters
+    ----------
+    shaft : Shaft
+    spin : float
+        Spin speed ``Omega`` [rad/s].
+    """
+    Kx, Mx, _ = plane_matrices(Shaft(shaft.sections, shaft.discs, ()), "x", ratio=0.0)   # J = I_d
+    n = shaft.stations
+    N = 4 * n
+    M, C, K = np.zeros((N, N)), np.zeros((N, N)), np.zeros((N, N))
+    xi, yi = np.arange(n) * 4, np.arange(n) * 4 + 2
+    px = np.ravel(np.column_stack([xi, xi + 1]))
+    py = np.ravel(np.column_stack([yi, yi + 1]))
+    for p in (px, py):
+        K[np.ix_(p, p)] = Kx
+        M[np.ix_(p, p)] = Mx
+    ip, _ = shaft.station_inertias()
+    for i in range(n):
+        C[4 * i + 1, 4 * i + 3] += ip[i] * spin
+        C[4 * i + 3, 4 * i + 1] -= ip[i] * spin
+    for b in shaft.bearings:
+        if b.rigid:
+            raise ParameterError("bearings", b, "pinned supports are not in the coupled (damped) model")
+        x, y = 4 * b.station, 4 * b.station + 2
+        K[np.ix_([x, y], [x, y])] += [[b.kxx, b.kxy], [b.kyx, b.kyy]]
+        C[np.ix_([x, y], [x, y])] += [[b.cxx, b.cxy], [b.cyx, b.cyy]]
+    return M, C, K
+
+
+def dense_eigenvalues(shaft: Shaft, spin: float = 0.0) -> np.ndarray:
+    """Every finite eigenvalue ``s`` of ``M s^2 + (C + Omega G) s + K`` by a dense solver (the check of Lund's method).
+
+    Rows without inertia (slopes of stations without a disc) are condensed statically first, so the
+    first-order matrix is regular.
+
+    Parameters
+    ----------
+    shaft : Shaft
+    spin : float
+        Spin speed [rad/s].
+    """
+    M, C, K = coupled_matrices(shaft, spin)
+    d = np.diag(M)
+    a = np.flatnonzero(d != 0)       # dofs with inertia
+    z = np.flatnonzero(d == 0)       # massless dofs, K_zz q_z + K_za q_a = 0 (no damping on them)
+    if np.any(C[np.ix_(z, z)]) or np.any(C[np.ix_(z, a)]) or np.any(C[np.ix_(a, z)]):
+        raise ParameterError("shaft", shaft, "damping on a degree of freedom without inertia")
+    T = -np.linalg.solve(K[np.ix_(z, z)], K[np.ix_(z, a)]) if z.size else np.zeros((0, a.size))
+    Kc = K[np.ix_(a, a)] + K[np.ix_(a, z)] @ T
+    Ma, Ca = M[np.ix_(a, a)], C[np.ix_(a, a)]
+    n = a.size
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-np.linalg.solve(Ma, Kc), -np.linalg.solve(Ma, Ca)]])
+    return np.linalg.eigvals(A)

@@ -101,3 +101,24 @@ def test_no_range_is_an_error_unless_given(tmp_path):
     assert out.returncode == 2 and "no speed range" in out.stderr and len(out.stderr.strip().splitlines()) == 1
     out = _run("critical-speeds", str(p), "--rpm-max", "20000", "--json")
     assert out.returncode == 0 and json.loads(out.stdout)["cases"][0]["critical_speeds"]
+
+
+def test_campbell_on_the_command_line(tmp_path):
+    out = _run("campbell", str(EXAMPLES / "compressor_shaft.toml"), "--points", "2", "--json", "--plot",
+               str(tmp_path / "c.png"), "--no-progress")
+    assert out.returncode == 0, out.stderr
+    d = json.loads(out.stdout)
+    assert [s["spin"]["rpm"] for s in d["speeds"]] == pytest.approx([0.0, 30000.0])
+    from coleman.shaft import damped_modes
+
+    cfg = load_shaft(EXAMPLES / "compressor_shaft.toml")
+    direct = damped_modes(cfg.shaft, cfg.speed_range[1], cfg.speed_range[1])
+    got = [m["frequency"]["rad_s"] for m in d["speeds"][1]["modes"]]
+    assert got == pytest.approx(list(direct.frequencies), rel=1e-12)
+    assert all(m["log_decrement"] > 0 for s in d["speeds"] for m in s["modes"])   # the bearings damp every mode
+    assert (tmp_path / "c.png").stat().st_size > 10_000
+
+
+def test_campbell_refuses_pinned_supports_in_one_line():
+    out = _run("campbell", str(EXAMPLES / "tail_rotor_drive_shaft.toml"), "--points", "2")
+    assert out.returncode == 2 and len(out.stderr.strip().splitlines()) == 1 and "elastic bearings" in out.stderr

@@ -1,0 +1,329 @@
+"""Damped natural frequencies by Lund's transfer-matrix method with complex frequency (docs/shafts.md, "Lund's method").
+
+At a spin speed ``Omega`` the shaft's motion goes as ``e^{s t}``, ``s = sigma + i omega_d``.  Both lateral
+planes are carried together, ``[x, theta_x, M_x, V_x, y, theta_y, M_y, V_y]``: the sections by the field
+matrix of Prohl's method (eq. S1) in each plane, the stations by the point matrix of eq. S5 (lumped mass,
+bearing stiffness and damping with their cross-coupled terms, the disc's diametral inertia and its
+gyroscopic couple ``I_p Omega s``).  From a free end (unknowns ``x_0, theta_x0, y_0, theta_y0``) to the far
+free end, ``D(s) = det[M_x, V_x, M_y, V_y] = 0`` at each eigenvalue.
+
+Every root in the search rectangle ``0 < omega_d <= omega_max``, ``|sigma| <= omega_max`` (all modes below
+``omega_max`` with a damping ratio below 0.707, and every growing one) is counted by the argument
+principle: the winding number of ``D`` around the rectangle.  The columns are carried orthonormalised with
+positive triangular factors, which changes the modulus of ``D`` but not its argument, so the count is exact
+when the contour is sampled finely enough (each step is refined until ``D`` turns by less than ``pi / 4``).
+The rectangle is split until each piece holds one root, which Muller's method then finds on ``D`` itself.
+Pinned supports are not modelled here (give the bearing's stiffness); Prohl's method takes them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ParameterError
+from ..rotor.speed import speed_point
+from .model import Shaft
+
+__all__ = ["DampedModes", "damped_modes", "determinant", "Campbell", "campbell", "ROUNDING"]
+
+_ARG_STEP = math.pi / 4
+#: Relative size of a growth rate that is rounding, not growth (the roots are found to ~1e-13 relative).
+ROUNDING = 1e-9
+_EDGE_POINTS = 64
+_MAX_SPLIT = 40
+_SPLIT = 0.4871  # where a rectangle is cut (off-centre: no cut through a root on a symmetric grid)
+
+
+def _setup(shaft: Shaft, spin: float):
+    for b in shaft.bearings:
+        if b.rigid:
+            raise ParameterError(f"bearing at station {b.station}", "rigid",
+                                 "Lund's damped method takes elastic bearings (give kxx, kyy); a pinned support "
+                                 "is for Prohl's undamped method")
+    ell = sum(s.length for s in shaft.sections) / len(shaft.sections)
+    ei0 = max(s.bending_stiffness for s in shaft.sections)
+    m = shaft.station_masses()
+    ip, idm = shaft.station_inertias()
+    st = []
+    for i in range(shaft.stations):
+        b = shaft.bearing_at(i)
+        k = (b.kxx, b.kxy, b.kyx, b.kyy) if b else (0.0,) * 4
+        c = (b.cxx, b.cxy, b.cyx, b.cyy) if b else (0.0,) * 4
+        st.append((m[i], idm[i], ip[i] * spin, k, c))
+    fields = [(s.length / ell, ei0 / s.bending_stiffness) for s in shaft.sections]
+    return ell, ei0, st, fields
+
+
+def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """``D(s)`` for an array of complex ``s``, as ``(D_scaled, log_scale)``: ``D = D_scaled e^{log_scale}``.
+
+    Parameters
+    ----------
+    shaft : Shaft
+    s : complex or array_like
+        Complex frequencies [1/s].
+    spin : float
+        Spin speed ``Omega`` [rad/s] (gyroscopic couples).
+
+    Returns
+    -------
+    D_scaled : ndarray of complex
+        ``D`` divided by the positive product of the discarded triangular factors (same argument as ``D``).
+    log_scale : ndarray of float
+        The logarithm of that product (up to a constant of the shaft).
+    """
+    s = np.atleast_1d(np.asarray(s, dtype=complex))
+    ell, ei0, stations, fields = _setup(shaft, spin)
+    A = np.zeros(s.shape + (8, 4), dtype=complex)
+    for j, row in enumerate((0, 1, 4, 5)):
+        A[..., row, j] = 1.0
+    log_scale = np.zeros(s.shape)
+    s2 = s * s
+    fv, fm = ell**3 / ei0, ell / ei0
+    for i, (m, Id, gyro, (kxx, kxy, kyx, kyy), (cxx, cxy, cyx, cyy)) in enumerate(stations):
+        x, tx, y, ty = A[..., 0, :], A[..., 1, :], A[..., 4, :], A[..., 5, :]
+        dvx = -((m * s2 + kxx + s * cxx)[..., None] * x + (kxy + s * cxy)[..., None] * y) * fv
+        dvy = -((kyx + s * cyx)[..., None] * x + (m * s2 + kyy + s * cyy)[..., None] * y) * fv
+        dmx = ((Id * s2)[..., None] * tx + (gyro * s)[..., None] * ty) * fm
+        dmy = ((Id * s2)[..., None] * ty - (gyro * s)[..., None] * tx) * fm
+        A[..., 3, :] += dvx
+        A[..., 7, :] += dvy
+        A[..., 2, :] += dmx
+        A[..., 6, :] += dmy
+        # modified Gram-Schmidt: positive real diagonal, so D keeps its argument
+        for j in range(4):
+            for k in range(j):
+                A[..., :, j] -= np.sum(np.conj(A[..., :, k]) * A[..., :, j], axis=-1)[..., None] * A[..., :, k]
+            r = np.sqrt(np.sum(np.abs(A[..., :, j]) ** 2, axis=-1))
+            r = np.where(r > 0, r, 1.0)
+            A[..., :, j] /= r[..., None]
+            log_scale += np.log(r)
+        if i < len(fields):
+            L, f = fields[i]
+            for o in (0, 4):
+                yv, t, M, V = (A[..., o + q, :].copy() for q in range(4))
+                A[..., o, :] = yv + L * t + f * (L * L / 2 * M + L**3 / 6 * V)
+                A[..., o + 1, :] = t + f * (L * M + L * L / 2 * V)
+                A[..., o + 2, :] = M + L * V
+    D = np.linalg.det(A[..., [2, 3, 6, 7], :])
+    return D, log_scale
+
+
+def _arg_steps(shaft, spin, path: np.ndarray) -> float:
+    """Total change of ``arg D`` along the polyline ``path``, refining any step that turns by over pi/4."""
+    D, _ = determinant(shaft, path, spin)
+    total = 0.0
+    for _ in range(12):
+        step = np.angle(D[1:] / D[:-1])
+        bad = np.flatnonzero(np.abs(step) > _ARG_STEP)
+        if bad.size == 0:
+            return float(np.sum(step))
+        mid = 0.5 * (path[bad] + path[bad + 1])
+        Dm, _ = determinant(shaft, mid, spin)
+        path = np.insert(path, bad + 1, mid)
+        D = np.insert(D, bad + 1, Dm)
+    step = np.angle(D[1:] / D[:-1])
+    total = float(np.sum(step))
+    return total
+
+
+def _count(shaft, spin, lo: complex, hi: complex) -> int:
+    """Zeros of ``D`` inside the rectangle with corners ``lo``, ``hi`` (argument principle)."""
+    corners = [lo, complex(hi.real, lo.imag), hi, complex(lo.real, hi.imag), lo]
+    t = np.linspace(0.0, 1.0, _EDGE_POINTS + 1)
+    path = np.concatenate([a + (b - a) * t[:-1] for a, b in zip(corners[:-1], corners[1:])] + [np.array([lo])])
+    return int(round(_arg_steps(shaft, spin, path) / (2 * math.pi)))
+
+
+def _muller(shaft, spin, z0: complex, scale: float, tol: float = 1e-13) -> complex | None:
+    """Muller's method on ``D`` (with its scale restored) from three points around ``z0``."""
+    def f(z):
+        D, L = determinant(shaft, np.array([z]), spin)
+        return D[0], L[0]
+
+    pts = [z0 - 0.01 * scale, z0 + 0.01 * scale, z0 + 0.01j * scale]
+    vals = [f(p) for p in pts]
+    ref = vals[0][1]
+    F = [v * math.exp(L - ref) for v, L in vals]
+    for _ in range(100):
+        x0, x1, x2 = pts
+        f0, f1, f2 = F
+        h1, h2 = x1 - x0, x2 - x1
+        d1, d2 = (f1 - f0) / h1, (f2 - f1) / h2
+        a = (d2 - d1) / (h2 + h1)
+        b = a * h2 + d2
+        disc = np.sqrt(b * b - 4 * f2 * a)
+        den = b + disc if abs(b + disc) > abs(b - disc) else b - disc
+        if den == 0:
+            return None
+        dx = -2 * f2 / den
+        x3 = x2 + dx
+        v, L = f(x3)
+        pts = [x1, x2, x3]
+        F = [f1, f2, v * math.exp(L - ref)]
+        if abs(dx) <= tol * max(abs(x3), 1.0):
+            return complex(x3)
+    return None
+
+
+@dataclass(frozen=True)
+class DampedModes:
+    """Damped natural frequencies of a shaft at one spin speed (Lund).
+
+    Attributes
+    ----------
+    spin : float
+        Spin speed [rad/s].
+    eigenvalues : ndarray of complex
+        ``s = sigma + i omega_d`` [1/s], by ascending ``omega_d``.
+    method : str
+    """
+
+    spin: float
+    eigenvalues: np.ndarray
+    method: str = ("Lund's transfer matrices with complex frequency; every root in the search rectangle counted "
+                   "by the argument principle and found by Muller's method")
+
+    @property
+    def frequencies(self) -> np.ndarray:
+        """Damped natural frequencies ``omega_d`` [rad/s]."""
+        return self.eigenvalues.imag
+
+    @property
+    def log_decrements(self) -> np.ndarray:
+        """Logarithmic decrements ``-2 pi sigma / omega_d`` (negative: the mode grows)."""
+        return -2 * math.pi * self.eigenvalues.real / self.eigenvalues.imag
+
+    @property
+    def growing(self) -> np.ndarray:
+        """Modes whose growth rate exceeds the rounding of the roots, ``sigma > 1e-9 |s|`` (bool per mode)."""
+        return self.eigenvalues.real > ROUNDING * np.abs(self.eigenvalues)
+
+    @property
+    def damping_ratios(self) -> np.ndarray:
+        """``-sigma / |s|``."""
+        return -self.eigenvalues.real / np.abs(self.eigenvalues)
+
+    def to_dict(self) -> dict:
+        """JSON form: the spin as a speed point, each mode's frequency, growth rate and log decrement."""
+        return {"spin": speed_point(self.spin), "method": self.method,
+                "modes": [{"frequency": speed_point(float(z.imag)), "growth_rate_per_s": float(z.real),
+                           "log_decrement": float(-2 * math.pi * z.real / z.imag)} for z in self.eigenvalues]}
+
+
+def damped_modes(shaft: Shaft, omega_max: float, spin: float = 0.0) -> DampedModes:
+    """Every eigenvalue with ``0 < omega_d <= omega_max`` and ``|sigma| <= omega_max`` (module docstring).
+
+    Parameters
+    ----------
+    shaft : Shaft
+        Elastic bearings only (no pinned support).
+    omega_max : float
+        Highest damped frequency sought [rad/s], > 0.
+    spin : float
+        Spin speed [rad/s], >= 0.
+
+    Returns
+    -------
+    DampedModes
+    """
+    for name, v in (("omega_max", omega_max), ("spin", spin)):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+            raise ParameterError(name, v, "must be a finite speed >= 0 [rad/s]")
+    if omega_max <= 0:
+        raise ParameterError("omega_max", omega_max, "must be > 0")
+    # an asymmetric rectangle split off-centre, so that no edge runs along sigma = 0 (undamped roots)
+    lo, hi = complex(-omega_max, 1e-6 * omega_max), complex(0.93 * omega_max, omega_max)
+    roots: list[complex] = []
+
+    def search(a: complex, b: complex, n: int, depth: int) -> None:
+        if n <= 0:
+            return
+        w, h = b.real - a.real, b.imag - a.imag
+        if n == 1 or depth >= _MAX_SPLIT:
+            z = _muller(shaft, spin, 0.5 * (a + b), max(w, h))
+            if z is not None and a.real <= z.real <= b.real and a.imag <= z.imag <= b.imag:
+                roots.append(z)
+                return
+            if depth >= _MAX_SPLIT:
+                roots.extend([0.5 * (a + b)] * n)
+                return
+        if w >= h:
+            m1, m2 = complex(a.real + _SPLIT * w, b.imag), complex(a.real + _SPLIT * w, a.imag)
+            na = _count(shaft, spin, a, m1)
+            search(a, m1, na, depth + 1)
+            search(m2, b, n - na, depth + 1)
+        else:
+            m1, m2 = complex(b.real, a.imag + _SPLIT * h), complex(a.real, a.imag + _SPLIT * h)
+            na = _count(shaft, spin, a, m1)
+            search(a, m1, na, depth + 1)
+            search(m2, b, n - na, depth + 1)
+
+    search(lo, hi, _count(shaft, spin, lo, hi), 0)
+    ev = np.array(sorted(roots, key=lambda z: z.imag), dtype=complex)
+    return DampedModes(float(spin), ev)
+
+
+@dataclass(frozen=True)
+class Campbell:
+    """Damped natural frequencies and logarithmic decrements against spin speed (Lund at each speed).
+
+    Attributes
+    ----------
+    modes : tuple of DampedModes
+        One per spin speed, ascending.
+    omega_max : float
+        The frequency range searched [rad/s].
+    """
+
+    modes: tuple
+    omega_max: float
+
+    @property
+    def spins(self) -> np.ndarray:
+        """Spin speeds [rad/s]."""
+        return np.array([m.spin for m in self.modes])
+
+    def to_dict(self) -> dict:
+        """JSON form: the frequency range and every speed's modes (:meth:`DampedModes.to_dict`)."""
+        return {"frequency_range": [speed_point(0.0), speed_point(self.omega_max)],
+                "speeds": [m.to_dict() for m in self.modes]}
+
+    def plot(self, axes=None):
+        """Campbell diagram (damped frequencies and the 1x line against speed, rpm and cpm) and log decrements.
+
+        Parameters
+        ----------
+        axes : pair of matplotlib Axes, optional
+
+        Returns
+        -------
+        pair of Axes
+        """
+        from ..plotting.shaft import plot_campbell
+
+        return plot_campbell(self, axes)
+
+
+def campbell(shaft: Shaft, spins, omega_max: float) -> Campbell:
+    """:func:`damped_modes` at each spin speed (a Campbell diagram).
+
+    Parameters
+    ----------
+    shaft : Shaft
+    spins : array_like
+        Spin speeds [rad/s], >= 0.
+    omega_max : float
+        Highest damped frequency sought [rad/s].
+
+    Returns
+    -------
+    Campbell
+    """
+    spins = np.atleast_1d(np.asarray(spins, dtype=float))
+    if spins.size == 0 or spins.size > 400:
+        raise ParameterError("spins", spins.size, "must hold 1 .. 400 speeds")
+    return Campbell(tuple(damped_modes(shaft, omega_max, float(w)) for w in np.sort(spins)), float(omega_max))
