@@ -12,6 +12,13 @@ the numbers the theory needs from tests on the aircraft:
   (:func:`decay_fit`, in :mod:`coleman.identify.decay`; its result
   :class:`DecayFit` in :mod:`coleman.identify.decay_result`, the extrema and
   log decrement in :mod:`coleman.identify.decay_peaks`);
+* airframe modes at the hub: modal mass, frequency and damping of each mode
+  from a measured hub frequency response (a shake test), fitted by
+  :func:`modal_fit` (in :mod:`coleman.identify.modal`; its result
+  :class:`ModalFit` and the model :func:`receptance_model` in
+  :mod:`coleman.identify.modal_result`, the peak picking that starts it in
+  :mod:`coleman.identify.modal_peaks`), ready for a rotor file's
+  ``[[airframe_mode]]`` tables (issue 14);
 * blade flexibility: an effective blade mass that makes the theory give the
   measured pylon frequency at zero rotor speed (:func:`effective_blade_mass`,
   in :mod:`coleman.identify.blade_mass`).
@@ -33,6 +40,8 @@ from .added_mass import FREQUENCY_UNITS, AddedMassFit, added_mass_fit
 from .blade_mass import effective_blade_mass, pylon_frequency
 from .columns import read_columns
 from .decay import DecayFit, decay_fit
+from .modal import ModalFit, modal_fit
+from .modal_result import receptance_model
 
 __all__ = [
     "FREQUENCY_UNITS",
@@ -40,6 +49,9 @@ __all__ = [
     "DecayFit",
     "added_mass_fit",
     "decay_fit",
+    "ModalFit",
+    "modal_fit",
+    "receptance_model",
     "read_columns",
     "pylon_frequency",
     "effective_blade_mass",
