@@ -29,7 +29,7 @@ HELP = {
     "stability": "critical speeds and unstable ranges of one rotor",
     "charts": "regenerate the report's figures",
     "design": "inverse queries: keep instabilities out, minimum damping",
-    "identify": "pylon mass, stiffness and damping from tests (report p. 9)",
+    "identify": "pylon mass, stiffness and damping (report p. 9) and airframe modes at the hub from tests",
     "sweep": "worst case over a tolerance box and Monte Carlo over parameter distributions",
     "floquet": "Floquet growth rates of a rotor without polar symmetry",
     "simulate": "time-domain response of the individual-blade equations",

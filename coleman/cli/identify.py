@@ -1,4 +1,4 @@
-"""Command line: ``coleman identify added-mass`` and ``coleman identify decay`` (report p. 9).
+"""Command line: ``coleman identify added-mass``, ``decay`` (report p. 9) and ``modal`` (issue 14).
 
 ``add_identify_parser(subparsers)`` adds the ``identify`` command to the
 ``coleman`` parser.  Input files are CSV with a header row (``#`` comment
@@ -6,7 +6,10 @@ lines and blank lines are skipped):
 
 * ``added-mass FILE.csv``: columns ``added_mass`` [kg] and ``frequency``
   (unit from ``--unit``, default rad/s);
-* ``decay FILE.csv``: columns ``time`` [s] and ``displacement`` (any unit).
+* ``decay FILE.csv``: columns ``time`` [s] and ``displacement`` (any unit);
+* ``modal FRF.csv``: columns ``frequency`` (unit from ``--unit``), ``magnitude``
+  (SI: m/N for a receptance) and ``phase`` [deg] of the hub's frequency
+  response; ``--toml`` prints the modes as a rotor file's ``[[airframe_mode]]`` tables.
 
 Output is a readable table or, with ``--json``, one JSON object;
 ``--plot OUT.png`` (or ``.svg``, ``.pdf``) also writes the figure, atomically.
@@ -25,10 +28,11 @@ from ..io.files import plot_path, write_figure
 from .commands import HELP
 from .options import integer, number
 
-__all__ = ["add_identify_parser", "format_added_mass", "format_decay"]
+__all__ = ["add_identify_parser", "format_added_mass", "format_decay", "format_modal"]
 
 ADDED_MASS_COLUMNS = ("added_mass", "frequency")
 DECAY_COLUMNS = ("time", "displacement")
+MODAL_COLUMNS = ("frequency", "magnitude", "phase")
 _UNITS = ("rad/s", "Hz", "rpm", "cpm")
 
 
@@ -117,12 +121,47 @@ def format_decay(fit) -> str:
     return "\n".join(lines)
 
 
-def _write_plot(fit, out: str) -> None:
+def format_modal(fit) -> str:
+    """Readable text form of a :class:`~coleman.identify.ModalFit`."""
+    pct = _percent(fit.confidence)
+    hz = 1.0 / (2 * math.pi)
+    lines = [
+        "Hub frequency response (shake test): H = sum_j 1/(m_j (w_j^2 - w^2 + 2 i zeta_j w_j w))"
+        + (" + R_u - R_l/w^2" if fit.upper_residual is not None else ""),
+        f"  response: {fit.response} [{fit.unit}], points: {fit.w.size} ({_fmt(fit.w[0] * hz, '.4g')} .. "
+        f"{_fmt(fit.w[-1] * hz, '.4g')} Hz), frequencies read in {fit.frequency_unit}, modes: {fit.n_modes}, "
+        f"dof: {fit.dof}",
+        f"  relative noise (sd of ln|H| and of the phase in rad): {_fmt(fit.relative_noise, '.3g')}",
+    ]
+    for j in range(fit.n_modes):
+        w, se, ci = fit.frequency[j], fit.frequency_stderr[j], fit.frequency_ci[j]
+        n = j + 1
+        lines += [
+            f"  mode {n}: frequency     w_{n} = {_fmt(w * hz)} Hz = {_fmt(w)} rad/s   std. error "
+            f"{_fmt(se * hz, '.3g')} Hz   {pct} interval {_fmt(ci[0] * hz)} .. {_fmt(ci[1] * hz)} Hz "
+            f"({_interval(ci)} rad/s)",
+            f"          modal mass    m_{n} = {_fmt(fit.modal_mass[j])} kg   std. error "
+            f"{_fmt(fit.modal_mass_stderr[j], '.3g')} kg   {pct} interval {_interval(fit.modal_mass_ci[j])} kg",
+            f"          damping ratio zeta_{n} = {_fmt(fit.damping_ratio[j])}   std. error "
+            f"{_fmt(fit.damping_ratio_stderr[j], '.3g')}   {pct} interval {_interval(fit.damping_ratio_ci[j])}",
+            f"          (start, half-power: {_fmt(fit.initial[j, 0] * hz, '.4g')} Hz, "
+            f"{_fmt(fit.initial[j, 1], '.4g')} kg, {_fmt(fit.initial[j, 2], '.3g')})",
+        ]
+    if fit.upper_residual is not None:
+        lines.append(f"  residual terms: R_u = {_fmt(fit.upper_residual)} m/N (std. error "
+                     f"{_fmt(fit.upper_residual_stderr, '.3g')}), R_l = {_fmt(fit.lower_residual)} 1/kg "
+                     f"(std. error {_fmt(fit.lower_residual_stderr, '.3g')})")
+    lines.append("  m_j is the modal mass at the hub (hub participation 1 in the measured direction); --toml "
+                 "prints the [[airframe_mode]] tables")
+    return "\n".join(lines)
+
+
+def _write_plot(fit, out: str, panels: int = 1) -> None:
     path = plot_path(out)
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(7, 5))
-    fit.plot(ax=fig.subplots())
+    fig = Figure(figsize=(7, 5) if panels == 1 else (7, 6.5))
+    fit.plot(ax=fig.subplots() if panels == 1 else fig.subplots(panels, 1, sharex=True))
     fig.tight_layout()
     write_figure(fig, path, dpi=150)
 
@@ -153,6 +192,24 @@ def _decay(args) -> int:
     return _emit(fit, args, format_decay(fit))
 
 
+def _modal(args) -> int:
+    from ..identify import modal_fit, read_columns
+
+    cols = read_columns(args.file, MODAL_COLUMNS)
+    fit = _with_file(args.file, modal_fit, cols["frequency"], cols["magnitude"], cols["phase"], modes=args.modes,
+                     frequency_unit=args.unit, response=args.response, residuals=args.residuals,
+                     confidence=args.confidence)
+    if args.plot is not None:
+        _write_plot(fit, args.plot, panels=2)
+    if args.toml:
+        print(fit.to_toml(source=args.file), end="")
+    elif args.json:
+        print(json.dumps(fit.to_dict(), indent=2, allow_nan=False))
+    else:
+        print(format_modal(fit))
+    return 0
+
+
 def _with_file(path: str, fn, *a, **kw):
     """Call ``fn``; an error in the data becomes a :class:`ConfigError` that names the file."""
     try:
@@ -178,8 +235,9 @@ def add_identify_parser(subparsers) -> argparse.ArgumentParser:
     ip = subparsers.add_parser(
         "identify", help=HELP["identify"],
         description="Identify the physical parameters from tests (Coleman, NACA ARR 3G29, p. 9): the pylon's "
-        "effective mass and stiffness from an added-mass test, damping from a free decay.")
-    isub = ip.add_subparsers(dest="identify_command", required=True, metavar="{added-mass,decay}",
+        "effective mass and stiffness from an added-mass test, damping from a free decay; airframe modes at the "
+        "hub from a shake test's frequency response.")
+    isub = ip.add_subparsers(dest="identify_command", required=True, metavar="{added-mass,decay,modal}",
                              parser_class=type(ip))
 
     am = isub.add_parser(
@@ -220,4 +278,31 @@ def add_identify_parser(subparsers) -> argparse.ArgumentParser:
     de.add_argument("--json", action="store_true", help="print one JSON object")
     de.add_argument("--plot", metavar="OUT.png", help="also write the plot (.png, .svg or .pdf)")
     de.set_defaults(func=_decay)
+
+    mo = isub.add_parser(
+        "modal", help="modal mass, frequency and damping per mode from a hub frequency response",
+        description="Fit H(w) = sum_j 1/(m_j (w_j^2 - w^2 + 2 i zeta_j w_j w)) to a frequency response measured "
+        "at the hub in one direction (a shake test), started from peak picking (half-power bandwidth).  "
+        "FRF.csv has a header row with columns frequency, magnitude (SI: m/N for a receptance) and phase "
+        "(deg, displacement lagging force).  m_j is the modal mass seen at the hub; --toml prints the "
+        "modes as a rotor file's [[airframe_mode]] tables.")
+    mo.add_argument("file", metavar="FRF.csv", help="CSV with columns frequency,magnitude,phase")
+    mo.add_argument("--modes", type=integer("modes", at_least=1), metavar="N",
+                    help="number of modes to fit: the N most prominent peaks (default: every peak 3 dB or more "
+                    "above its surroundings)")
+    mo.add_argument("--unit", type=_unit, default="rad/s",
+                    help="unit of the frequency column: rad/s (default), Hz, rpm or cpm")
+    mo.add_argument("--response", choices=("receptance", "mobility", "accelerance"), default="receptance",
+                    help="what magnitude and phase measure: receptance x/F [m/N] (default), mobility v/F "
+                    "[m/(N s)] or accelerance a/F [m/(N s^2)]")
+    mo.add_argument("--residuals", action="store_true",
+                    help="add residual terms R_u - R_l/w^2 for modes outside the band")
+    mo.add_argument("--confidence", type=number("confidence", above=0, below=1), default=0.95, metavar="LEVEL",
+                    help="confidence level of the reported intervals, 0 < LEVEL < 1 (default 0.95)")
+    out = mo.add_mutually_exclusive_group()
+    out.add_argument("--json", action="store_true", help="print one JSON object")
+    out.add_argument("--toml", action="store_true",
+                     help="print the modes as [[airframe_mode]] tables for a rotor file")
+    mo.add_argument("--plot", metavar="OUT.png", help="also write the Bode plot (.png, .svg or .pdf)")
+    mo.set_defaults(func=_modal)
     return ip

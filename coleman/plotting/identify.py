@@ -1,4 +1,5 @@
-"""Plots of the identification fits (:mod:`coleman.identify`): the added-mass line and the free decay.
+"""Plots of the identification fits (:mod:`coleman.identify`): the added-mass line, the free decay and the
+Bode plot of a modal fit to a hub frequency response.
 
 Functions return the artists they draw and change no global matplotlib state.
 """
@@ -11,7 +12,7 @@ import numpy as np
 
 from .axes import axes_or_new
 
-__all__ = ["plot_added_mass_fit", "plot_decay_fit"]
+__all__ = ["plot_added_mass_fit", "plot_decay_fit", "plot_modal_fit"]
 
 
 def plot_added_mass_fit(fit, ax=None):
@@ -69,4 +70,56 @@ def plot_decay_fit(fit, ax=None):
     ax.set_ylabel("displacement x")
     ax.set_title("Free decay: x ~ A exp(-sigma t) cos(w_d t + phi) + c")
     ax.legend(loc="best")
+    return arts
+
+
+_PHASE_CENTRE = {"receptance": -90.0, "mobility": 0.0, "accelerance": 90.0}
+_RESPONSE_LABEL = {"receptance": "receptance |x/F|", "mobility": "mobility |v/F|", "accelerance": "accelerance |a/F|"}
+
+
+def _phase_deg(z, centre: float) -> np.ndarray:
+    """Phase of ``z`` in degrees, wrapped into ``centre +- 180`` (a driving point's response stays inside)."""
+    return centre + np.mod(np.degrees(np.angle(z)) - centre + 180.0, 360.0) - 180.0
+
+
+def plot_modal_fit(fit, ax=None):
+    """Bode plot of a hub frequency response and its modal fit: magnitude (log scale) and phase [deg] vs Hz.
+
+    Parameters
+    ----------
+    fit : ModalFit
+    ax : pair of matplotlib Axes, optional
+        Magnitude and phase axes (a new figure with both, stacked, when omitted).
+
+    Returns
+    -------
+    list of artists
+        Measured and fitted magnitude and phase, and the fitted natural frequencies.
+    """
+    ax_mag, ax_ph = axes_or_new(ax, nrows=2, sharex=True, figsize=(7.0, 6.0))
+    lo, hi = float(fit.w[0]), float(fit.w[-1])
+    fine = np.geomspace(lo, hi, max(2000, 4 * fit.w.size))
+    for wj, zj in zip(fit.frequency, fit.damping_ratio):  # resolve each peak in the fitted curve
+        if lo < wj < hi:
+            fine = np.union1d(fine, wj * (1.0 + zj * np.linspace(-3.0, 3.0, 61)))
+    fine = fine[(fine >= lo) & (fine <= hi)]
+    model = fit.model(fine)
+    centre = _PHASE_CENTRE[fit.response]
+    hz, fine_hz = fit.w / (2 * math.pi), fine / (2 * math.pi)
+    arts = ax_mag.semilogy(hz, np.abs(fit.measured), ".", ms=3, color="0.4", label="measured")
+    label = ", ".join(f"{w / (2 * math.pi):.4g} Hz" for w in fit.frequency)
+    arts += ax_mag.semilogy(fine_hz, np.abs(model), "-", lw=1.2, color="C0",
+                            label=f"fit: {fit.n_modes} mode(s) at {label}")
+    arts += ax_ph.plot(hz, _phase_deg(fit.measured, centre), ".", ms=3, color="0.4", label="measured")
+    arts += ax_ph.plot(fine_hz, _phase_deg(model, centre), "-", lw=1.2, color="C0", label="fit")
+    for wj in fit.frequency:
+        arts.append(ax_mag.axvline(wj / (2 * math.pi), ls=":", lw=0.8, color="C3"))
+        arts.append(ax_ph.axvline(wj / (2 * math.pi), ls=":", lw=0.8, color="C3"))
+    ax_mag.set_ylabel(f"{_RESPONSE_LABEL[fit.response]}  [{fit.unit}]")
+    ax_mag.set_title("Hub frequency response: H = sum 1 / (m_j (w_j^2 - w^2 + 2 i zeta_j w_j w))")
+    ax_mag.legend(loc="best", fontsize="small")
+    ax_ph.set_ylabel("phase [deg]")
+    ax_ph.set_xlabel("frequency f [Hz]")
+    ax_ph.set_yticks(centre + np.arange(-180.0, 181.0, 45.0))
+    ax_ph.set_ylim(centre - 190.0, centre + 190.0)
     return arts
