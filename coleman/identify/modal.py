@@ -25,7 +25,7 @@ from .added_mass import _unit
 from .modal_peaks import pick_peaks
 from .modal_result import RESPONSES, ModalFit
 
-__all__ = ["ModalFit", "modal_fit"]
+__all__ = ["MIN_POINTS_PER_MODE", "ModalFit", "modal_fit"]
 
 MIN_POINTS_PER_MODE = 5
 """The record needs at least this many frequencies per mode fitted (three parameters each)."""

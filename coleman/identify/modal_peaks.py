@@ -18,7 +18,7 @@ from scipy.signal import find_peaks
 from ..errors import ParameterError
 from ..rotor.speed import to_hz
 
-__all__: list[str] = []
+__all__ = ["HALF_POWER", "MIN_BAND_POINTS", "pick_peaks"]
 
 HALF_POWER = 0.5 * math.log(2.0)
 """``ln sqrt(2)``: the half-power drop (3 dB) of ``ln |H|``."""

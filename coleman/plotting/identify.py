@@ -116,7 +116,7 @@ def plot_modal_fit(fit, ax=None):
         arts.append(ax_mag.axvline(wj / (2 * math.pi), ls=":", lw=0.8, color="C3"))
         arts.append(ax_ph.axvline(wj / (2 * math.pi), ls=":", lw=0.8, color="C3"))
     ax_mag.set_ylabel(f"{_RESPONSE_LABEL[fit.response]}  [{fit.unit}]")
-    ax_mag.set_title("Hub frequency response: H = sum 1 / (m_j (w_j^2 - w^2 + 2 i zeta_j w_j w))")
+    ax_mag.set_title("Hub frequency response and its modal fit (shake test)")
     ax_mag.legend(loc="best", fontsize="small")
     ax_ph.set_ylabel("phase [deg]")
     ax_ph.set_xlabel("frequency f [Hz]")
