@@ -170,7 +170,7 @@ def modal_fit(frequency: Sequence[float] | np.ndarray, magnitude: Sequence[float
         raise ParameterError("frequency", float(f[i]), f"frequencies must be strictly increasing (index {i})")
     if np.any(mag <= 0):
         i = int(np.flatnonzero(mag <= 0)[0])
-        raise ParameterError("magnitude", float(mag[i]), f"magnitudes must be > 0 (index {i})")
+        raise ParameterError("magnitude", float(mag[i]), f"magnitudes must be > 0 (linear, not dB; index {i})")
     n_extra = 2 if residuals else 0
     need = MIN_POINTS_PER_MODE * (k_wanted or 1) + n_extra
     if f.size < need:

@@ -95,12 +95,16 @@ def test_noise_free_response_gives_its_modes(modes):
 
 
 def test_modes_option_picks_the_most_prominent_peaks():
-    fit = fit_of(frf(THREE, F_HZ), modes=2)
-    assert fit.n_modes == 2
-    # the two most prominent peaks are the 2.0 and 7.3 Hz modes here: check which were taken, in order
-    prom = fit.initial[:, 0] / TWO_PI
-    assert prom[0] < prom[1]
-    assert fit_of(frf(THREE, F_HZ), modes=3).n_modes == 3
+    """Prominences of ln|H| here: 2.4 (2 Hz), 3.2 (4.6 Hz), 1.3 (7.3 Hz, zeta 0.08)."""
+    modes = [(2.0, 2500.0, 0.03), (4.6, 1800.0, 0.025), (7.3, 1200.0, 0.08)]
+    h = frf(modes, F_HZ)
+    with warnings.catch_warnings():  # fewer modes than the record holds: a poor fit, which may warn
+        warnings.simplefilter("ignore", SuspiciousInput)
+        assert fit_of(h, modes=1).initial[:, 0] / TWO_PI == pytest.approx([4.6])
+        assert fit_of(h, modes=2).initial[:, 0] / TWO_PI == pytest.approx([2.0, 4.6])
+    every = fit_of(h)
+    assert every.n_modes == 3
+    np.testing.assert_allclose(estimates(every), truth(modes), rtol=1e-8)
 
 
 def test_model_function_is_the_definition():
@@ -372,6 +376,20 @@ def test_cli_text_json_and_toml(frf_csv, capsys):
         assert parse_quantity("modal_mass", m["modal_mass"], "mass") == pytest.approx(ref.modal_mass[j], rel=1e-6)
         assert m["damping_ratio"] == pytest.approx(ref.damping_ratio[j], rel=1e-6) and m["hub_x"] == 1.0
     assert "direction is the measurement's" in text and "blades on" in text and "docs/file_formats.md" in text
+
+
+def test_cli_response_and_residuals(tmp_path, capsys):
+    w = TWO_PI * F_HZ
+    acc = frf(TWO, F_HZ) * (1j * w) ** 2
+    p = _write(tmp_path / "acc.csv", F_HZ, acc)
+    assert _main(["identify", "modal", str(p), "--unit", "Hz", "--response", "accelerance", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["response"] == "accelerance" and d["units"]["response"] == "m/(N s^2)"
+    assert [m["modal_mass"] for m in d["modes"]] == pytest.approx([2500.0, 1800.0], rel=1e-8)
+    assert d["residual_terms"] is None
+    assert _main(["identify", "modal", str(p), "--unit", "Hz", "--response", "accelerance", "--residuals"]) == 0
+    out = capsys.readouterr().out
+    assert "+ R_u - R_l/w^2" in out and "residual terms: R_u = " in out and "response: accelerance [m/(N s^2)]" in out
 
 
 def test_cli_plot(frf_csv, tmp_path, capsys):
