@@ -137,9 +137,10 @@ def format_modal(fit) -> str:
         w, se, ci = fit.frequency[j], fit.frequency_stderr[j], fit.frequency_ci[j]
         n = j + 1
         lines += [
-            f"  mode {n}: frequency     w_{n} = {_fmt(w * hz)} Hz = {_fmt(w)} rad/s   std. error "
-            f"{_fmt(se * hz, '.3g')} Hz   {pct} interval {_fmt(ci[0] * hz)} .. {_fmt(ci[1] * hz)} Hz "
-            f"({_interval(ci)} rad/s)",
+            f"  mode {n}: frequency     w_{n} = {_fmt(w * hz)} Hz   std. error {_fmt(se * hz, '.3g')} Hz   "
+            f"{pct} interval {_fmt(ci[0] * hz)} .. {_fmt(ci[1] * hz)} Hz",
+            f"                        = {_fmt(w)} rad/s   std. error {_fmt(se, '.3g')} rad/s   "
+            f"{pct} interval {_interval(ci)} rad/s",
             f"          modal mass    m_{n} = {_fmt(fit.modal_mass[j])} kg   std. error "
             f"{_fmt(fit.modal_mass_stderr[j], '.3g')} kg   {pct} interval {_interval(fit.modal_mass_ci[j])} kg",
             f"          damping ratio zeta_{n} = {_fmt(fit.damping_ratio[j])}   std. error "
@@ -151,8 +152,8 @@ def format_modal(fit) -> str:
         lines.append(f"  residual terms: R_u = {_fmt(fit.upper_residual)} m/N (std. error "
                      f"{_fmt(fit.upper_residual_stderr, '.3g')}), R_l = {_fmt(fit.lower_residual)} 1/kg "
                      f"(std. error {_fmt(fit.lower_residual_stderr, '.3g')})")
-    lines.append("  m_j is the modal mass at the hub (hub participation 1 in the measured direction); --toml "
-                 "prints the [[airframe_mode]] tables")
+    lines.append("  m_j: the modal mass at the hub (participation 1 in the measured direction); "
+                 "--toml: [[airframe_mode]] tables")
     return "\n".join(lines)
 
 

@@ -352,7 +352,8 @@ def test_stability_table_prints_wr_with_units(runs):
 @pytest.mark.parametrize("argv", [["--help"], ["stability", "--help"], ["charts", "--help"], ["design", "--help"],
                                   ["design", "keep-out", "--help"], ["design", "min-damping", "--help"],
                                   ["identify", "--help"], ["identify", "added-mass", "--help"],
-                                  ["identify", "decay", "--help"], ["sweep", "--help"], ["floquet", "--help"],
+                                  ["identify", "decay", "--help"], ["identify", "modal", "--help"], ["sweep", "--help"],
+                                  ["floquet", "--help"],
                                   ["simulate", "--help"]], ids=" ".join)
 def test_every_command_has_help(argv, capsys):
     proc = _main(argv, capsys)

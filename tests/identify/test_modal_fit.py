@@ -349,7 +349,7 @@ def test_cli_text_json_and_toml(frf_csv, capsys):
     ref = fit_of(h)
     assert coleman.cli.app.main(["identify", "modal", str(p), "--unit", "Hz"]) == 0
     out = capsys.readouterr().out
-    assert "Hub frequency response" in out and out.count("95% interval") == 6
+    assert "Hub frequency response" in out and out.count("95% interval") == 8
     assert f"{ref.frequency[0] / TWO_PI:.6g} Hz" in out and f"{ref.modal_mass[1]:.6g} kg" in out
     assert "frequencies read in Hz" in out and "modes: 2" in out
 
