@@ -76,7 +76,10 @@ def estimates(fit: ModalFit) -> np.ndarray:
 
 # ------------------------------------------------------------------ recovery without noise
 
-@pytest.mark.parametrize("modes", [ONE, TWO, THREE], ids=["1 mode", "2 modes", "3 modes"])
+CLOSE = [(4.6, 1800.0, 0.02), (5.0, 1500.0, 0.02)]  # half-power bands 0.18 and 0.2 Hz, 0.4 Hz apart
+
+
+@pytest.mark.parametrize("modes", [ONE, TWO, THREE, CLOSE], ids=["1 mode", "2 modes", "3 modes", "2 close modes"])
 def test_noise_free_response_gives_its_modes(modes):
     fit = fit_of(frf(modes, F_HZ))
     assert fit.n_modes == len(modes)
