@@ -124,8 +124,8 @@ class ModalFit:
     covariance: np.ndarray = field(repr=False)
     w: np.ndarray = field(repr=False)
     measured: np.ndarray = field(repr=False)
+    residuals: np.ndarray = field(repr=False)
     response: str = "receptance"
-    residuals: np.ndarray = field(repr=False, default=None)
     relative_noise: float = math.nan
     dof: int = 0
     frequency_unit: str = "rad/s"

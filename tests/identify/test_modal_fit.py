@@ -97,6 +97,20 @@ def test_noise_free_response_gives_its_modes(modes):
     np.testing.assert_allclose(estimates(rpm), truth(modes), rtol=1e-8)
 
 
+@pytest.mark.parametrize("gain, stretch", [(1e3, 1.0), (1.0, 7.0), (0.01, 0.3)])
+def test_rescaled_record_gives_rescaled_modes(gain, stretch):
+    """``c H(w / s)`` is the response of modes with ``w_j s`` and ``m_j / (c s^2)``: the fit commutes with that."""
+    rng = np.random.default_rng(SEED)
+    h = frf(THREE, F_HZ, 0.02, rng)
+    base = fit_of(h)
+    other = modal_fit(stretch * F_HZ, gain * np.abs(h), np.degrees(np.angle(h)) % 360.0, frequency_unit="Hz")
+    np.testing.assert_allclose(other.frequency, stretch * base.frequency, rtol=1e-7)
+    np.testing.assert_allclose(other.modal_mass, base.modal_mass / (gain * stretch**2), rtol=1e-7)
+    np.testing.assert_allclose(other.damping_ratio, base.damping_ratio, rtol=1e-7)
+    np.testing.assert_allclose(other.modal_mass_ci, base.modal_mass_ci / (gain * stretch**2), rtol=1e-6)
+    np.testing.assert_allclose(other.damping_ratio_stderr, base.damping_ratio_stderr, rtol=1e-6)
+
+
 def test_modes_option_picks_the_most_prominent_peaks():
     """Prominences of ln|H| here: 2.4 (2 Hz), 3.2 (4.6 Hz), 1.3 (7.3 Hz, zeta 0.08)."""
     modes = [(2.0, 2500.0, 0.03), (4.6, 1800.0, 0.025), (7.3, 1200.0, 0.08)]
@@ -408,6 +422,23 @@ def test_cli_plot(frf_csv, tmp_path, capsys):
     assert len(arts) == 4 + 2 * 2
     assert axes[0].get_yscale() == "log" and "[m/N]" in axes[0].get_ylabel()
     assert axes[1].get_ylabel() == "phase [deg]" and axes[1].get_xlabel() == "frequency f [Hz]"
+    # the fitted curve passes through the record (noise 2 %) and the phase axis is centred on -90 deg
+    line = arts[1]
+    xs, ys = line.get_data()
+    assert np.all(np.diff(xs) > 0) and xs[0] == pytest.approx(F_HZ[0]) and xs[-1] == pytest.approx(F_HZ[-1])
+    meas = np.interp(F_HZ, xs, ys)
+    assert np.max(np.abs(np.log(meas / np.abs(frf_csv[1])))) < 0.15
+    assert axes[1].get_ylim() == pytest.approx((-280.0, 100.0))
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    before = plt.get_fignums()
+    fresh = fit_of(frf_csv[1]).plot()  # no axes: a new pyplot figure with both panels
+    new = [n for n in plt.get_fignums() if n not in before]
+    assert len(new) == 1 and len(plt.figure(new[0]).axes) == 2 and len(fresh) == 8
+    plt.close(new[0])
 
 
 @pytest.mark.parametrize("content, argv, match", [
