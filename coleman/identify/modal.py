@@ -22,7 +22,7 @@ from ..errors import ParameterError, SuspiciousInput
 from ..rotor.speed import to_hz
 from ._common import _confidence, _t_quantile, _vector
 from .added_mass import _unit
-from .modal_peaks import pick_peaks
+from .modal_peaks import MIN_BAND_POINTS, pick_peaks
 from .modal_result import RESPONSES, ModalFit
 
 __all__ = ["MIN_POINTS_PER_MODE", "ModalFit", "modal_fit"]
@@ -116,15 +116,19 @@ def modal_fit(frequency: Sequence[float] | np.ndarray, magnitude: Sequence[float
         unknown unit or response, ``modes`` not a whole number ``>= 1`` or
         more than the resolvable peaks, fewer than
         :data:`MIN_POINTS_PER_MODE` points per mode or fewer than
-        three in a half-power band, a phase that leads at a resonance (the
+        :data:`~coleman.identify.modal_peaks.MIN_BAND_POINTS` in a fitted
+        mode's half-power band ``w_j (1 -+ zeta_j)``, a phase that leads at a resonance (the
         other sign convention), ``confidence`` not in ``(0, 1)``.
 
     Notes
     -----
     *Start.*  Each peak of ``|H|`` at least 3 dB prominent (so that its
-    half-power points exist) gives ``w_p``, ``zeta = (w_2 - w_1) / (2 w_p)``
-    from the half-power frequencies (``ln |H|`` interpolated linearly) and
-    ``m = 1 / (2 zeta w_p^2 |H|_max)``; no guess from the user is needed.
+    half-power points exist), and, unless ``modes`` is given, six noise
+    standard deviations prominent
+    (:func:`~coleman.identify.modal_peaks.pick_peaks`), gives ``w_p``,
+    ``zeta = (w_2 - w_1) / (2 w_p)`` from the half-power frequencies
+    (``ln |H|`` interpolated linearly) and ``m = 1 / (2 zeta w_p^2 |H|_max)``;
+    no guess from the user is needed.
 
     *Fit.*  Nonlinear least squares (:func:`scipy.optimize.least_squares`,
     Levenberg-Marquardt, analytic Jacobian) in ``ln w_j, ln m_j, ln zeta_j``
@@ -229,6 +233,14 @@ def modal_fit(frequency: Sequence[float] | np.ndarray, magnitude: Sequence[float
     se3 = se[: 3 * k].reshape(k, 3)
     ci = np.stack([values - tq * se3, values + tq * se3], axis=-1)  # (K, 3, 2)
 
+    for wj, _, zj in values:
+        lo, hi = wj * (1.0 - zj), wj * (1.0 + zj)
+        inside = int(np.count_nonzero((w >= lo) & (w <= hi)))
+        if inside < MIN_BAND_POINTS and w[0] <= wj <= w[-1]:
+            raise ParameterError("frequency", f"{inside} point(s) in the half-power band {to_hz(lo):.4g} .. "
+                                 f"{to_hz(hi):.4g} Hz of the mode at {to_hz(wj):.4g} Hz",
+                                 f"too few points for this mode: need at least {MIN_BAND_POINTS} "
+                                 "(measure more finely around the resonance)")
     _warn_about(values, w, sol)
     res_c = r[: w.size] + 1j * r[w.size:]
     return ModalFit(

@@ -253,6 +253,29 @@ def test_confidence_sets_the_interval_level(noisy_fits):
     assert f99.confidence == 0.99 and f99.to_dict()["confidence"] == 0.99
 
 
+def test_noise_makes_no_modes():
+    """Peak picking on noisy records: the noise floor is estimated and no noise spike becomes a mode.
+
+    At 20 % (1.7 dB, 11 deg) single samples rise 3 dB above their neighbours often; the 6-sigma floor keeps
+    them out.  Seeds 0 .. 19, a fixed outcome: every record gives the three modes.
+    """
+    from coleman.identify.modal_peaks import noise_level
+
+    for noise in (0.02, 0.2):
+        sds = []
+        for seed in range(20):
+            h = frf(THREE, F_HZ, noise, np.random.default_rng(seed))
+            sds.append(noise_level(np.log(np.abs(h))))
+            fit = fit_of(h)
+            assert fit.n_modes == 3, (noise, seed)
+            se = np.column_stack([fit.frequency_stderr, fit.modal_mass_stderr, fit.damping_ratio_stderr])
+            assert np.all(np.abs(estimates(fit) - truth(THREE)) < 5 * se), (noise, seed)
+        assert np.mean(sds) == pytest.approx(noise, rel=0.05)
+    # with --modes the floor is 3 dB and the most prominent peaks are taken
+    h = frf(THREE, F_HZ, 0.2, np.random.default_rng(0))
+    assert fit_of(h, modes=3).initial[:, 0] / TWO_PI == pytest.approx([2.0, 4.6, 7.3], abs=0.05)
+
+
 # ------------------------------------------------------------------ bad input (API)
 
 def _args(modes=ONE, f=F_HZ):
