@@ -1,11 +1,13 @@
 """Peak picking on a hub frequency response: the starting values of the modal fit.
 
 Each resonance peak of ``|H|`` that rises at least 3 dB above its
-surroundings gives a mode: its frequency is the peak's, its damping ratio the
-half-power bandwidth ``zeta = (w_2 - w_1) / (2 w_p)`` and its modal mass the
-peak height of a single mode, ``|H|_max = 1 / (2 m zeta w_p^2)``
-(docs/file_formats.md, "Hub frequency response").  These are the starting
-values of :func:`coleman.identify.modal.modal_fit`, which refines them.
+surroundings (and :data:`NOISE_PROMINENCE` noise standard deviations, unless
+the number of modes is given) gives a mode: its frequency is the peak's, its
+damping ratio the half-power bandwidth ``zeta = (w_2 - w_1) / (2 w_p)`` and
+its modal mass the peak height of a single mode,
+``|H|_max = 1 / (2 m zeta w_p^2)`` (docs/file_formats.md, "Hub frequency
+response").  These are the starting values of
+:func:`coleman.identify.modal.modal_fit`, which refines them.
 """
 
 from __future__ import annotations
