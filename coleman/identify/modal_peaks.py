@@ -15,12 +15,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.signal import find_peaks
 
 from ..errors import ParameterError
 from ..rotor.speed import to_hz
 
-__all__ = ["HALF_POWER", "MIN_BAND_POINTS", "NOISE_PROMINENCE", "noise_level", "pick_peaks"]
+__all__ = ["HALF_POWER", "MIN_BAND_POINTS", "NOISE_PROMINENCE", "noise_level", "prominent_peaks", "pick_peaks"]
 
 HALF_POWER = 0.5 * math.log(2.0)
 """``ln sqrt(2)``: the half-power drop (3 dB) of ``ln |H|``."""
@@ -51,6 +50,60 @@ def noise_level(y: np.ndarray) -> float:
     """
     d2 = y[:-2] - 2.0 * y[1:-1] + y[2:]
     return float(1.4826 * np.median(np.abs(d2)) / math.sqrt(6.0))
+
+
+def prominent_peaks(y: np.ndarray, floor: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Local maxima of ``y`` at least ``floor`` prominent, with their prominences and bases.
+
+    The definition of :func:`scipy.signal.find_peaks` (not imported: loading
+    :mod:`scipy.signal` would double the start-up time of every ``identify``
+    command): a peak is a sample higher than the one before it and not lower
+    than the one after it (the middle of a flat top), not at either end; on
+    each side the search runs to the first strictly higher sample or the end,
+    the base is the lowest sample found, and the prominence is the peak's
+    height above the higher of its two bases.
+
+    Parameters
+    ----------
+    y : ndarray, shape (N,)
+        The samples.
+    floor : float
+        Least prominence kept.
+
+    Returns
+    -------
+    peaks, prominences, left_bases, right_bases : ndarray
+        Indices of the peaks in increasing order, their prominences, and the
+        indices of their bases.
+    """
+    n = y.size
+    peaks = []
+    i = 1
+    while i < n - 1:
+        if y[i - 1] < y[i]:
+            j = i
+            while j + 1 < n - 1 and y[j + 1] == y[i]:  # a flat top: its middle
+                j += 1
+            if y[j + 1] < y[i]:
+                peaks.append((i + j) // 2)
+                i = j
+        i += 1
+    out = []
+    for p in peaks:
+        higher = np.flatnonzero(y[:p] > y[p])
+        lo = int(higher[-1]) + 1 if higher.size else 0
+        left = p - int(np.argmin(y[lo:p + 1][::-1]))  # of equal minima, the one nearest the peak
+        higher = np.flatnonzero(y[p + 1:] > y[p])
+        hi = p + int(higher[0]) if higher.size else n - 1
+        right = p + int(np.argmin(y[p:hi + 1]))
+        prom = float(y[p] - max(y[left], y[right]))
+        if prom >= floor:
+            out.append((p, prom, left, right))
+    if not out:
+        empty = np.zeros(0, dtype=int)
+        return empty, np.zeros(0), empty, empty
+    p, prom, left, right = (np.array(c) for c in zip(*out))
+    return p.astype(int), prom.astype(float), left.astype(int), right.astype(int)
 
 
 def _crossing(w: np.ndarray, y: np.ndarray, p: int, level: float, step: int, stop: int) -> float:
@@ -112,7 +165,7 @@ def pick_peaks(w: np.ndarray, h: np.ndarray, modes: int | None) -> np.ndarray:
     """
     y = np.log(np.abs(h))
     floor = HALF_POWER if modes is not None else max(HALF_POWER, NOISE_PROMINENCE * noise_level(y))
-    idx, props = find_peaks(y, prominence=floor)
+    idx, prominences, left_bases, right_bases = prominent_peaks(y, floor)
     band = f"{to_hz(w[0]):.4g} .. {to_hz(w[-1]):.4g} Hz"
     if idx.size == 0:
         raise ParameterError("magnitude", f"{w.size} points in {band}",
@@ -122,11 +175,10 @@ def pick_peaks(w: np.ndarray, h: np.ndarray, modes: int | None) -> np.ndarray:
         raise ParameterError("modes", modes, f"only {idx.size} resonance peak(s) stand 3 dB or more above their "
                              f"surroundings in {band} (at {', '.join(f'{to_hz(w[i]):.4g}' for i in idx)} Hz)")
     if modes is not None:
-        keep = np.sort(np.argsort(-props["prominences"], kind="stable")[:modes])
-        idx = idx[keep]
-        props = {k: v[keep] for k, v in props.items()}
+        keep = np.sort(np.argsort(-prominences, kind="stable")[:modes])
+        idx, left_bases, right_bases = idx[keep], left_bases[keep], right_bases[keep]
     rows = []
-    for p, lo, hi in zip(idx, props["left_bases"], props["right_bases"]):
+    for p, lo, hi in zip(idx, left_bases, right_bases):
         level = y[p] - HALF_POWER
         w1, w2 = _crossing(w, y, p, level, -1, int(lo)), _crossing(w, y, p, level, +1, int(hi))
         # both exist for a 3 dB prominent peak; guard anyway (one side: assume symmetry)

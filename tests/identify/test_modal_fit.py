@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import re
 import sys
 import tomllib
@@ -251,6 +252,36 @@ def test_confidence_sets_the_interval_level(noisy_fits):
     dof = f95.dof
     np.testing.assert_allclose(ratio, student_t.ppf(0.995, dof) / student_t.ppf(0.975, dof), rtol=1e-10)
     assert f99.confidence == 0.99 and f99.to_dict()["confidence"] == 0.99
+
+
+def test_peaks_and_prominences_are_scipys():
+    """``prominent_peaks`` against :func:`scipy.signal.find_peaks` on noisy records and flat tops."""
+    from scipy.signal import find_peaks
+
+    from coleman.identify.modal_peaks import prominent_peaks
+
+    rng = np.random.default_rng(SEED)
+    records = [np.log(np.abs(frf(THREE, F_HZ, noise, rng))) for noise in (0.0, 0.02, 0.2)]
+    records += [np.round(rng.standard_normal(300), 1), np.array([0, 1, 1, 1, 0, 2, 2, 0, 3, 3, 3, 3, 1.0]),
+                np.array([1.0, 1.0, 1.0]), np.array([0.0, 5.0])]
+    for y in records:
+        for floor in (0.0, 0.3466, 1.0):
+            idx, props = find_peaks(y, prominence=floor)
+            mine = prominent_peaks(y, floor)
+            np.testing.assert_array_equal(mine[0], idx)
+            np.testing.assert_allclose(mine[1], props["prominences"], rtol=0, atol=0)
+            np.testing.assert_array_equal(mine[2], props["left_bases"])
+            np.testing.assert_array_equal(mine[3], props["right_bases"])
+
+
+def test_identify_does_not_load_scipy_signal():
+    """``prominent_peaks`` exists so that every identify command starts without scipy.signal (0.5 to 1 s)."""
+    import subprocess
+
+    code = "import sys, coleman.identify, coleman.cli.identify; print('scipy.signal' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT,
+                         env={**os.environ, "PYTHONPATH": str(ROOT)}).stdout
+    assert out.strip() == "False"
 
 
 def test_noise_makes_no_modes():
