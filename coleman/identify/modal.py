@@ -213,25 +213,37 @@ def modal_fit(frequency: Sequence[float] | np.ndarray, magnitude: Sequence[float
         return np.vstack([jl.real, jl.imag])
 
     theta0 = np.concatenate([np.log(start).ravel(), np.zeros(n_extra)])
-    sol = least_squares(resid, theta0, jac=jac, method="lm", x_scale="jac", xtol=1e-14, ftol=1e-14, gtol=1e-14,
-                        max_nfev=2000 * theta0.size)
-    theta = sol.x
-    r = resid(theta)
-    J = jac(theta)
-    dof = 2 * w.size - theta.size
-    s2 = float(r @ r) / dof
-    cov_theta = s2 * np.linalg.pinv(J.T @ J)
+    diverged = ParameterError("magnitude", f"{w.size} points", f"the least-squares fit of {k} mode(s) diverged "
+                              "(the model overflowed); check the record's units and the number of modes")
+    with np.errstate(over="ignore", under="ignore", invalid="ignore", divide="ignore"):
+        try:
+            sol = least_squares(resid, theta0, jac=jac, method="lm", x_scale="jac", xtol=1e-14, ftol=1e-14,
+                                gtol=1e-14, max_nfev=50 * theta0.size)  # from the peaks: 5 to 12 needed
+        except ValueError:  # a residual or Jacobian that is not finite
+            raise diverged from None
+        theta = sol.x
+        r = resid(theta)
+        J = jac(theta)
+    if not (np.all(np.isfinite(r)) and np.all(np.isfinite(J)) and np.all(np.abs(theta[: 3 * k]) < 700)):
+        raise diverged
+    with np.errstate(over="ignore", invalid="ignore"):  # a diverged fit's covariance: inf, not a warning
+        dof = 2 * w.size - theta.size
+        s2 = float(r @ r) / dof
+        jtj = J.T @ J
+        if not np.all(np.isfinite(jtj)):
+            raise diverged
+        cov_theta = s2 * np.linalg.pinv(jtj)
 
-    p = theta[: 3 * k].reshape(k, 3)
-    order = np.argsort(p[:, 0], kind="stable")
-    values = np.exp(p[order])                       # (K, 3): w, m, zeta
-    perm = np.concatenate([(3 * order[:, None] + np.arange(3)).ravel(), np.arange(3 * k, theta.size)])
-    scale = np.concatenate([values.ravel(), np.ones(n_extra)])
-    cov = cov_theta[np.ix_(perm, perm)] * np.outer(scale, scale)
-    se = np.sqrt(np.clip(np.diag(cov), 0.0, None))
-    tq = _t_quantile(dof, level)
-    se3 = se[: 3 * k].reshape(k, 3)
-    ci = np.stack([values - tq * se3, values + tq * se3], axis=-1)  # (K, 3, 2)
+        p = theta[: 3 * k].reshape(k, 3)
+        order = np.argsort(p[:, 0], kind="stable")
+        values = np.exp(p[order])                       # (K, 3): w, m, zeta
+        perm = np.concatenate([(3 * order[:, None] + np.arange(3)).ravel(), np.arange(3 * k, theta.size)])
+        scale = np.concatenate([values.ravel(), np.ones(n_extra)])
+        cov = cov_theta[np.ix_(perm, perm)] * np.outer(scale, scale)
+        se = np.sqrt(np.clip(np.diag(cov), 0.0, None))
+        tq = _t_quantile(dof, level)
+        se3 = se[: 3 * k].reshape(k, 3)
+        ci = np.stack([values - tq * se3, values + tq * se3], axis=-1)  # (K, 3, 2)
 
     for wj, _, zj in values:
         lo, hi = wj * (1.0 - zj), wj * (1.0 + zj)

@@ -385,6 +385,36 @@ def test_suspicious_fits_warn():
         fit_of(frf(THREE, F_HZ))  # a clean fit: no warning
 
 
+def test_hostile_records_give_a_fit_or_a_parameter_error():
+    """400 seeded random records (extreme magnitudes, random phases, unsorted frequencies): never another error.
+
+    A result, however poor, serialises to strict JSON and to TOML; numpy's overflow warnings stay inside.
+    """
+    rng = np.random.default_rng(2024)
+    outcomes = {"fit": 0, "refused": 0}
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        warnings.simplefilter("ignore", SuspiciousInput)
+        for _ in range(400):
+            n = int(rng.integers(1, 80))
+            f = np.sort(rng.uniform(0.1, 100, n)) if rng.random() < 0.9 else rng.uniform(-1, 100, n)
+            kind = int(rng.integers(0, 5))
+            mag = [lambda: 10 ** rng.uniform(-12, 3, n), lambda: np.exp(np.cumsum(rng.standard_normal(n))),
+                   lambda: 1e-300 * 10 ** rng.uniform(0, 5, n), lambda: np.abs(rng.standard_normal(n)) * 1e300,
+                   lambda: np.exp(3 * np.sin(np.linspace(0, rng.uniform(1, 30), n)))][kind]()
+            ph = rng.uniform(-720, 720, n) if rng.random() < 0.5 else -90 + 30 * rng.standard_normal(n)
+            modes = None if rng.random() < 0.5 else int(rng.integers(1, 4))
+            try:
+                fit = modal_fit(f, mag, ph, modes=modes, residuals=bool(rng.random() < 0.3))
+            except ParameterError:
+                outcomes["refused"] += 1
+                continue
+            outcomes["fit"] += 1
+            json.dumps(fit.to_dict(), allow_nan=False)
+            tomllib.loads(fit.to_toml())
+    assert outcomes["fit"] > 20 and outcomes["refused"] > 200, outcomes
+
+
 # ------------------------------------------------------------------ command line
 
 def _parser() -> argparse.ArgumentParser:
