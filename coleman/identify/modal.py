@@ -118,7 +118,9 @@ def modal_fit(frequency: Sequence[float] | np.ndarray, magnitude: Sequence[float
         :data:`MIN_POINTS_PER_MODE` points per mode or fewer than
         :data:`~coleman.identify.modal_peaks.MIN_BAND_POINTS` in a fitted
         mode's half-power band ``w_j (1 -+ zeta_j)``, a phase that leads at a resonance (the
-        other sign convention), ``confidence`` not in ``(0, 1)``.
+        other sign convention), ``confidence`` not in ``(0, 1)``, or a fit
+        that diverges (the model overflows: a record that is no frequency
+        response, or wrong units).
 
     Notes
     -----
