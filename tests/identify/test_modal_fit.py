@@ -605,3 +605,21 @@ def test_example_file_gives_its_modes(capsys):
 if __name__ == "__main__":
     EXAMPLE.write_text(example_rows())
     print(f"wrote {EXAMPLE}")
+
+
+def test_printed_tables_feed_a_rotor_file(tmp_path):
+    """``--toml`` output pasted under a rotor file's blade keys is read by the airframe-mode reader."""
+    import subprocess
+
+    from coleman.io.rotor_file import loads_rotor
+
+    csv = Path(__file__).resolve().parents[2] / "coleman" / "examples" / "hub_frf.csv"
+    out = subprocess.run([sys.executable, "-m", "coleman.cli", "identify", "modal", str(csv), "--unit", "Hz",
+                          "--toml"], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    blades = ('blades = 4\nblade_mass = "40 kg"\nhinge_offset = "0.3 m"\nblade_cg_offset = "2.5 m"\n'
+              'blade_radius_of_gyration = "1.6 m"\nlag_damper = "3000 N*m*s/rad"\n')
+    cfg = loads_rotor(blades + out.stdout, airframe=True)
+    freqs = sorted(m.frequency / (2 * np.pi) for m in cfg.airframe.modes)
+    assert freqs == pytest.approx([2.0, 4.6, 7.3], rel=1e-3)
+    assert all(m.hub_x == 1.0 for m in cfg.airframe.modes)
