@@ -7,10 +7,11 @@ line.
 
 from __future__ import annotations
 
+import math
 import numbers
 
 __all__ = ["ColemanError", "ParameterError", "ConfigError", "FloquetRequired", "short_repr", "MAX_VALUE_REPR",
-           "check_count", "SuspiciousInput"]
+           "check_count", "check_real", "SuspiciousInput"]
 
 
 class ColemanError(Exception):
@@ -78,3 +79,35 @@ def check_count(name: str, value, lo: int, hi: int) -> int:
     if isinstance(value, bool) or not isinstance(value, numbers.Integral) or not lo <= value <= hi:
         raise ParameterError(name, value, f"must be an integer in [{lo}, {hi}]")
     return int(value)
+
+
+def check_real(name: str, value, *, positive: bool = False, signed: bool = False) -> float:
+    """Validate a finite real number (a model parameter in SI units) and return it as a float.
+
+    Raises :class:`ParameterError` naming ``name`` for a ``bool`` or a non-number, NaN, an
+    infinity, a negative value (unless ``signed``) or zero (when ``positive``).
+
+    Parameters
+    ----------
+    name : str
+        The parameter, as the error message names it.
+    value : object
+        The value to check (numpy scalars included).
+    positive : bool
+        Require ``value > 0``.
+    signed : bool
+        Accept negative values.
+
+    >>> check_real("kxy", -2.5, signed=True)
+    -2.5
+    """
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ParameterError(name, value, "must be a real number (SI units)")
+    v = float(value)
+    if math.isnan(v):
+        raise ParameterError(name, value, "must not be NaN")
+    if math.isinf(v):
+        raise ParameterError(name, value, "must be finite")
+    if not signed and (v < 0 or (positive and v == 0)):
+        raise ParameterError(name, value, "must be > 0" if positive else "must be >= 0")
+    return v

@@ -21,7 +21,7 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 
 from .._generated import blades as gen
-from ..errors import ParameterError
+from ..errors import ParameterError, check_real
 from ..rotor.lag_dampers import INTERBLADE_STEPS, MIN_BLADES
 from ..rotor.physical import PhysicalRotor
 from ..rotor.nondimensional import Rotor
@@ -30,15 +30,6 @@ from ..rotor.pylon import PylonRest, PylonX
 __all__ = ["Blade", "BladedRotor"]
 
 
-def _value(name: str, value, *, positive: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ParameterError(name, value, "must be a real number")
-    v = float(value)
-    if not math.isfinite(v):
-        raise ParameterError(name, value, "must be finite")
-    if v < 0 or (positive and v == 0):
-        raise ParameterError(name, value, "must be > 0" if positive else "must be >= 0")
-    return v
 
 
 @dataclass(frozen=True)
@@ -72,7 +63,7 @@ class Blade:
     def __post_init__(self) -> None:
         for f, pos in (("mass", True), ("hinge_offset", False), ("cg_offset", True), ("inertia", True),
                        ("lag_spring", False), ("lag_damper", False)):
-            object.__setattr__(self, f, _value(f, getattr(self, f), positive=pos))
+            object.__setattr__(self, f, check_real(f, getattr(self, f), positive=pos))
         if isinstance(self.azimuth, bool) or not isinstance(self.azimuth, (int, float, np.integer, np.floating)) \
                 or not math.isfinite(float(self.azimuth)):
             raise ParameterError("azimuth", self.azimuth, "must be a finite angle in radians")
@@ -139,13 +130,13 @@ class BladedRotor(_InterbladeTuples, PylonRest, PylonX, _BladeTuple):
         for f, pos in (("pylon_mass_x", True), ("pylon_mass_y", True), ("stiffness_x", False),
                        ("stiffness_y", False), ("damping_x", False), ("damping_y", False),
                        ("shaft_damping", False)):
-            object.__setattr__(self, f, _value(f, getattr(self, f), positive=pos))
+            object.__setattr__(self, f, check_real(f, getattr(self, f), positive=pos))
         n = len(blades)
         for f, step in _TUPLES.items():
             raw = getattr(self, f)
             if isinstance(raw, (str, bytes)) or not hasattr(raw, "__len__"):
                 raise ParameterError(f, raw, f"must be a sequence of {n} coefficients (or empty)")
-            vals = tuple(_value(f"{f}[{k}]", v) for k, v in enumerate(raw))
+            vals = tuple(check_real(f"{f}[{k}]", v) for k, v in enumerate(raw))
             if vals and len(vals) != n:
                 raise ParameterError(f, raw, f"must have one coefficient per blade ({n}) or none")
             if any(vals) and n < MIN_BLADES[step]:
@@ -196,7 +187,7 @@ class BladedRotor(_InterbladeTuples, PylonRest, PylonX, _BladeTuple):
         vals = dict(A1=A1, A2=A2, A3=A3, s=s, mu=mu, lambda_x=lambda_x, lambda_y=lambda_y,
                     lambda_beta=lambda_beta, lambda_a=lambda_a)
         for k, v in vals.items():
-            vals[k] = _value(k, v, positive=k in ("A3", "mu"))
+            vals[k] = check_real(k, v, positive=k in ("A3", "mu"))
         if isinstance(blades, bool) or not isinstance(blades, (int, np.integer)) or not 1 <= blades <= 64:
             raise ParameterError("blades", blades, "must be an integer 1 .. 64")
         n = int(blades)

@@ -42,7 +42,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import ParameterError, check_real
 from .nondimensional import MAX_PARAMETER, MAX_W_R
 
 __all__ = ["AirframeMode", "AirframeRotor", "ModalMode", "ModalRotor", "blades_off_modes", "MAX_MODES"]
@@ -54,17 +54,6 @@ MAX_MODES = 12
 _SAME = 1e-9
 
 
-def _real(name: str, value, *, positive: bool = False, signed: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ParameterError(name, value, "must be a real number (SI units)")
-    v = float(value)
-    if math.isnan(v):
-        raise ParameterError(name, value, "must not be NaN")
-    if math.isinf(v):
-        raise ParameterError(name, value, "must be finite")
-    if not signed and (v < 0 or (positive and v == 0)):
-        raise ParameterError(name, value, "must be > 0" if positive else "must be >= 0")
-    return v
 
 
 @dataclass(frozen=True)
@@ -110,16 +99,16 @@ class AirframeMode:
 
     def __post_init__(self) -> None:
         setf = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
-        setf("frequency", _real("frequency", self.frequency, positive=True))
-        setf("modal_mass", _real("modal_mass", self.modal_mass, positive=True))
+        setf("frequency", check_real("frequency", self.frequency, positive=True))
+        setf("modal_mass", check_real("modal_mass", self.modal_mass, positive=True))
         if self.damping_ratio is not None and self.damping is not None:
             raise ParameterError("damping", self.damping, "give damping_ratio or damping, not both")
         if self.damping_ratio is not None:
-            setf("damping_ratio", _real("damping_ratio", self.damping_ratio))
+            setf("damping_ratio", check_real("damping_ratio", self.damping_ratio))
         if self.damping is not None:
-            setf("damping", _real("damping", self.damping))
+            setf("damping", check_real("damping", self.damping))
         for k in ("hub_x", "hub_y", "hub_roll", "hub_pitch"):
-            setf(k, _real(k, getattr(self, k), signed=True))
+            setf(k, check_real(k, getattr(self, k), signed=True))
         rotation = self.hub_roll != 0.0 or self.hub_pitch != 0.0
         if rotation:
             if self.hub_x != 0.0 or self.hub_y != 0.0:
@@ -131,7 +120,7 @@ class AirframeMode:
                 raise ParameterError("hub_height", None, "is required with hub_roll or hub_pitch "
                                      "(height of the hub above the mode's axis of rotation, m)")
         if self.hub_height is not None:
-            setf("hub_height", _real("hub_height", self.hub_height, signed=True))
+            setf("hub_height", check_real("hub_height", self.hub_height, signed=True))
             if not rotation:
                 raise ParameterError("hub_height", self.hub_height, "is used only with hub_roll or hub_pitch")
         if self.name is not None and not isinstance(self.name, str):
@@ -227,10 +216,10 @@ class ModalMode:
     direction: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "mass", _real("mass", self.mass, positive=True))
-        object.__setattr__(self, "frequency", _real("frequency", self.frequency, positive=True))
-        object.__setattr__(self, "damping", _real("damping", self.damping))
-        object.__setattr__(self, "direction", _real("direction", self.direction, signed=True))
+        object.__setattr__(self, "mass", check_real("mass", self.mass, positive=True))
+        object.__setattr__(self, "frequency", check_real("frequency", self.frequency, positive=True))
+        object.__setattr__(self, "damping", check_real("damping", self.damping))
+        object.__setattr__(self, "direction", check_real("direction", self.direction, signed=True))
         for k in ("mass", "frequency", "damping"):
             if getattr(self, k) > MAX_PARAMETER:
                 raise ParameterError(k, getattr(self, k), f"must be <= {MAX_PARAMETER:g}")
@@ -286,11 +275,11 @@ class ModalRotor:
     def __post_init__(self) -> None:
         setf = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731
         for k in ("A1", "A2", "A3", "lambda_beta", "lambda_a"):
-            v = _real(k, getattr(self, k))
+            v = check_real(k, getattr(self, k))
             if v > MAX_PARAMETER:
                 raise ParameterError(k, v, f"must be <= {MAX_PARAMETER:g}")
             setf(k, v)
-        e = _real("blade_mass_ratio", self.blade_mass_ratio, positive=True)
+        e = check_real("blade_mass_ratio", self.blade_mass_ratio, positive=True)
         if e < 1.0 / MAX_PARAMETER:
             raise ParameterError("blade_mass_ratio", e, f"must be >= {1.0 / MAX_PARAMETER:g} (n m_b / M_ref)")
         if e >= 1.0:
@@ -308,7 +297,7 @@ class ModalRotor:
                                  "in the fixed frame need three or more equal blades)")
         setf("blades", int(n))
         if self.w_r is not None:
-            w = _real("w_r", self.w_r, positive=True)
+            w = check_real("w_r", self.w_r, positive=True)
             if w > MAX_W_R:
                 raise ParameterError("w_r", w, f"must be <= {MAX_W_R:g}")
             setf("w_r", w)
@@ -385,17 +374,17 @@ class AirframeRotor:
                                  "fixed frame need three or more equal blades)")
         setf("blades", int(n))
         for k in ("blade_mass", "blade_cg_offset"):
-            setf(k, _real(k, getattr(self, k), positive=True))
+            setf(k, check_real(k, getattr(self, k), positive=True))
         for k in ("hinge_offset", "lag_spring", "lag_damper", "shaft_damping"):
-            setf(k, _real(k, getattr(self, k)))
+            setf(k, check_real(k, getattr(self, k)))
         r, inertia = self.blade_radius_of_gyration, self.blade_inertia
         if (r is None) == (inertia is None):
             raise ParameterError("blade_radius_of_gyration", r, "give exactly one of blade_radius_of_gyration "
                                  "and blade_inertia")
         if r is not None:
-            setf("blade_radius_of_gyration", _real("blade_radius_of_gyration", r))
+            setf("blade_radius_of_gyration", check_real("blade_radius_of_gyration", r))
         else:
-            i = _real("blade_inertia", inertia, positive=True)
+            i = check_real("blade_inertia", inertia, positive=True)
             if i < self.blade_mass * self.blade_cg_offset**2 * (1 - 1e-12):
                 raise ParameterError("blade_inertia", inertia, "must be >= blade_mass * blade_cg_offset^2")
             setf("blade_inertia", i)
@@ -522,8 +511,8 @@ def blades_off_modes(modes_on, blades: int, blade_mass: float) -> tuple[Airframe
         (``M_off`` not positive definite).
     """
     modes_on = _check_modes(modes_on)
-    n = _real("blades", blades, positive=True)
-    mb = _real("blade_mass", blade_mass, positive=True)
+    n = check_real("blades", blades, positive=True)
+    mb = check_real("blade_mass", blade_mass, positive=True)
     shapes = np.array([m.hub_shape for m in modes_on])          # (N, 2)
     Mon = np.diag([m.modal_mass for m in modes_on])
     K = np.diag([m.stiffness for m in modes_on])

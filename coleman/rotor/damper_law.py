@@ -34,12 +34,11 @@ with the saturation function ``N(r) = (2/pi) (asin r + r sqrt(1 - r^2))`` for
 from __future__ import annotations
 
 import math
-import numbers
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import ParameterError, check_real
 
 __all__ = ["DamperLaw", "LinearLaw", "FrictionLaw", "ReliefValveLaw", "ElastomericLaw", "LAW_KINDS",
            "saturation_describing_function"]
@@ -48,15 +47,6 @@ __all__ = ["DamperLaw", "LinearLaw", "FrictionLaw", "ReliefValveLaw", "Elastomer
 LAW_KINDS = ("linear", "friction", "relief-valve", "elastomeric")
 
 
-def _value(name: str, value, *, positive: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ParameterError(name, value, "must be a real number (SI units)")
-    v = float(value)
-    if not math.isfinite(v):
-        raise ParameterError(name, value, "must be finite")
-    if v < 0 or (positive and v == 0):
-        raise ParameterError(name, value, "must be > 0" if positive else "must be >= 0")
-    return v
 
 
 def _harmonic_args(amplitude, frequency) -> tuple[np.ndarray, np.ndarray]:
@@ -157,7 +147,7 @@ class LinearLaw(DamperLaw):
     kind = "linear"
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "damping", _value("damping", self.damping))
+        object.__setattr__(self, "damping", check_real("damping", self.damping))
 
     def moment(self, rate):
         """``B betadot`` [N m] (see :meth:`DamperLaw.moment`)."""
@@ -196,8 +186,8 @@ class FrictionLaw(DamperLaw):
     kind = "friction"
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "friction_moment", _value("friction_moment", self.friction_moment, positive=True))
-        object.__setattr__(self, "regularisation", _value("regularisation", self.regularisation, positive=True))
+        object.__setattr__(self, "friction_moment", check_real("friction_moment", self.friction_moment, positive=True))
+        object.__setattr__(self, "regularisation", check_real("regularisation", self.regularisation, positive=True))
 
     def moment(self, rate):
         """``M_f tanh(betadot / eps)`` [N m] (see :meth:`DamperLaw.moment`)."""
@@ -246,9 +236,9 @@ class ReliefValveLaw(DamperLaw):
     kind = "relief-valve"
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "slope", _value("slope", self.slope, positive=True))
-        object.__setattr__(self, "relief_slope", _value("relief_slope", self.relief_slope))
-        object.__setattr__(self, "relief_moment", _value("relief_moment", self.relief_moment, positive=True))
+        object.__setattr__(self, "slope", check_real("slope", self.slope, positive=True))
+        object.__setattr__(self, "relief_slope", check_real("relief_slope", self.relief_slope))
+        object.__setattr__(self, "relief_moment", check_real("relief_moment", self.relief_moment, positive=True))
 
     @classmethod
     def from_force(cls, slope: float, relief_slope: float, relief_force: float, arm: float) -> "ReliefValveLaw":
@@ -263,8 +253,8 @@ class ReliefValveLaw(DamperLaw):
         arm : float
             ``r`` > 0 [m], the damper's moment arm about the lag hinge.
         """
-        f = _value("relief_force", relief_force, positive=True)
-        r = _value("arm", arm, positive=True)
+        f = check_real("relief_force", relief_force, positive=True)
+        r = check_real("arm", arm, positive=True)
         return cls(slope, relief_slope, f * r)
 
     @property
@@ -328,7 +318,8 @@ class ElastomericLaw(DamperLaw):
             vals = getattr(self, name)
             if isinstance(vals, (str, bytes)) or not hasattr(vals, "__len__"):
                 raise ParameterError(name, vals, "must be a sequence of numbers (one per table row)")
-            cols[name] = tuple(_value(f"{name}[{j}]", v, positive=(name == "amplitude")) for j, v in enumerate(vals))
+            cols[name] = tuple(check_real(f"{name}[{j}]", v, positive=(name == "amplitude"))
+                               for j, v in enumerate(vals))
             object.__setattr__(self, name, cols[name])
         m = len(cols["amplitude"])
         if m < 2:

@@ -14,20 +14,11 @@ import math
 import numbers
 from dataclasses import dataclass, field
 
-from ..errors import ParameterError
+from ..errors import ParameterError, check_real
 
 __all__ = ["Section", "Disc", "Bearing", "Shaft"]
 
 
-def _real(name: str, value, *, positive: bool = False, allow_zero: bool = True, signed: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ParameterError(name, value, "must be a real number (SI units)")
-    v = float(value)
-    if not math.isfinite(v):
-        raise ParameterError(name, value, "must be finite")
-    if not signed and (v < 0 or (positive and v == 0)):
-        raise ParameterError(name, value, "must be > 0" if positive else "must be >= 0")
-    return v
 
 
 @dataclass(frozen=True)
@@ -57,7 +48,7 @@ class Section:
     def __post_init__(self) -> None:
         for f, pos in (("length", True), ("outer_diameter", True), ("inner_diameter", False),
                        ("youngs_modulus", True), ("density", False)):
-            object.__setattr__(self, f, _real(f, getattr(self, f), positive=pos))
+            object.__setattr__(self, f, check_real(f, getattr(self, f), positive=pos))
         if self.inner_diameter >= self.outer_diameter:
             raise ParameterError("inner_diameter", self.inner_diameter,
                                  f"must be < outer_diameter = {self.outer_diameter:g} m")
@@ -104,7 +95,7 @@ class Disc:
 
     def __post_init__(self) -> None:
         for f in ("mass", "polar_inertia", "diametral_inertia"):
-            object.__setattr__(self, f, _real(f, getattr(self, f)))
+            object.__setattr__(self, f, check_real(f, getattr(self, f)))
 
 
 @dataclass(frozen=True)
@@ -142,9 +133,9 @@ class Bearing:
         if self.cyy is None:
             object.__setattr__(self, "cyy", self.cxx)
         for f in ("kxx", "kyy", "cxx", "cyy"):
-            object.__setattr__(self, f, _real(f, getattr(self, f)))
+            object.__setattr__(self, f, check_real(f, getattr(self, f)))
         for f in ("kxy", "kyx", "cxy", "cyx"):
-            object.__setattr__(self, f, _real(f, getattr(self, f), signed=True))
+            object.__setattr__(self, f, check_real(f, getattr(self, f), signed=True))
         if not isinstance(self.rigid, bool):
             raise ParameterError("rigid", self.rigid, "must be true or false")
 
