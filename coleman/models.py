@@ -43,14 +43,15 @@ __all__ = ["CPM", "worked_example", "two_blade_example", "example_helicopter", "
            "two_blade_anisotropic", "HAMMOND_1974", "EXAMPLE_FILES", "example_file"]
 
 EXAMPLE_FILES = ("rotor", "hammond", "one_damper_inoperative", "interblade_5blade", "interblade_5blade_one_inoperative",
-                 "helicopter_modes", "friction_damped")
+                 "helicopter_modes", "helicopter_modes_one_damper_inoperative", "friction_damped")
 """Rotor files shipped with the package (``coleman/examples/NAME.toml``; ``--example NAME`` on the command line):
 the README's illustrative 4-blade rotor, Hammond's (1974) rotor (:data:`HAMMOND_1974`), Hammond's rotor
 with the lag damper of blade 0 removed (``[[blade]]`` override, for ``coleman floquet``), a five-blade rotor
 with inter-blade lag dampers (docs/theory.md, "Lag damper attachments"), that rotor with the damper
 between blades 0 and 1 inoperative (for ``coleman floquet``), the README's rotor on a helicopter given
 by three airframe modes, one a roll mode (``[[airframe_mode]]``, for ``coleman stability``;
-docs/airframe_modes.md), and a friction-damped rotor (``[lag_damper_law]`` table, for
+docs/airframe_modes.md), that helicopter with the lag damper of blade 0 inoperative (``[[blade]]``
+override on the airframe modes, for ``coleman floquet``), and a friction-damped rotor (``[lag_damper_law]`` table, for
 ``coleman limit-cycle``)."""
 
 

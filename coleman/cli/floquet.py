@@ -1,7 +1,9 @@
 """``coleman floquet`` and ``coleman simulate``: rotors without polar symmetry on the command line.
 
 Both read a rotor file that may carry ``[[blade]]`` overrides
-(:mod:`coleman.io.rotor_file`).  Work is bounded: at most :data:`MAX_POINTS` speeds
+(:mod:`coleman.io.rotor_file`); ``floquet`` also reads one whose airframe is
+given by ``[[airframe_mode]]`` tables (:mod:`coleman.io.airframe_file`, the
+individual blades on the modes: :class:`~coleman.floquet.ModalBladedRotor`).  Work is bounded: at most :data:`MAX_POINTS` speeds
 for ``floquet``; for ``simulate`` at most
 :data:`coleman.floquet.simulate.MAX_REVOLUTIONS` revolutions and
 :data:`coleman.plotting.simulation.MAX_FRAMES` frames.
@@ -29,10 +31,10 @@ DEFAULT_POINTS = 201
 DEFAULT_SPEED_MAX = 3.0          # in units of w_r, as ``coleman stability``
 
 
-def _load(path: str):
+def _load(path: str, airframe: bool = False):
     from ..io.rotor_file import load_rotor
 
-    cfg = load_rotor(path, per_blade=True)
+    cfg = load_rotor(path, per_blade=True, airframe=airframe)
     from ..io.damper_law_file import warn_law_unused
 
     warn_law_unused(cfg, path)
@@ -81,7 +83,8 @@ def _mean_damper_estimate(cfg, speeds):
     if others:
         return None, f"not shown: the blades differ in {', '.join(sorted(others))}, not only in lag damper/spring"
     bl = cfg.bladed_rotor().blades
-    mean = replace(cfg.rotor, lag_damper=float(np.mean([b.lag_damper for b in bl])),
+    base = cfg.rotor if cfg.airframe is None else cfg.airframe   # a pylon, or airframe modes (ModalRotor)
+    mean = replace(base, lag_damper=float(np.mean([b.lag_damper for b in bl])),
                    lag_spring=float(np.mean([b.lag_spring for b in bl])))
     try:
         nd = mean.to_rotor()
@@ -105,7 +108,7 @@ def _floquet(args) -> int:
 
     plot_path = None if args.plot is None else _plot_path(args.plot)
     resolve_example(args, required=True)
-    cfg, rotor = _load(args.rotor_file)
+    cfg, rotor = _load(args.rotor_file, airframe=True)
     speeds = _speeds(args, cfg, rotor)
     sweep = floquet_sweep(rotor, speeds, method=args.method, progress=not args.no_progress and sys.stderr.isatty())
     g = sweep.max_growth
@@ -116,6 +119,7 @@ def _floquet(args) -> int:
     d = {
         "name": cfg.name,
         "blades": rotor.n,
+        "airframe_modes": None if cfg.airframe is None else len(cfg.airframe.modes),
         "overrides": [dict(o) for o in cfg.blade_overrides],
         "speed_range": [_point(speeds[0], w_r), _point(speeds[-1], w_r)],
         "points": int(len(speeds)),
@@ -142,6 +146,7 @@ def _floquet(args) -> int:
         print(json.dumps(d, indent=2, allow_nan=False))
         return 0
     print(f"Floquet analysis{' of ' + cfg.name if cfg.name else ''}: {rotor.n} blades"
+          + ("" if cfg.airframe is None else f" on {len(cfg.airframe.modes)} airframe modes")
           + (f", overrides on blade {', '.join(str(o['index']) for o in cfg.blade_overrides)}"
              if cfg.blade_overrides else ", equal blades"))
     print(f"  speeds {speeds[0] / _RPM:g} .. {speeds[-1] / _RPM:g} rpm, {len(speeds)} points, method "
@@ -269,7 +274,8 @@ def add_floquet_parsers(sub) -> None:
                         "blades.  Speeds from --rpm-min/--rpm-max/--points (each overrides the file), else the file's "
                         "range/points, else "
                         f"0 .. {DEFAULT_SPEED_MAX:g} w_r with {DEFAULT_POINTS} points.")
-    fl.add_argument("rotor_file", nargs="?", metavar="ROTOR.toml", help="rotor file, may have [[blade]] tables")
+    fl.add_argument("rotor_file", nargs="?", metavar="ROTOR.toml",
+                    help="rotor file, may have [[blade]] and [[airframe_mode]] tables")
     add_example_option(fl)
     fl.add_argument("--rpm-min", dest="rpm_min", type=number("rpm-min", at_least=0), help="lowest rotor speed [rpm]")
     fl.add_argument("--rpm-max", dest="rpm_max", type=number("rpm-max", above=0),

@@ -7,11 +7,12 @@ blades on an anisotropic pylon) the equations have periodic coefficients
 with Floquet theory.
 """
 
+from .airframe_model import ModalBladedRotor
 from .exponents import METHODS, FloquetExponents, floquet_exponents
 from .model import Blade, BladedRotor
 from .simulate import simulate
 from .simulation import Simulation
 from .sweep import FloquetRange, FloquetSweep, floquet_sweep, max_growth
 
-__all__ = ["Blade", "BladedRotor", "FloquetExponents", "floquet_exponents", "METHODS", "FloquetRange",
+__all__ = ["Blade", "BladedRotor", "ModalBladedRotor", "FloquetExponents", "floquet_exponents", "METHODS", "FloquetRange",
            "FloquetSweep", "floquet_sweep", "max_growth", "Simulation", "simulate"]

@@ -30,7 +30,14 @@ __all__ = ["mean_mass", "resolve"]
 
 
 def mean_mass(rotor: BladedRotor) -> np.ndarray:
-    """Period-averaged fixed-frame mass matrix ``diag(M_x, M_y, I_0, ..., I_{n-1})``."""
+    """Period-averaged fixed-frame mass matrix ``diag(M_x, M_y, I_0, ..., I_{n-1})``.
+
+    A rotor whose hub coordinates are not ``x, y`` (airframe modes,
+    :class:`~coleman.floquet.airframe_model.ModalBladedRotor`) provides its own
+    as ``rotor.mean_mass()``.
+    """
+    if hasattr(rotor, "mean_mass"):
+        return rotor.mean_mass()
     return np.diag([rotor.total_mass_x, rotor.total_mass_y, *(b.inertia for b in rotor.blades)])
 
 

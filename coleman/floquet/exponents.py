@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ParameterError
+from .airframe_model import ModalBladedRotor
 from .branches import mean_mass, resolve
 from .model import BladedRotor
 
@@ -159,7 +160,9 @@ def floquet_exponents(rotor: BladedRotor, omega: float, method: str = "auto", *,
 
     Parameters
     ----------
-    rotor : BladedRotor
+    rotor : BladedRotor or ModalBladedRotor
+        Blades on a pylon, or on an airframe given by its modes
+        (:class:`~coleman.floquet.airframe_model.ModalBladedRotor`).
     omega : float
         Rotor speed >= 0 [rad per time unit of the rotor's parameters].
     method : {"auto", "rotating", "monodromy", "hill"}
@@ -173,8 +176,8 @@ def floquet_exponents(rotor: BladedRotor, omega: float, method: str = "auto", *,
     -------
     FloquetExponents
     """
-    if not isinstance(rotor, BladedRotor):
-        raise ParameterError("rotor", rotor, "must be a BladedRotor")
+    if not isinstance(rotor, (BladedRotor, ModalBladedRotor)):
+        raise ParameterError("rotor", rotor, "must be a BladedRotor or a ModalBladedRotor")
     if method not in METHODS:
         raise ParameterError("method", method, f"must be one of {', '.join(METHODS)}")
     if isinstance(omega, bool) or not isinstance(omega, (int, float, np.integer, np.floating)) \

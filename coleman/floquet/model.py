@@ -131,26 +131,13 @@ class BladedRotor(_InterbladeTuples, PylonRest, PylonX, _BladeTuple):
     """
 
     def __post_init__(self) -> None:
-        blades = tuple(self.blades)
-        if not blades or not all(isinstance(b, Blade) for b in blades):
-            raise ParameterError("blades", self.blades, "must be a non-empty sequence of Blade")
-        object.__setattr__(self, "blades", blades)
+        _check_blades(self)
         self._pylon_y_defaults()
         for f, pos in (("pylon_mass_x", True), ("pylon_mass_y", True), ("stiffness_x", False),
                        ("stiffness_y", False), ("damping_x", False), ("damping_y", False),
                        ("shaft_damping", False)):
             object.__setattr__(self, f, _value(f, getattr(self, f), positive=pos))
-        n = len(blades)
-        for f, step in _TUPLES.items():
-            raw = getattr(self, f)
-            if isinstance(raw, (str, bytes)) or not hasattr(raw, "__len__"):
-                raise ParameterError(f, raw, f"must be a sequence of {n} coefficients (or empty)")
-            vals = tuple(_value(f"{f}[{k}]", v) for k, v in enumerate(raw))
-            if vals and len(vals) != n:
-                raise ParameterError(f, raw, f"must have one coefficient per blade ({n}) or none")
-            if any(vals) and n < MIN_BLADES[step]:
-                raise ParameterError(f, raw, f"needs at least {MIN_BLADES[step]} blades")
-            object.__setattr__(self, f, vals)
+        _check_interblade(self)
 
     # ------------------------------------------------------------ construction
     @classmethod
@@ -253,18 +240,11 @@ class BladedRotor(_InterbladeTuples, PylonRest, PylonX, _BladeTuple):
         hub-to-blade dampers ``B_beta`` are not included.  The same in the
         fixed and the rotating frame (lag angles are relative to the blades).
         """
-        n = self.n
-        D = np.zeros((n, n))
-        for f, step in _TUPLES.items():
-            for k, c in enumerate(getattr(self, f)):
-                j = (k + step) % n
-                D[np.ix_([k, j], [k, j])] += gen.interblade_pair(c)[0]
-        return D
+        return _lag_coupling(self)
 
     def _blade_arrays(self) -> tuple[np.ndarray, ...]:
         """Per-blade parameters as arrays ``(m_b, a, b, I, K_beta, B_beta)`` and azimuths."""
-        cols = np.array([bl.args for bl in self.blades]).T
-        return (*cols, np.array([bl.azimuth for bl in self.blades]))
+        return _blade_arrays(self.blades)
 
     def fixed_matrices(self, t, omega: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``M(t), C(t), K(t)`` of ``M q'' + C q' + K q = 0`` in the fixed frame.
@@ -273,21 +253,7 @@ class BladedRotor(_InterbladeTuples, PylonRest, PylonX, _BladeTuple):
         matrices are then stacked along the leading axes.  All blades are
         evaluated in one broadcast call of the generated code.
         """
-        t = np.asarray(t, dtype=float)
-        N = self.dof
-        *params, azimuth = self._blade_arrays()
-        psi = omega * t[..., None] + azimuth
-        diag = np.arange(2, N)
-        out = []
-        for p, blade in zip(self._pylon(omega), gen.fixed_blade(psi, omega, *params)):
-            mat = np.zeros(t.shape + (N, N))
-            mat[..., :2, :2] = p + blade[..., :2, :2].sum(axis=-3)
-            mat[..., :2, 2:] = np.swapaxes(blade[..., :2, 2], -1, -2)
-            mat[..., 2:, :2] = blade[..., 2, :2]
-            mat[..., diag, diag] = blade[..., 2, 2]
-            out.append(mat)
-        out[1][..., 2:, 2:] += self.lag_coupling()
-        return tuple(out)
+        return _assemble_fixed(self, self._pylon(omega), t, omega)
 
     def rotating_matrices(self, omega: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Constant ``M, C, K`` in the frame rotating with the shaft (isotropic pylon only)."""
@@ -313,3 +279,67 @@ class BladedRotor(_InterbladeTuples, PylonRest, PylonX, _BladeTuple):
         for f in _TUPLES:
             d[f] = list(d[f])
         return d
+
+
+def _check_blades(rotor) -> None:
+    """Validate ``rotor.blades`` (a non-empty sequence of :class:`Blade`) and store it as a tuple."""
+    blades = tuple(rotor.blades)
+    if not blades or not all(isinstance(b, Blade) for b in blades):
+        raise ParameterError("blades", rotor.blades, "must be a non-empty sequence of Blade")
+    object.__setattr__(rotor, "blades", blades)
+
+
+def _check_interblade(rotor) -> None:
+    """Validate the inter-blade damper tuples of ``rotor`` (one coefficient per blade, or none)."""
+    n = len(rotor.blades)
+    for f, step in _TUPLES.items():
+        raw = getattr(rotor, f)
+        if isinstance(raw, (str, bytes)) or not hasattr(raw, "__len__"):
+            raise ParameterError(f, raw, f"must be a sequence of {n} coefficients (or empty)")
+        vals = tuple(_value(f"{f}[{k}]", v) for k, v in enumerate(raw))
+        if vals and len(vals) != n:
+            raise ParameterError(f, raw, f"must have one coefficient per blade ({n}) or none")
+        if any(vals) and n < MIN_BLADES[step]:
+            raise ParameterError(f, raw, f"needs at least {MIN_BLADES[step]} blades")
+        object.__setattr__(rotor, f, vals)
+
+
+def _lag_coupling(rotor) -> np.ndarray:
+    """The ``n x n`` inter-blade damping block of ``rotor`` (:meth:`BladedRotor.lag_coupling`)."""
+    n = len(rotor.blades)
+    D = np.zeros((n, n))
+    for f, step in _TUPLES.items():
+        for k, c in enumerate(getattr(rotor, f)):
+            j = (k + step) % n
+            D[np.ix_([k, j], [k, j])] += gen.interblade_pair(c)[0]
+    return D
+
+
+def _blade_arrays(blades) -> tuple[np.ndarray, ...]:
+    """Per-blade parameters as arrays ``(m_b, a, b, I, K_beta, B_beta)`` and azimuths."""
+    cols = np.array([bl.args for bl in blades]).T
+    return (*cols, np.array([bl.azimuth for bl in blades]))
+
+
+def _assemble_fixed(rotor, pylon, t, omega: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``M(t), C(t), K(t)`` on ``[x, y, beta_0, ...]``: the hub matrices ``pylon`` plus every blade.
+
+    ``pylon`` is ``(M, C, K)`` on ``[x, y]`` (2 x 2 each); the blades are
+    evaluated in one broadcast call of the generated ``fixed_blade``, and the
+    inter-blade dampers (:func:`_lag_coupling`) are added to the lag block.
+    """
+    t = np.asarray(t, dtype=float)
+    N = 2 + len(rotor.blades)
+    *params, azimuth = _blade_arrays(rotor.blades)
+    psi = omega * t[..., None] + azimuth
+    diag = np.arange(2, N)
+    out = []
+    for p, blade in zip(pylon, gen.fixed_blade(psi, omega, *params)):
+        mat = np.zeros(t.shape + (N, N))
+        mat[..., :2, :2] = p + blade[..., :2, :2].sum(axis=-3)
+        mat[..., :2, 2:] = np.swapaxes(blade[..., :2, 2], -1, -2)
+        mat[..., 2:, :2] = blade[..., 2, :2]
+        mat[..., diag, diag] = blade[..., 2, 2]
+        out.append(mat)
+    out[1][..., 2:, 2:] += _lag_coupling(rotor)
+    return tuple(out)

@@ -59,27 +59,32 @@ def state_matrix(rotor: BladedRotor, t, omega: float) -> np.ndarray:
     N = rotor.dof
     A = np.zeros(M.shape[:-2] + (2 * N, 2 * N))
     A[..., :N, N:] = np.eye(N)
-    A[..., N:, :] = -_solve_mass(M, np.concatenate([K, C], axis=-1))
+    A[..., N:, :] = -_solve_mass(M, np.concatenate([K, C], axis=-1), N - rotor.n)
     return A
 
 
-def _solve_mass(M: np.ndarray, R: np.ndarray) -> np.ndarray:
+def _solve_mass(M: np.ndarray, R: np.ndarray, hub: int = 2) -> np.ndarray:
     """``M^{-1} R`` for the individual-blade mass matrix, by its Schur complement on the hub.
 
-    ``M = [[H, B], [B^T, D]]`` with ``H`` (2 x 2) the hub block, ``D`` the
-    diagonal blade inertias and ``B`` the hub-blade coupling; the 2 x 2 Schur
-    complement ``S = H - B D^{-1} B^T`` is inverted in closed form.  Several
+    ``M = [[H, B], [B^T, D]]`` with ``H`` (``hub x hub``: 2 on a pylon, the
+    number of airframe modes for :class:`~coleman.floquet.airframe_model.ModalBladedRotor`)
+    the hub block, ``D`` the diagonal blade inertias and ``B`` the hub-blade
+    coupling; the Schur complement ``S = H - B D^{-1} B^T`` is inverted in
+    closed form for ``hub = 2``, by a batched inverse otherwise.  Several
     times faster than a batched LU for these sizes, and exact in exact
     arithmetic (``S`` is positive definite since ``M`` is).
     """
-    H, B, Bt = M[..., :2, :2], M[..., :2, 2:], M[..., 2:, :2]
-    d = np.diagonal(M[..., 2:, 2:], axis1=-2, axis2=-1)              # (..., n)
+    H, B, Bt = M[..., :hub, :hub], M[..., :hub, hub:], M[..., hub:, :hub]
+    d = np.diagonal(M[..., hub:, hub:], axis1=-2, axis2=-1)          # (..., n)
     BDi = B / d[..., None, :]
     S = H - BDi @ Bt
-    det = S[..., 0, 0] * S[..., 1, 1] - S[..., 0, 1] * S[..., 1, 0]
-    Si = np.stack([np.stack([S[..., 1, 1], -S[..., 0, 1]], -1), np.stack([-S[..., 1, 0], S[..., 0, 0]], -1)], -2)
-    Si /= det[..., None, None]
-    Rh, Rb = R[..., :2, :], R[..., 2:, :]
+    if hub == 2:
+        det = S[..., 0, 0] * S[..., 1, 1] - S[..., 0, 1] * S[..., 1, 0]
+        Si = np.stack([np.stack([S[..., 1, 1], -S[..., 0, 1]], -1), np.stack([-S[..., 1, 0], S[..., 0, 0]], -1)], -2)
+        Si /= det[..., None, None]
+    else:
+        Si = np.linalg.inv(S)
+    Rh, Rb = R[..., :hub, :], R[..., hub:, :]
     uh = Si @ (Rh - BDi @ Rb)
     ub = (Rb - Bt @ uh) / d[..., :, None]
     return np.concatenate([uh, ub], axis=-2)

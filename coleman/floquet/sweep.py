@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import ParameterError
+from .airframe_model import ModalBladedRotor
 from .exponents import FloquetExponents, floquet_exponents
 from .model import BladedRotor
 from ..core.search import crossing, polish_maximum, runs
@@ -178,7 +179,7 @@ def floquet_sweep(rotor: BladedRotor, speeds, method: str = "auto", *, progress:
 
     Parameters
     ----------
-    rotor : BladedRotor
+    rotor : BladedRotor or ModalBladedRotor
     speeds : array_like
         Increasing rotor speeds >= 0 (rad per time unit), at most :data:`MAX_SPEEDS`.
     method : str
@@ -190,8 +191,8 @@ def floquet_sweep(rotor: BladedRotor, speeds, method: str = "auto", *, progress:
     -------
     FloquetSweep
     """
-    if not isinstance(rotor, BladedRotor):
-        raise ParameterError("rotor", rotor, "must be a BladedRotor")
+    if not isinstance(rotor, (BladedRotor, ModalBladedRotor)):
+        raise ParameterError("rotor", rotor, "must be a BladedRotor or a ModalBladedRotor")
     s = _speeds(speeds)
     if s.size > 1 and np.any(np.diff(s) <= 0):
         raise ParameterError("speeds", speeds, "must be strictly increasing")
@@ -203,7 +204,7 @@ def floquet_sweep(rotor: BladedRotor, speeds, method: str = "auto", *, progress:
         grid = s
     exps = [floquet_exponents(rotor, float(w), method) for w in grid]
     gs = np.array([e.max_growth for e in exps])
-    w_r = rotor.reference_frequency if rotor.stiffness_x > 0 else 1.0
+    w_r = rotor.reference_frequency or 1.0   # 0 for a pylon with no stiffness in x
     tol = GROWTH_TOL * w_r
     xtol = 1e-10 * w_r
     cache: dict[float, float] = dict(zip(s.tolist(), gs.tolist()))   # Brent starts at grid speeds

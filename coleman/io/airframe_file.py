@@ -32,8 +32,12 @@ the blades on.
 The pylon keys (``pylon_mass_x``, ``pylon_mass_y``, ``stiffness_x``,
 ``stiffness_y``, ``damping_x``, ``damping_y``) describe the same support and
 are refused next to ``[[airframe_mode]]``; ``shaft_damping`` (a damper in
-the rotating shaft) is kept.  ``[[blade]]`` overrides are refused too (the
-model needs equal blades).  Errors name the field, modes counted from 0:
+the rotating shaft) is kept.  ``[[blade]]`` overrides (one lag damper
+inoperative, ...; keys as in :mod:`coleman.io.rotor_file`) are read only for
+the individual-blade Floquet model (``load_rotor(path, per_blade=True,
+airframe=True)``, ``coleman floquet``: :class:`~coleman.floquet.ModalBladedRotor`);
+the constant-coefficient analysis (``coleman stability``) refuses them, as it
+needs equal blades.  Errors name the field, modes counted from 0:
 ``airframe_mode[1].modal_mass = -3: must be > 0 [rotor.toml]``.
 '''
 
@@ -108,7 +112,7 @@ def _mode(t, i: int, source: str) -> AirframeMode:
         raise ParameterError(f"{tag}.{err.name}", err.value, err.reason) from None
 
 
-def airframe_config(doc: dict, source: str):
+def airframe_config(doc: dict, source: str, per_blade: bool = False):
     """The :class:`~coleman.io.rotor_file.RotorConfig` of a rotor file with ``[[airframe_mode]]`` tables.
 
     Its ``rotor`` is ``None`` and its ``airframe`` the
@@ -120,12 +124,17 @@ def airframe_config(doc: dict, source: str):
         The parsed TOML document (keys already checked against the rotor-file keys).
     source : str
         Names the file in messages.
+    per_blade : bool
+        Accept ``[[blade]]`` overrides (for the individual-blade Floquet model,
+        :meth:`RotorConfig.bladed_rotor <coleman.io.rotor_file.RotorConfig.bladed_rotor>`);
+        refused with a ConfigError otherwise.
 
     Returns
     -------
     RotorConfig
     """
-    from .rotor_file import KEY_DIMENSIONS, RotorConfig, _parse_blades, _parse_points, _tagged, parse_range
+    from .rotor_file import (KEY_DIMENSIONS, RotorConfig, _parse_blade_overrides, _parse_blades, _parse_points, _tagged,
+                             parse_range)
 
     pylon = [k for k in PYLON_KEYS if k in doc]
     if pylon:
@@ -136,9 +145,9 @@ def airframe_config(doc: dict, source: str):
         raise ConfigError(f"{source}: {', '.join(ib)}: not read with [[airframe_mode]] tables yet "
                           "(for inter-blade dampers give the equivalent hub damper lag_damper + 4 sin^2(pi/n) C_1 + "
                           "4 sin^2(2 pi/n) C_2, docs/theory.md eq. D2)")
-    if "blade" in doc:
-        raise ConfigError(f"{source}: [[blade]] overrides cannot be combined with [[airframe_mode]] "
-                          "(the airframe-mode model needs equal blades)")
+    if "blade" in doc and not per_blade:
+        raise ConfigError(f"{source}: [[blade]] overrides make the blades differ (no polar symmetry); the "
+                          "constant-coefficient airframe-mode analysis needs equal blades: use coleman floquet")
     tables = doc["airframe_mode"]
     if not isinstance(tables, list) or not tables:
         raise ConfigError(f"{source}: airframe_mode must be [[airframe_mode]] tables (1 to {MAX_MODES})")
@@ -174,6 +183,12 @@ def airframe_config(doc: dict, source: str):
         name = doc.get("name")
         if name is not None and not isinstance(name, str):
             raise ParameterError("name", name, "must be a string")
+        overrides = _parse_blade_overrides(doc["blade"], rotor.blades, source, rotor.hinge_offset) \
+            if "blade" in doc else ()
+        cfg = RotorConfig(rotor=None, speed_range=speed_range, points=points, name=name, blade_overrides=overrides,
+                          airframe=rotor)
+        if overrides:
+            cfg.bladed_rotor()  # validate the blades now (I >= m_b b^2), naming the file
     except ParameterError as err:
         raise _tagged(err, source) from err
-    return RotorConfig(rotor=None, speed_range=speed_range, points=points, name=name, airframe=rotor)
+    return cfg

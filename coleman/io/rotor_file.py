@@ -78,6 +78,10 @@ polar symmetry, so only the Floquet tools read it:
 ``load_rotor(path, per_blade=True)`` and :meth:`RotorConfig.bladed_rotor`
 (``coleman floquet``, ``coleman simulate``); the other readers refuse it with
 a :class:`~coleman.errors.ConfigError` rather than ignore the overrides.
+``[[blade]]`` tables next to ``[[airframe_mode]]`` tables are read by
+``load_rotor(path, per_blade=True, airframe=True)`` (``coleman floquet``):
+the individual blades on the airframe modes
+(:class:`~coleman.floquet.ModalBladedRotor`).
 
 A plain number is in SI units (kg, m, N/m, N s/m, N m/rad, N m s/rad, rad/s,
 kg m^2).  A string carries its own unit; angular speeds accept ``rad/s``,
@@ -192,45 +196,67 @@ class RotorConfig:
     lag_damper_law: object = None
 
     def bladed_rotor(self):
-        """The individual-blade :class:`~coleman.floquet.BladedRotor` with the ``[[blade]]`` overrides applied."""
-        from ..floquet.model import Blade, BladedRotor
+        """The individual-blade rotor with the ``[[blade]]`` overrides applied.
 
-        base = BladedRotor.from_physical(self.rotor)
-        r_top = self.rotor.blade_radius_of_gyration
-        blades = list(base.blades)
-        n = len(blades)
-        dampers = {name: list(getattr(base, name + "s") or (0.0,) * n) for name in INTERBLADE_STEPS}
-        for o in self.blade_overrides:
-            for name in INTERBLADE_STEPS:
-                if name in o:
-                    dampers[name][o["index"]] = o[name]
-            k = o["index"]
-            b0 = blades[k]
-            mass = o.get("blade_mass", b0.mass)
-            cg = o.get("blade_cg_offset", b0.cg_offset)
-            if "blade_inertia" in o:
-                inertia = o["blade_inertia"]
-            elif "blade_radius_of_gyration" in o:
-                inertia = mass * (cg**2 + o["blade_radius_of_gyration"] ** 2)
-            elif r_top is not None:
-                inertia = mass * (cg**2 + r_top**2)
-            else:
-                inertia = b0.inertia
-            try:
-                blades[k] = Blade(mass, o.get("hinge_offset", b0.hinge_offset), cg, inertia,
-                                  o.get("lag_spring", b0.lag_spring), o.get("lag_damper", b0.lag_damper),
-                                  o.get("azimuth", b0.azimuth))
-            except ParameterError as err:
-                key = {"mass": "blade_mass", "cg_offset": "blade_cg_offset",
-                       "inertia": "blade_inertia"}.get(err.name, err.name)
-                raise ParameterError(f"blade[{k}].{key}", err.value, err.reason) from err
-        ib = {name + "s": tuple(v) if any(v) else () for name, v in dampers.items()}
+        A :class:`~coleman.floquet.BladedRotor` on the pylon, or for a file with
+        ``[[airframe_mode]]`` tables a :class:`~coleman.floquet.ModalBladedRotor` on
+        the airframe modes (docs/airframe_modes.md, "The individual-blade model");
+        the overrides are applied by :func:`_apply_overrides` in both cases.
+        """
+        from ..floquet.airframe_model import ModalBladedRotor
+        from ..floquet.model import BladedRotor
+
+        if self.airframe is not None:
+            return _apply_overrides(ModalBladedRotor.from_airframe(self.airframe),
+                                    self.airframe.blade_radius_of_gyration, self.blade_overrides)
+        return _apply_overrides(BladedRotor.from_physical(self.rotor), self.rotor.blade_radius_of_gyration,
+                                self.blade_overrides)
+
+
+def _apply_overrides(base, r_top: float | None, overrides):
+    """``base`` (equal blades, a BladedRotor or ModalBladedRotor) with the ``[[blade]]`` overrides applied.
+
+    A blade that changes its mass or c.g. offset keeps the top-level radius of
+    gyration ``r_top`` (``I = m_b (b^2 + r^2)`` recomputed) when the file
+    gives one, else its inertia (module docstring, "Per-blade overrides").
+    """
+    from dataclasses import replace
+
+    from ..floquet.model import Blade
+
+    blades = list(base.blades)
+    n = len(blades)
+    dampers = {name: list(getattr(base, name + "s") or (0.0,) * n) for name in INTERBLADE_STEPS}
+    for o in overrides:
+        for name in INTERBLADE_STEPS:
+            if name in o:
+                dampers[name][o["index"]] = o[name]
+        k = o["index"]
+        b0 = blades[k]
+        mass = o.get("blade_mass", b0.mass)
+        cg = o.get("blade_cg_offset", b0.cg_offset)
+        if "blade_inertia" in o:
+            inertia = o["blade_inertia"]
+        elif "blade_radius_of_gyration" in o:
+            inertia = mass * (cg**2 + o["blade_radius_of_gyration"] ** 2)
+        elif r_top is not None:
+            inertia = mass * (cg**2 + r_top**2)
+        else:
+            inertia = b0.inertia
         try:
-            return BladedRotor(tuple(blades), base.pylon_mass_x, base.stiffness_x, base.pylon_mass_y,
-                               base.stiffness_y, base.damping_x, base.damping_y, base.shaft_damping, **ib)
-        except ParameterError as err:  # too few blades for an inter-blade damper given in [[blade]] only
-            key = err.name.removesuffix("s")
-            raise ParameterError(key, err.value, err.reason) from err
+            blades[k] = Blade(mass, o.get("hinge_offset", b0.hinge_offset), cg, inertia,
+                              o.get("lag_spring", b0.lag_spring), o.get("lag_damper", b0.lag_damper),
+                              o.get("azimuth", b0.azimuth))
+        except ParameterError as err:
+            key = {"mass": "blade_mass", "cg_offset": "blade_cg_offset",
+                   "inertia": "blade_inertia"}.get(err.name, err.name)
+            raise ParameterError(f"blade[{k}].{key}", err.value, err.reason) from err
+    ib = {name + "s": tuple(v) if any(v) else () for name, v in dampers.items()}
+    try:
+        return replace(base, blades=tuple(blades), **ib)
+    except ParameterError as err:  # too few blades for an inter-blade damper given in [[blade]] only
+        key = err.name.removesuffix("s")
+        raise ParameterError(key, err.value, err.reason) from err
 
 
 def _suggest(key: str) -> str:
@@ -420,8 +446,9 @@ def _from_document(doc: dict, source: str, per_blade: bool = False, airframe: bo
 
         if not airframe:
             raise ConfigError(f"{source}: [[airframe_mode]] tables: airframe modes are analysed by "
-                              "coleman stability (coleman.stability); this reader needs the pylon keys")
-        return airframe_config(doc, source)
+                              "coleman stability and coleman floquet (coleman.stability, "
+                              "coleman.floquet.ModalBladedRotor); this reader needs the pylon keys")
+        return airframe_config(doc, source, per_blade=per_blade)
 
     if "blade" in doc and not per_blade:
         raise ConfigError(f"{source}: [[blade]] overrides make the blades differ (no polar symmetry); "
