@@ -21,6 +21,12 @@ first-order matrix are the exponents; the fixed-frame whirl speeds are ``w = -i 
 Mode shapes: translation ``(hub_x, hub_y)``; a rotation ``theta`` about ``x`` (roll) of
 an axis a height ``h`` below the hub moves it by ``(0, -h theta)``, about ``y`` (pitch) by
 ``(h theta, 0)`` (right-handed axes, ``z`` up; ``delta r = theta e x r``).
+
+Dissimilar blades (:func:`floquet_growth`): the same fixed-frame matrices with a lag spring,
+a hub-to-blade lag damper and the inter-blade dampers of each blade given separately
+(:class:`reference.floquet_model.BladeRotorSI` takes sequences), no multiblade transform; the
+periodic equations are integrated over one revolution with scipy's DOP853 (the monodromy
+matrix of all ``2 (N + n)`` columns at once) and the growth rates are ``log |mu| / T``.
 """
 
 from __future__ import annotations
@@ -30,7 +36,7 @@ import numpy as np
 from . import floquet_model as fm
 from .multiblade_model import _blade_basis
 
-__all__ = ["mode_shape", "whirl_speeds", "growth"]
+__all__ = ["mode_shape", "whirl_speeds", "growth", "floquet_growth"]
 
 
 def mode_shape(hub_x=0.0, hub_y=0.0, hub_roll=0.0, hub_pitch=0.0, hub_height=0.0) -> np.ndarray:
@@ -39,10 +45,13 @@ def mode_shape(hub_x=0.0, hub_y=0.0, hub_roll=0.0, hub_pitch=0.0, hub_height=0.0
     return np.array([hub_x, hub_y]) + rot[:2]
 
 
-def _matrices(n, m_b, a, b, r, K_beta, B_beta, B_a, modes, omega, t):
-    """``M, C, K`` in ``[q_1..q_N, beta_0..beta_{n-1}]`` at time ``t``; ``modes`` = [(m, k, c, shape)]."""
+def _matrices(n, m_b, a, b, r, K_beta, B_beta, B_a, modes, omega, t, C1=0.0, C2=0.0):
+    """``M, C, K`` in ``[q_1..q_N, beta_0..beta_{n-1}]`` at time ``t``; ``modes`` = [(m, k, c, shape)].
+
+    ``K_beta``, ``B_beta``, ``C1``, ``C2`` may be length-``n`` sequences (one value per blade).
+    """
     blades = fm.BladeRotorSI(n=n, m_x=0.0, m_y=0.0, K_x=0.0, K_y=0.0, B_x=0.0, B_y=0.0, B_a=B_a, m_b=m_b, a=a,
-                             b=b, r=r, K_beta=K_beta, B_beta=B_beta)
+                             b=b, r=r, K_beta=K_beta, B_beta=B_beta, C1=C1, C2=C2)
     M, C, K = fm.system_matrices(blades, omega, t)
     N = len(modes)
     Phi = np.zeros((2 + n, N + n))
@@ -101,3 +110,30 @@ def whirl_speeds(omega, *, n, m_b, a, b, r, K_beta=0.0, B_beta=0.0, B_a=0.0, mod
 def growth(omega, **kw) -> float:
     """Largest growth rate ``max Re lambda = max -Im w`` [1/s]."""
     return float(np.max(-whirl_speeds(omega, **kw).imag))
+
+
+def floquet_growth(omega, *, n, m_b, a, b, r, K_beta=0.0, B_beta=0.0, B_a=0.0, C1=0.0, C2=0.0, modes,
+                   rtol=1e-11, atol=1e-13) -> np.ndarray:
+    """All ``2 (N + n)`` Floquet growth rates ``log |mu_j| / T`` [1/s], descending, of blades on airframe modes.
+
+    Fixed frame, periodic coefficients, no multiblade transform: works for dissimilar blades
+    (``K_beta``, ``B_beta``, ``C1``, ``C2`` scalars or one value per blade).  ``modes`` as in
+    :func:`whirl_speeds`.
+    """
+    from scipy.integrate import solve_ivp
+
+    omega = float(omega)
+    N = len(modes)
+    D = 2 * (N + n)
+    T = 2.0 * np.pi / omega
+    args = (n, m_b, a, b, r, K_beta, B_beta, B_a, modes, omega)
+
+    def rhs(t, flat):
+        Mq, Cq, Kq = _matrices(*args, t, C1=C1, C2=C2)
+        return (_state(Mq, Cq, Kq) @ flat.reshape(D, D)).ravel()
+
+    sol = solve_ivp(rhs, (0.0, T), np.eye(D).ravel(), method="DOP853", rtol=rtol, atol=atol, t_eval=[T])
+    if not sol.success:  # pragma: no cover - defensive
+        raise RuntimeError(f"monodromy integration failed: {sol.message}")
+    mu = np.linalg.eigvals(sol.y[:, -1].reshape(D, D))
+    return np.sort(np.log(np.abs(mu)) / T)[::-1]
