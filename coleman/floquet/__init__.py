@@ -14,5 +14,6 @@ from .simulate import simulate
 from .simulation import Simulation
 from .sweep import FloquetRange, FloquetSweep, floquet_sweep, max_growth
 
-__all__ = ["Blade", "BladedRotor", "ModalBladedRotor", "FloquetExponents", "floquet_exponents", "METHODS", "FloquetRange",
+__all__ = ["Blade", "BladedRotor", "ModalBladedRotor",
+           "FloquetExponents", "floquet_exponents", "METHODS", "FloquetRange",
            "FloquetSweep", "floquet_sweep", "max_growth", "Simulation", "simulate"]

@@ -1,4 +1,6 @@
-"""Individual blades on an airframe given by its modes at the hub (docs/airframe_modes.md, "The individual-blade model").
+"""Individual blades on an airframe given by its modes at the hub.
+
+docs/airframe_modes.md, "The individual-blade model".
 
 :class:`ModalBladedRotor` is :class:`~coleman.floquet.model.BladedRotor` with
 the pylon replaced by the airframe modes of
@@ -153,12 +155,15 @@ class ModalBladedRotor:
 
     @property
     def hub_shapes(self) -> np.ndarray:
-        """``Phi``, ``2 x N``: column ``j`` is mode ``j``'s hub shape ``(phi_x, phi_y)`` (``AirframeMode.hub_shape``)."""
+        """``Phi``, ``2 x N``: column ``j`` is mode ``j``'s hub shape ``(phi_x, phi_y)``.
+
+        From :attr:`AirframeMode.hub_shape <coleman.rotor.airframe.AirframeMode.hub_shape>`.
+        """
         return np.array([m.hub_shape for m in self.modes], dtype=float).T
 
     @property
     def reference_frequency(self) -> float:
-        """``w_r = sqrt(k_1 / (m_1 + sum m_b |phi_1|^2))``, the first mode that moves the hub with the blades at the hub.
+        """``w_r = sqrt(k_1 / (m_1 + sum m_b |phi_1|^2))``: the first mode that moves the hub, blades at the hub.
 
         The same as :attr:`AirframeRotor.reference_frequency
         <coleman.rotor.airframe.AirframeRotor.reference_frequency>` for equal blades.

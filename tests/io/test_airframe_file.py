@@ -84,11 +84,20 @@ def test_shipped_example():
     (HEAD + MODES + MODES.split("[[airframe_mode]]")[2].join(["[[airframe_mode]]", ""]), ParameterError,
      r"^airframe_mode\[2\]\.frequency = .*same mode given twice"),
     (HEAD.replace("blades = 4", "blades = 2") + MODES, ParameterError, r"^blades = 2"),
-    (HEAD + "[[blade]]\nindex = 0\nlag_damper = 0\n" + MODES, ConfigError, r"\[\[blade\]\]"),
 ])
 def test_bad_files_name_the_field(text, exc, pattern):
     with pytest.raises(exc, match=pattern):
         loads_rotor(text, airframe=True, per_blade=True)
+
+
+def test_blade_overrides_are_read_only_for_the_individual_blade_model():
+    """The constant-coefficient reader refuses [[blade]] next to modes; per_blade=True gives the modal Floquet rotor."""
+    text = HEAD + "[[blade]]\nindex = 0\nlag_damper = 0\n" + MODES
+    with pytest.raises(ConfigError, match=r"\[\[blade\]\] overrides make the blades differ.*coleman floquet"):
+        loads_rotor(text, airframe=True)
+    cfg = loads_rotor(text, airframe=True, per_blade=True)
+    assert cfg.blade_overrides == ({"index": 0, "lag_damper": 0.0},)
+    assert [b.lag_damper for b in cfg.bladed_rotor().blades] == [0.0] + [cfg.airframe.lag_damper] * 3
 
 
 def test_readers_that_need_a_pylon_refuse_modes():
