@@ -97,7 +97,9 @@ def _mean_damper_estimate(cfg, speeds):
 
     return {"lag_damper": quantity(mean.lag_damper, "N*m*s/rad"), "lag_spring": quantity(mean.lag_spring, "N*m/rad"),
             "unstable_ranges": res.to_dict()["unstable_ranges"],
-            "note": "constant-coefficient determinant (eq. 31) of equal blades with the mean lag damper and "
+            "note": "constant-coefficient determinant ("
+                    + ("eq. 31" if cfg.airframe is None else "the airframe-mode determinant, docs/airframe_modes.md")
+                    + ") of equal blades with the mean lag damper and "
                     "spring; the decoupled collective/differential lag modes are not in it"}, None
 
 
