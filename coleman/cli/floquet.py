@@ -3,7 +3,7 @@
 Both read a rotor file that may carry ``[[blade]]`` overrides
 (:mod:`coleman.io.rotor_file`); ``floquet`` also reads one whose airframe is
 given by ``[[airframe_mode]]`` tables (:mod:`coleman.io.airframe_file`, the
-individual blades on the modes: :class:`~coleman.floquet.ModalBladedRotor`).
+individual blades on the modes: :class:`~coleman.floquet.airframe_model.ModalBladedRotor`).
 Work is bounded: at most :data:`MAX_POINTS` speeds for ``floquet``; for
 ``simulate`` at most
 :data:`coleman.floquet.simulate.MAX_REVOLUTIONS` revolutions and

@@ -31,7 +31,7 @@ unchanged.
 The coefficients are periodic; they are constant in the rotating frame only
 for an airframe that is the same in every direction at the hub, which the
 model does not try to detect (:attr:`ModalBladedRotor.isotropic` is
-``False``), so :func:`~coleman.floquet.floquet_exponents` uses the monodromy
+``False``), so :func:`~coleman.floquet.exponents.floquet_exponents` uses the monodromy
 matrix (``"auto"``) or Hill's method.
 """
 

@@ -35,7 +35,7 @@ are refused next to ``[[airframe_mode]]``; ``shaft_damping`` (a damper in
 the rotating shaft) is kept.  ``[[blade]]`` overrides (one lag damper
 inoperative, ...; keys as in :mod:`coleman.io.rotor_file`) are read only for
 the individual-blade Floquet model (``load_rotor(path, per_blade=True,
-airframe=True)``, ``coleman floquet``: :class:`~coleman.floquet.ModalBladedRotor`);
+airframe=True)``, ``coleman floquet``: :class:`~coleman.floquet.airframe_model.ModalBladedRotor`);
 the constant-coefficient analysis (``coleman stability``) refuses them, as it
 needs equal blades.  Errors name the field, modes counted from 0:
 ``airframe_mode[1].modal_mass = -3: must be > 0 [rotor.toml]``.

@@ -81,7 +81,7 @@ a :class:`~coleman.errors.ConfigError` rather than ignore the overrides.
 ``[[blade]]`` tables next to ``[[airframe_mode]]`` tables are read by
 ``load_rotor(path, per_blade=True, airframe=True)`` (``coleman floquet``):
 the individual blades on the airframe modes
-(:class:`~coleman.floquet.ModalBladedRotor`).
+(:class:`~coleman.floquet.airframe_model.ModalBladedRotor`).
 
 A plain number is in SI units (kg, m, N/m, N s/m, N m/rad, N m s/rad, rad/s,
 kg m^2).  A string carries its own unit; angular speeds accept ``rad/s``,
@@ -198,8 +198,8 @@ class RotorConfig:
     def bladed_rotor(self):
         """The individual-blade rotor with the ``[[blade]]`` overrides applied.
 
-        A :class:`~coleman.floquet.BladedRotor` on the pylon, or for a file with
-        ``[[airframe_mode]]`` tables a :class:`~coleman.floquet.ModalBladedRotor` on
+        A :class:`~coleman.floquet.model.BladedRotor` on the pylon, or for a file with
+        ``[[airframe_mode]]`` tables a :class:`~coleman.floquet.airframe_model.ModalBladedRotor` on
         the airframe modes (docs/airframe_modes.md, "The individual-blade model");
         the overrides are applied by :func:`_apply_overrides` in both cases.
         """
