@@ -274,3 +274,23 @@ def test_stability_and_simulate_refuse_overrides_on_airframe_modes(capsys):
     assert "airframe_mode" in line
     with pytest.raises(ConfigError, match=r"\[\[blade\]\] overrides make the blades differ"):
         loads_rotor(_example_text(), airframe=True)
+
+
+def test_cli_floquet_on_equal_blades_finds_the_constant_coefficient_range(capsys):
+    """`coleman floquet` on the equal-blade example finds the range `coleman stability` finds (the decoupled
+    lag modes are damped), its ends by root-finding on the Floquet growth."""
+    from coleman import stability
+
+    d = _ok_json(_main(["floquet", "--example", "helicopter_modes", "--json", "--points", "17", "--rpm-min", "100",
+                        "--rpm-max", "180", "--no-progress"], capsys))
+    assert d["overrides"] == [] and d["mean_damper_estimate"] is None
+    cfg = load_rotor(example_file("helicopter_modes"), airframe=True)
+    rot = cfg.airframe.to_rotor()
+    res = stability(rot, 180 * 2 * math.pi / 60 / rot.w_r, omega_min=100 * 2 * math.pi / 60 / rot.w_r)
+    assert len(d["unstable_ranges"]) == len(res.unstable_ranges) == 1
+    got, want = d["unstable_ranges"][0], res.unstable_ranges[0]
+    for end in ("start", "end"):
+        # the Floquet range is where the growth exceeds 1e-9 w_r, the determinant's where it exceeds 1e-11:
+        # the ends differ by that over the slope of the growth, a few 1e-8 of w_r
+        assert got[end]["omega"] == pytest.approx(getattr(want, end).omega, abs=5e-8)
+    assert got["max_growth"] == pytest.approx(want.max_growth, rel=1e-9)
