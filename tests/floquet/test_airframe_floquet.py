@@ -274,6 +274,9 @@ def test_stability_and_simulate_refuse_overrides_on_airframe_modes(capsys):
     assert "airframe_mode" in line
     with pytest.raises(ConfigError, match=r"\[\[blade\]\] overrides make the blades differ"):
         loads_rotor(_example_text(), airframe=True)
+    line = _assert_one_line_error(_main(["floquet", "--example", EXAMPLE, "--points", "5", "--method", "rotating"],
+                                        capsys))
+    assert "method = 'rotating'" in line
 
 
 def test_cli_floquet_on_equal_blades_finds_the_constant_coefficient_range(capsys):
