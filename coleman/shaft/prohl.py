@@ -200,7 +200,7 @@ class CriticalSpeeds:
                 "positions_m": [float(p) for p in self.positions]}
 
 
-def _brent(f, a: float, b: float, fa: float, fb: float) -> float:
+def _brent(f, a: float, b: float) -> float:
     from scipy.optimize import brentq
 
     return float(brentq(f, a, b, xtol=_XTOL, rtol=4 * np.finfo(float).eps, maxiter=200))
@@ -252,7 +252,7 @@ def critical_speeds(shaft: Shaft, omega_max: float, *, omega_min: float = 0.0, p
             return
         fa, fb = f(a), f(b)
         if k == 1 and fa * fb < 0:
-            roots.append(_brent(f, a, b, fa, fb))
+            roots.append(_brent(f, a, b))
             return
         if depth >= _MAX_DEPTH or b - a <= _XTOL * max(1.0, b):
             roots.extend([0.5 * (a + b)] * k)  # a multiple root (k coincident frequencies)
