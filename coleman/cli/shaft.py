@@ -1,5 +1,5 @@
-"""``coleman shaft critical-speeds|campbell``: critical speeds (Prohl) and damped frequencies (Lund) of a shaft on
-bearings (docs/shafts.md)."""
+"""``coleman shaft critical-speeds|campbell|unbalance``: critical speeds (Prohl), damped frequencies (Lund)
+and the unbalance response of a shaft on bearings (docs/shafts.md)."""
 
 from __future__ import annotations
 
@@ -123,12 +123,87 @@ def _campbell(args) -> int:
     return 0
 
 
+def _unbalance(args) -> int:
+    import numpy as np
+
+    from ..io.shaft_file import load_shaft
+    from ..io.text import speed_point_text
+    from ..rotor.speed import RAD_S_PER_RPM
+    from ..shaft.unbalance import response_peaks, unbalance_response
+
+    plot = None if args.plot is None else _plot_path(args.plot)
+    cfg = load_shaft(args.shaft_file)
+    if not cfg.unbalances:
+        raise ColemanError(f"{args.shaft_file}: no [[unbalance]] tables: the response needs an unbalance")
+    lo, hi = _speed_range(args, cfg)
+    st = cfg.shaft.stations
+    station = args.station if args.station is not None else cfg.unbalances[0].station
+    if not 0 <= station < st:
+        raise ColemanError(f"station = {station}: must be a station 0 .. {st - 1}")
+    speeds = np.linspace(max(lo, 1e-3 * hi), hi, args.points)
+    resp = unbalance_response(cfg.shaft, cfg.unbalances, speeds)
+    peaks = response_peaks(cfg.shaft, cfg.unbalances, speeds, station)
+    operating = None if args.operating is None else tuple(r * RAD_S_PER_RPM for r in args.operating)
+    rows = []
+    for p in peaks:
+        row = p.to_dict()
+        if operating is not None:
+            a, b = operating
+            above = p.speed > b
+            margin = (p.speed - b) / b if above else (a - p.speed) / a if p.speed < a else -0.0
+            row["separation_margin"] = {"value": margin, "required": p.required_margin(above), "unit": "fraction",
+                                        "inside_operating_range": a <= p.speed <= b}
+        rows.append(row)
+    d = {"name": cfg.shaft.name, "unbalances": [{"station": u.station, "magnitude": {"value": u.magnitude,
+                                                                                       "unit": "kg*m"},
+                                                  "angle": {"value": u.angle, "unit": "rad"}}
+                                                 for u in cfg.unbalances],
+         "response": resp.to_dict(station), "peaks": rows,
+         "method": "transfer matrices at s = i Omega with the unbalance forces (docs/shafts.md, eq. S6); peaks by "
+                   "Brent's method, half-power speeds by brentq (API 684 amplification factor)"}
+    if plot is not None:
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=(8, 6), layout="constrained")
+        axes = fig.subplots(2, 1, sharex=True)
+        axes[0].semilogy(speeds / RAD_S_PER_RPM, resp.amplitude(station) * 1e6)
+        axes[0].set_ylabel(f"amplitude at station {station} [um]")
+        axes[1].plot(speeds / RAD_S_PER_RPM, resp.phase(station))
+        axes[1].set_ylabel("phase lag [deg]")
+        axes[1].set_xlabel("rotor speed [rpm]")
+        for p in peaks:
+            axes[0].axvline(p.speed / RAD_S_PER_RPM, color="0.6", lw=0.8, ls="--")
+        axes[0].set_title("Unbalance response (Bode)", fontsize=9)
+        _write_figure(fig, plot)
+        d["plot"] = str(plot)
+    if args.json:
+        print(json.dumps(d, indent=2, allow_nan=False))
+        return 0
+    print(f"Unbalance response{' of ' + cfg.shaft.name if cfg.shaft.name else ''} at station {station}, "
+          f"{len(speeds)} speeds {speeds[0] / RAD_S_PER_RPM:g} .. {hi / RAD_S_PER_RPM:g} rpm")
+    if not peaks:
+        print("  no peak inside the speed range")
+    for p, row in zip(peaks, rows):
+        af = "n/a (no half-power points in the range)" if p.amplification_factor is None \
+            else f"{p.amplification_factor:.4g}"
+        text = f"  peak at {speed_point_text(row['speed'])}: {p.amplitude * 1e6:.4g} um, amplification factor {af}"
+        if "separation_margin" in row:
+            sm = row["separation_margin"]
+            need = "n/a" if sm["required"] is None else f"{100 * sm['required']:.1f} %"
+            text += (" (inside the operating range)" if sm["inside_operating_range"] else
+                     f", separation margin {100 * sm['value']:.1f} % (API 684 asks {need})")
+        print(text)
+    if plot is not None:
+        print(f"Plot written to {plot}")
+    return 0
+
+
 def add_shaft_parser(sub) -> None:
     """Register ``coleman shaft`` on the subparsers ``sub`` (from ``ArgumentParser.add_subparsers``)."""
     from .options import integer, number
 
     sp = sub.add_parser("shaft", help=HELP["shaft"], description=HELP["shaft"] + " (docs/shafts.md).")
-    ss = sp.add_subparsers(dest="shaft_command", required=True, metavar="{critical-speeds,campbell}")
+    ss = sp.add_subparsers(dest="shaft_command", required=True, metavar="{critical-speeds,campbell,unbalance}")
     cs = ss.add_parser("critical-speeds", help="undamped critical speeds by Prohl's transfer-matrix method",
                        description="Every undamped critical speed (synchronous whirl) of the shaft in the speed "
                                    "range, by Prohl's transfer matrices: roots of the boundary residual, "
@@ -160,3 +235,20 @@ def add_shaft_parser(sub) -> None:
     cp.add_argument("--json", action="store_true", help="print one JSON object")
     cp.add_argument("--no-progress", action="store_true", help="no progress bar")
     cp.set_defaults(func=_campbell)
+    ub = ss.add_parser("unbalance", help="unbalance response against speed, peaks and amplification factors",
+                       description="Amplitude and phase at a station against speed for the file's [[unbalance]] "
+                                   "tables, by transfer matrices with the unbalance forces (both planes, bearing "
+                                   "damping and cross-coupling, gyroscopic couples); each peak refined by Brent's "
+                                   "method, its half-power speeds and API 684 amplification factor, and with "
+                                   "--operating the separation margin beside API 684's requirement.")
+    ub.add_argument("shaft_file", metavar="SHAFT.toml", help="shaft file with [[unbalance]] tables")
+    ub.add_argument("--station", type=integer("station", at_least=0),
+                    help="station to report (default: the first unbalance's)")
+    ub.add_argument("--rpm-min", type=number("rpm-min", at_least=0.0), help="lowest speed [rpm] (default: the file's)")
+    ub.add_argument("--rpm-max", type=number("rpm-max", above=0.0), help="highest speed [rpm] (default: the file's)")
+    ub.add_argument("--points", type=integer("points", at_least=3), default=200, help="speeds (default 200)")
+    ub.add_argument("--operating", nargs=2, type=number("operating", above=0.0), metavar=("LO", "HI"),
+                    help="operating speed range [rpm] for the separation margins")
+    ub.add_argument("--plot", metavar="FILE", help="write the Bode plot (.png/.svg/.pdf)")
+    ub.add_argument("--json", action="store_true", help="print one JSON object")
+    ub.set_defaults(func=_unbalance)

@@ -25,6 +25,11 @@ Read with :mod:`tomllib` only; values with units through
     kxx = "50 MN/m"                    # kyy defaults to kxx; kxy, kyx default 0
     # rigid = true                     # a pinned support instead (no stiffness keys)
 
+    [[unbalance]]                      # for coleman shaft unbalance
+    station = 3
+    magnitude = "50 g*mm"              # mass times eccentricity
+    angle = "90 deg"                   # optional, default 0 (from x, in the sense of rotation)
+
 Unknown keys get a "did you mean" hint; a value of the wrong dimension, a
 negative value or a station that does not exist raises
 :class:`~coleman.errors.ParameterError` naming the table and key.
@@ -39,6 +44,7 @@ from pathlib import Path
 
 from ..errors import ConfigError, ParameterError
 from ..shaft.model import Bearing, Disc, Section, Shaft
+from ..shaft.unbalance import Unbalance
 from .files import read_text_file
 from .rotor_file import parse_range
 from .units import parse_quantity
@@ -48,10 +54,11 @@ __all__ = ["ShaftConfig", "load_shaft", "loads_shaft", "SHAFT_KEYS"]
 #: Keys of each table, with their dimension (``None``: not a quantity).
 SHAFT_KEYS: dict[str, dict[str, str | None]] = {
     "": {"name": None, "youngs_modulus": "pressure", "density": "density", "range": None,
-         "section": None, "disc": None, "bearing": None},
+         "section": None, "disc": None, "bearing": None, "unbalance": None},
     "section": {"length": "length", "outer_diameter": "length", "inner_diameter": "length",
                 "youngs_modulus": "pressure", "density": "density", "repeat": None},
     "disc": {"station": None, "mass": "mass", "polar_inertia": "inertia", "diametral_inertia": "inertia"},
+    "unbalance": {"station": None, "magnitude": "unbalance", "angle": "angle"},
     "bearing": {"station": None, "kxx": "stiffness", "kyy": "stiffness", "kxy": "stiffness", "kyx": "stiffness",
                 "cxx": "damping", "cyy": "damping", "cxy": "damping", "cyx": "damping", "rigid": None},
 }
@@ -59,11 +66,13 @@ _MAX_REPEAT = 10_000
 
 
 class ShaftConfig:
-    """A loaded shaft file: :attr:`shaft` and the speed range (rad/s) to search, or ``None``."""
+    """A loaded shaft file: :attr:`shaft`, the speed range (rad/s) to search or ``None``, and the
+    :attr:`unbalances` of its ``[[unbalance]]`` tables (:class:`~coleman.shaft.unbalance.Unbalance`)."""
 
-    def __init__(self, shaft: Shaft, speed_range: tuple[float, float] | None):
+    def __init__(self, shaft: Shaft, speed_range: tuple[float, float] | None, unbalances: tuple = ()):
         self.shaft = shaft
         self.speed_range = speed_range
+        self.unbalances = unbalances
 
 
 def _check_keys(table: dict, kind: str, where: str, source: str) -> None:
@@ -157,7 +166,17 @@ def _from_document(doc: dict, source: str) -> ShaftConfig:
     except ParameterError as err:
         raise ParameterError(err.name, err.value, f"{err.reason} [{source}]") from None
     rng = parse_range(doc["range"], source) if "range" in doc else None
-    return ShaftConfig(shaft, rng)
+    unbalances = []
+    for i, t in enumerate(_tables(doc, "unbalance", source)):
+        w = f"unbalance[{i}]"
+        st = _int(f"{w}.station", t.get("station"), 0, last)
+        mag = _q(f"{w}.magnitude", t, "magnitude", "unbalance")
+        ang = _q(f"{w}.angle", t, "angle", "unbalance", 0.0)
+        try:
+            unbalances.append(Unbalance(st, mag, ang))
+        except ParameterError as err:
+            raise ParameterError(f"{w}.{err.name}", err.value, err.reason) from None
+    return ShaftConfig(shaft, rng, tuple(unbalances))
 
 
 def loads_shaft(text: str, *, source: str = "<string>") -> ShaftConfig:

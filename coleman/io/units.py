@@ -86,6 +86,7 @@ DIMENSIONS: dict[str, tuple[str, str]] = {
     "inertia": ("kg*m^2", "a moment of inertia [kg m^2]"),
     "pressure": ("Pa", "an elastic modulus [Pa]"),
     "density": ("kg/m^3", "a density [kg/m^3]"),
+    "unbalance": ("kg*m", "an unbalance, mass times eccentricity [kg m, e.g. g*mm]"),
     "moment": ("N*m", "a moment [N m]"),
     "force": ("N", "a force [N]"),
     "angle": ("rad", "an angle [rad or deg]"),

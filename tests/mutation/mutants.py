@@ -129,4 +129,7 @@ MUTANTS: list[Mutant] = [
     Mutant("prohl-field-shear", "coleman/shaft/prohl.py", "L * L / 2 * M + L**3 / 6 * V",
            "L * L / 2 * M + L**3 / 3 * V", ("tests/shaft/test_prohl.py",),
            "eq. S1: the shear's deflection over a section with l^3/3 for l^3/6"),
+    Mutant("unbalance-force-direction", "coleman/shaft/unbalance.py", "A[7, 4] += -1j * force[i]",
+           "A[7, 4] += 1j * force[i]", ("tests/shaft/test_unbalance.py",),
+           "eq. S6: the unbalance force turning against the shaft"),
 ]

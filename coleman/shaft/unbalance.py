@@ -1,0 +1,272 @@
+"""Unbalance response of a shaft on bearings by transfer matrices (docs/shafts.md, "Unbalance response").
+
+An unbalance ``U = m e`` [kg m] at a station, at angle ``phi``, turns with the shaft: at speed
+``Omega`` it adds the force ``U Omega^2 (cos(Omega t + phi), sin(Omega t + phi))``, in complex amplitudes
+``F_x = U Omega^2 e^{i phi}`` and ``F_y = -i U Omega^2 e^{i phi}``.  The steady response
+``x = Re(X e^{i Omega t})``, ``y = Re(Y e^{i Omega t})`` is carried by Lund's point and field matrices
+(eq. S5 at ``s = i Omega``, the discs' gyroscopic couples at spin ``Omega``) with one more column, the
+particular solution, which the unbalance forces feed (eq. S6); the far end's ``M = V = 0`` fixes the four
+unknowns of the free start.  The amplitude at a station is the semi-major axis of its orbit.
+
+The peaks of a response curve and their amplification factors are those of API 684: the amplification
+factor ``AF = N_c / (N_2 - N_1)``, ``N_1, N_2`` the speeds where the response is ``1/sqrt(2)`` of the peak
+(found by Brent's method), and the separation margin of each peak from an operating speed range.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ParameterError, check_real
+from ..rotor.speed import speed_point
+from .lund import _setup
+from .model import Shaft
+
+__all__ = ["Unbalance", "UnbalanceResponse", "unbalance_response", "response_at", "ResponsePeak", "response_peaks"]
+
+
+@dataclass(frozen=True)
+class Unbalance:
+    """An unbalance at a station: ``magnitude`` ``m e`` [kg m] at ``angle`` [rad] (from the x axis, with the spin).
+
+    Parameters
+    ----------
+    station : int
+    magnitude : float
+        [kg m], > 0.
+    angle : float
+        [rad].
+    """
+
+    station: int
+    magnitude: float
+    angle: float = 0.0
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "magnitude", check_real("magnitude", self.magnitude, positive=True))
+        object.__setattr__(self, "angle", check_real("angle", self.angle, signed=True))
+
+
+def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.ndarray]:
+    """Complex amplitudes ``X, Y`` [m] at every station at the spin speed ``speed`` [rad/s] (eq. S6).
+
+    Parameters
+    ----------
+    shaft : Shaft
+        Elastic bearings (as Lund's method).
+    unbalances : sequence of Unbalance
+    speed : float
+        [rad/s], > 0.
+
+    Returns
+    -------
+    X, Y : ndarray of complex, shape (N + 1,)
+    """
+    W = check_real("speed", speed, positive=True)
+    s = 1j * W
+    ell, ei0, stations, fields = _setup(shaft, W)
+    force = np.zeros(shaft.stations, dtype=complex)
+    for u in unbalances:
+        if not 0 <= u.station < shaft.stations:
+            raise ParameterError("unbalance.station", u.station, f"must be a station 0 .. {shaft.stations - 1}")
+        force[u.station] += u.magnitude * W * W * np.exp(1j * u.angle)
+    fv, fm = ell**3 / ei0, ell / ei0
+    # five columns: four homogeneous (unknowns x0, theta_x0, y0, theta_y0) and the particular one (last)
+    A = np.zeros((8, 5), dtype=complex)
+    for j, row in enumerate((0, 1, 4, 5)):
+        A[row, j] = 1.0
+    record = []
+    for i, (m, Id, gyro, (kxx, kxy, kyx, kyy), (cxx, cxy, cyx, cyy)) in enumerate(stations):
+        x, tx, y, ty = A[0].copy(), A[1].copy(), A[4].copy(), A[5].copy()
+        A[3] -= ((m * s * s + kxx + s * cxx) * x + (kxy + s * cxy) * y) * fv
+        A[7] -= ((kyx + s * cyx) * x + (m * s * s + kyy + s * cyy) * y) * fv
+        A[2] += (Id * s * s * tx + gyro * s * ty) * fm
+        A[6] += (Id * s * s * ty - gyro * s * tx) * fm
+        # the unbalance force in balanced units (V l^2 / EI), on the particular column
+        A[3, 4] += force[i] * ell**2 / ei0
+        A[7, 4] += -1j * force[i] * ell**2 / ei0
+        # orthonormalise the homogeneous columns; remove their part from the particular one
+        Q, R = np.linalg.qr(A[:, :4])
+        c = Q.conj().T @ A[:, 4]
+        A = np.column_stack([Q, A[:, 4] - Q @ c])
+        record.append((A.copy(), R, c))
+        if i < len(fields):
+            L, f = fields[i]
+            for o in (0, 4):
+                yv, t, M, V = (A[o + q].copy() for q in range(4))
+                A[o] = yv + L * t + f * (L * L / 2 * M + L**3 / 6 * V)
+                A[o + 1] = t + f * (L * M + L * L / 2 * V)
+                A[o + 2] = M + L * V
+    ends = [2, 3, 6, 7]
+    u = np.linalg.solve(A[ends, :4], -A[ends, 4])   # far end: M = V = 0
+    X, Y = np.zeros(shaft.stations, dtype=complex), np.zeros(shaft.stations, dtype=complex)
+    for i in range(shaft.stations - 1, -1, -1):
+        Ai, R, c = record[i]
+        state = Ai[:, :4] @ u + Ai[:, 4]
+        X[i], Y[i] = state[0] * ell, state[4] * ell
+        # back to the unknowns before this station's orthonormalisation: A_old u_old + p_old = Q u + p_new
+        # with A_old = Q R and p_new = p_old - Q c, so u = R u_old + c
+        u = np.linalg.solve(R, u - c)
+    return X, Y
+
+
+def _major(X: np.ndarray, Y: np.ndarray) -> np.ndarray:
+    """Semi-major axis of the orbit ``(Re(X e^{it}), Re(Y e^{it}))``."""
+    fwd, bwd = np.abs(X - 1j * Y) / 2, np.abs(X + 1j * Y) / 2   # forward and backward circular parts
+    return fwd + bwd
+
+
+@dataclass(frozen=True)
+class UnbalanceResponse:
+    """Unbalance response against speed.
+
+    Attributes
+    ----------
+    speeds : ndarray (S,)
+        [rad/s].
+    x, y : ndarray of complex (S, N + 1)
+        Complex amplitudes [m] at every station.
+    unbalances : tuple of Unbalance
+    """
+
+    speeds: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    unbalances: tuple
+
+    def amplitude(self, station: int) -> np.ndarray:
+        """Orbit semi-major axis [m] at ``station`` against speed."""
+        return _major(self.x[:, station], self.y[:, station])
+
+    def phase(self, station: int, direction: str = "x") -> np.ndarray:
+        """Phase lag [deg] of the ``direction`` motion behind the unbalance force at ``station``, in ``[0, 360)``."""
+        z = self.x[:, station] if direction == "x" else self.y[:, station] * 1j
+        lag = -np.degrees(np.angle(z))
+        return np.mod(lag, 360.0)
+
+    def to_dict(self, station: int) -> dict:
+        """JSON form at ``station``: speed points, amplitude [m], phase [deg]."""
+        return {"station": station, "speeds": [speed_point(float(w)) for w in self.speeds],
+                "amplitude_m": self.amplitude(station).tolist(), "phase_deg": self.phase(station).tolist()}
+
+
+def unbalance_response(shaft: Shaft, unbalances, speeds) -> UnbalanceResponse:
+    """:func:`response_at` at each of ``speeds`` [rad/s].
+
+    Parameters
+    ----------
+    shaft : Shaft
+    unbalances : sequence of Unbalance
+        At least one.
+    speeds : array_like
+        Speeds > 0 [rad/s], at most 20000.
+
+    Returns
+    -------
+    UnbalanceResponse
+    """
+    unbalances = tuple(unbalances)
+    if not unbalances or not all(isinstance(u, Unbalance) for u in unbalances):
+        raise ParameterError("unbalances", unbalances, "must be a non-empty sequence of Unbalance")
+    speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+    if speeds.size == 0 or speeds.size > 20000 or not np.all(np.isfinite(speeds)) or np.any(speeds <= 0):
+        raise ParameterError("speeds", speeds.size, "must be 1 .. 20000 finite speeds > 0 [rad/s]")
+    rows = [response_at(shaft, unbalances, float(w)) for w in speeds]
+    return UnbalanceResponse(speeds, np.array([r[0] for r in rows]), np.array([r[1] for r in rows]), unbalances)
+
+
+
+@dataclass(frozen=True)
+class ResponsePeak:
+    """A peak of the unbalance response at one station, in the form API 684 uses.
+
+    Attributes
+    ----------
+    speed : float
+        ``N_c`` [rad/s], the peak's speed (maximum of the exact response, by Brent's method).
+    amplitude : float
+        The orbit's semi-major axis there [m].
+    half_power : (float, float) or None
+        ``N_1 < N_c < N_2`` [rad/s] where the amplitude is ``1/sqrt(2)`` of the peak (``None`` where the
+        response does not fall that far inside the speed range).
+    amplification_factor : float or None
+        ``N_c / (N_2 - N_1)``.
+    """
+
+    speed: float
+    amplitude: float
+    half_power: tuple[float, float] | None
+    amplification_factor: float | None
+
+    def required_margin(self, above: bool) -> float | None:
+        """API 684's separation margin [fraction of the speed]: ``None`` without an amplification factor,
+        0 for ``AF < 2.5``, else
+        ``0.17 (1 - 1 / (AF - 1.5))`` below the operating range and ``0.10 + 0.17 (1 - 1 / (AF - 1.5))`` above.
+
+        Parameters
+        ----------
+        above : bool
+            The peak lies above the operating range.
+        """
+        af = self.amplification_factor
+        if af is None:
+            return None
+        if af < 2.5:
+            return 0.0
+        return (0.10 if above else 0.0) + 0.17 * (1.0 - 1.0 / (af - 1.5))
+
+    def to_dict(self) -> dict:
+        """JSON form: speed points, amplitude [m] and the amplification factor."""
+        hp = None if self.half_power is None else [speed_point(w) for w in self.half_power]
+        return {"speed": speed_point(self.speed), "amplitude_m": self.amplitude, "half_power": hp,
+                "amplification_factor": self.amplification_factor}
+
+
+def response_peaks(shaft: Shaft, unbalances, speeds, station: int) -> list[ResponsePeak]:
+    """Every peak of the amplitude at ``station`` over the grid ``speeds``, refined on the exact response.
+
+    A grid point higher than both neighbours brackets a peak; its speed is the maximum found by
+    Brent's method (``scipy.optimize.minimize_scalar``, bounded) and the half-power speeds the roots of
+    ``amplitude - peak / sqrt(2)`` on either side (``brentq``), bracketed by the grid.
+
+    Parameters
+    ----------
+    shaft : Shaft
+    unbalances : sequence of Unbalance
+    speeds : array_like
+        Increasing speeds [rad/s], at least 3.
+    station : int
+
+    Returns
+    -------
+    list of ResponsePeak
+    """
+    from scipy.optimize import brentq, minimize_scalar
+
+    speeds = np.asarray(speeds, dtype=float)
+    if speeds.size < 3 or np.any(np.diff(speeds) <= 0):
+        raise ParameterError("speeds", speeds.size, "must be at least 3 increasing speeds")
+    if not 0 <= station < shaft.stations:
+        raise ParameterError("station", station, f"must be a station 0 .. {shaft.stations - 1}")
+    amp = lambda w: float(_major(*(v[station:station + 1] for v in response_at(shaft, unbalances, w)))[0])  # noqa: E731
+    a = np.array([amp(w) for w in speeds])
+    out = []
+    for k in range(1, speeds.size - 1):
+        if not (a[k] > a[k - 1] and a[k] >= a[k + 1]):
+            continue
+        opt = minimize_scalar(lambda w: -amp(w), bounds=(speeds[k - 1], speeds[k + 1]), method="bounded",
+                              options={"xatol": 1e-10 * speeds[k]})
+        wc, ac = float(opt.x), -float(opt.fun)
+        level = ac / math.sqrt(2.0)
+        lo = next((j for j in range(k, -1, -1) if speeds[j] < wc and a[j] < level), None)
+        hi = next((j for j in range(k, speeds.size) if speeds[j] > wc and a[j] < level), None)
+        if lo is None or hi is None:
+            out.append(ResponsePeak(wc, ac, None, None))
+            continue
+        n1 = brentq(lambda w: amp(w) - level, speeds[lo], wc, xtol=1e-12 * wc)
+        n2 = brentq(lambda w: amp(w) - level, wc, speeds[hi], xtol=1e-12 * wc)
+        out.append(ResponsePeak(wc, ac, (float(n1), float(n2)), float(wc / (n2 - n1))))
+    return out
