@@ -1,5 +1,5 @@
-"""``coleman shaft critical-speeds|campbell|unbalance``: critical speeds (Prohl), damped frequencies (Lund)
-and the unbalance response of a shaft on bearings (docs/shafts.md)."""
+"""``coleman shaft critical-speeds|campbell|unbalance|map``: critical speeds (Prohl), damped frequencies (Lund),
+the unbalance response and the critical speed map of a shaft on bearings (docs/shafts.md)."""
 
 from __future__ import annotations
 
@@ -198,12 +198,50 @@ def _unbalance(args) -> int:
     return 0
 
 
+def _map(args) -> int:
+    import numpy as np
+
+    from ..io.shaft_file import load_shaft
+    from ..rotor.speed import RAD_S_PER_RPM
+    from ..shaft import critical_speed_map
+
+    plot = None if args.plot is None else _plot_path(args.plot)
+    cfg = load_shaft(args.shaft_file)
+    _, hi = _speed_range(args, cfg)
+    if not args.k_min < args.k_max:
+        raise ColemanError(f"--k-min {args.k_min:g} N/m must be below --k-max {args.k_max:g} N/m")
+    k = np.logspace(np.log10(args.k_min), np.log10(args.k_max), args.points)
+    m = critical_speed_map(cfg.shaft, k, hi, modes=args.modes)
+    d = {"name": cfg.shaft.name, **m.to_dict(),
+         "method": "Prohl's transfer matrices at each bearing stiffness (every bearing the same, both planes)"}
+    if plot is not None:
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=(7.5, 5.5), layout="constrained")
+        m.plot(fig.subplots())
+        _write_figure(fig, plot)
+        d["plot"] = str(plot)
+    if args.json:
+        print(json.dumps(d, indent=2, allow_nan=False))
+        return 0
+    rpm = lambda v: ", ".join(f"{w / RAD_S_PER_RPM:.1f}" for w in v) or "none"  # noqa: E731
+    print(f"Critical speed map{' of ' + cfg.shaft.name if cfg.shaft.name else ''}: {args.points} bearing "
+          f"stiffnesses {args.k_min:g} .. {args.k_max:g} N/m, critical speeds up to {hi / RAD_S_PER_RPM:g} rpm")
+    print(f"  free-free asymptotes [rpm]: {rpm(m.free_free)}")
+    print(f"  rigid-bearing asymptotes [rpm]: {rpm(m.rigid)}")
+    for ki, row in zip(m.stiffness, m.speeds):
+        print(f"  k = {ki:10.4g} N/m: {rpm(row[np.isfinite(row)])} rpm")
+    if plot is not None:
+        print(f"Plot written to {plot}")
+    return 0
+
+
 def add_shaft_parser(sub) -> None:
     """Register ``coleman shaft`` on the subparsers ``sub`` (from ``ArgumentParser.add_subparsers``)."""
     from .options import integer, number
 
     sp = sub.add_parser("shaft", help=HELP["shaft"], description=HELP["shaft"] + " (docs/shafts.md).")
-    ss = sp.add_subparsers(dest="shaft_command", required=True, metavar="{critical-speeds,campbell,unbalance}")
+    ss = sp.add_subparsers(dest="shaft_command", required=True, metavar="{critical-speeds,campbell,unbalance,map}")
     cs = ss.add_parser("critical-speeds", help="undamped critical speeds by Prohl's transfer-matrix method",
                        description="Every undamped critical speed (synchronous whirl) of the shaft in the speed "
                                    "range, by Prohl's transfer matrices: roots of the boundary residual, "
@@ -252,3 +290,16 @@ def add_shaft_parser(sub) -> None:
     ub.add_argument("--plot", metavar="FILE", help="write the Bode plot (.png/.svg/.pdf)")
     ub.add_argument("--json", action="store_true", help="print one JSON object")
     ub.set_defaults(func=_unbalance)
+    mp = ss.add_parser("map", help="critical speed map: critical speeds against bearing stiffness",
+                       description="The lowest critical speeds (Prohl, forward whirl) with every bearing given the "
+                                   "same stiffness, for log-spaced stiffnesses, with the free-free and "
+                                   "rigid-bearing asymptotes; --plot draws the log-log map.")
+    mp.add_argument("shaft_file", metavar="SHAFT.toml", help="shaft file (its bearing stations are used)")
+    mp.add_argument("--k-min", type=number("k-min", above=0.0), default=1e6, help="lowest stiffness [N/m] (1e6)")
+    mp.add_argument("--k-max", type=number("k-max", above=0.0), default=1e10, help="highest stiffness [N/m] (1e10)")
+    mp.add_argument("--points", type=integer("points", at_least=2), default=25, help="stiffnesses (default 25)")
+    mp.add_argument("--modes", type=integer("modes", at_least=1), default=4, help="branches (default 4)")
+    mp.add_argument("--rpm-max", type=number("rpm-max", above=0.0), help="highest speed [rpm] (default: the file's)")
+    mp.add_argument("--plot", metavar="FILE", help="write the map (.png/.svg/.pdf)")
+    mp.add_argument("--json", action="store_true", help="print one JSON object")
+    mp.set_defaults(func=_map, rpm_min=None)

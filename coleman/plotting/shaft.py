@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from .axes import axes_or_new
 
-__all__ = ["plot_mode_shapes", "plot_campbell"]
+__all__ = ["plot_mode_shapes", "plot_campbell", "plot_speed_map"]
 
 
 def plot_mode_shapes(result, ax=None):
@@ -67,3 +67,35 @@ def plot_campbell(result, axes=None):
     bottom.set_xlabel("rotor speed [rpm]")
     bottom.set_ylabel("logarithmic decrement")
     return axes
+
+
+def plot_speed_map(result, ax=None):
+    """Critical speed map of :class:`coleman.shaft.speed_map.SpeedMap`: log-log, critical speed [rpm] against
+    bearing stiffness [N/m], the branches solid, the free-free (left) and rigid-bearing (right) asymptotes dashed.
+
+    Parameters
+    ----------
+    result : coleman.shaft.speed_map.SpeedMap
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    Axes
+    """
+    from ..rotor.speed import to_rpm
+
+    ax = axes_or_new(ax, figsize=(7.0, 5.0))
+    k = result.stiffness
+    for j in range(result.speeds.shape[1]):
+        ax.loglog(k, to_rpm(result.speeds[:, j]), color="tab:blue", lw=1.6, label="critical speeds" if j == 0 else None)
+    for w in result.free_free:
+        ax.axhline(to_rpm(w), color="tab:green", ls="--", lw=0.9)
+    for w in result.rigid:
+        ax.axhline(to_rpm(w), color="tab:red", ls=":", lw=1.1)
+    ax.plot([], [], color="tab:green", ls="--", label="free-free asymptotes")
+    ax.plot([], [], color="tab:red", ls=":", label="rigid-bearing asymptotes")
+    ax.set_xlabel("bearing stiffness [N/m]")
+    ax.set_ylabel("critical speed [rpm]")
+    ax.set_title(f"Critical speed map ({result.whirl} whirl, Prohl)", fontsize=9)
+    ax.legend(fontsize=8, loc="upper left")
+    return ax
