@@ -66,8 +66,16 @@ _MAX_REPEAT = 10_000
 
 
 class ShaftConfig:
-    """A loaded shaft file: :attr:`shaft`, the speed range (rad/s) to search or ``None``, and the
-    :attr:`unbalances` of its ``[[unbalance]]`` tables (:class:`~coleman.shaft.unbalance.Unbalance`)."""
+    """A loaded shaft file.
+
+    Attributes
+    ----------
+    shaft : Shaft
+    speed_range : (float, float) or None
+        The speeds to search [rad/s], from ``range``.
+    unbalances : tuple of Unbalance
+        From the ``[[unbalance]]`` tables (:class:`~coleman.shaft.unbalance.Unbalance`).
+    """
 
     def __init__(self, shaft: Shaft, speed_range: tuple[float, float] | None, unbalances: tuple = ()):
         self.shaft = shaft
