@@ -32,14 +32,36 @@ def _speed_range(args, cfg):
     return lo, hi
 
 
-def _critical_speeds(args) -> int:
+def _load(args):
+    """The ``--plot`` target (checked before any work) and the shaft file of ``args``."""
     from ..io.shaft_file import load_shaft
+
+    return None if args.plot is None else _plot_path(args.plot), load_shaft(args.shaft_file)
+
+
+def _plot_then_json(d: dict, plot, figsize, draw, as_json: bool) -> bool:
+    """Draw ``draw(fig)`` into ``plot`` (its path goes into ``d``), then print ``d`` as JSON if asked.
+
+    Returns ``True`` when the JSON was printed (the command is done).
+    """
+    if plot is not None:
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=figsize, layout="constrained")
+        draw(fig)
+        _write_figure(fig, plot)
+        d["plot"] = str(plot)
+    if as_json:
+        print(json.dumps(d, indent=2, allow_nan=False))
+    return as_json
+
+
+def _critical_speeds(args) -> int:
     from ..io.text import speed_point_text
     from ..rotor.speed import RAD_S_PER_RPM
     from ..shaft import critical_speeds
 
-    plot = None if args.plot is None else _plot_path(args.plot)
-    cfg = load_shaft(args.shaft_file)
+    plot, cfg = _load(args)
     lo, hi = _speed_range(args, cfg)
     shaft = cfg.shaft
     planes = ("x",) if shaft.isotropic else ("x", "y")
@@ -47,17 +69,11 @@ def _critical_speeds(args) -> int:
     results = [critical_speeds(shaft, hi, omega_min=lo, plane=p, whirl=w) for p in planes for w in whirls]
     d = {"name": shaft.name, "stations": shaft.stations, "total_mass": {"value": shaft.total_mass, "unit": "kg"},
          "isotropic": shaft.isotropic, "cases": [r.to_dict() for r in results]}
-    if plot is not None:
-        from matplotlib.figure import Figure
-
-        fig = Figure(figsize=(8, 2.2 + 1.6 * len(results)), layout="constrained")
-        axes = fig.subplots(len(results), 1, sharex=True, squeeze=False)[:, 0]
-        for ax, r in zip(axes, results):
+    def draw(fig):
+        for ax, r in zip(fig.subplots(len(results), 1, sharex=True, squeeze=False)[:, 0], results):
             r.plot(ax)
-        _write_figure(fig, plot)
-        d["plot"] = str(plot)
-    if args.json:
-        print(json.dumps(d, indent=2, allow_nan=False))
+
+    if _plot_then_json(d, plot, (8, 2.2 + 1.6 * len(results)), draw, args.json):
         return 0
     print(f"Critical speeds{' of ' + shaft.name if shaft.name else ''}: {shaft.stations} stations, "
           f"total mass {shaft.total_mass:.4g} kg, Prohl's transfer matrices")
@@ -77,34 +93,16 @@ def _critical_speeds(args) -> int:
 def _campbell(args) -> int:
     import numpy as np
 
-    from ..io.shaft_file import load_shaft
     from ..rotor.speed import RAD_S_PER_RPM
     from ..shaft import campbell
 
-    plot = None if args.plot is None else _plot_path(args.plot)
-    cfg = load_shaft(args.shaft_file)
+    plot, cfg = _load(args)
     lo, hi = _speed_range(args, cfg)
-    spins = np.linspace(lo, hi, args.points)
-    if args.no_progress or not sys.stderr.isatty():
-        result = campbell(cfg.shaft, spins, hi)
-    else:
-        from tqdm import tqdm
-
-        from ..shaft.lund import Campbell, damped_modes
-
-        result = Campbell(tuple(damped_modes(cfg.shaft, hi, float(w))
-                                for w in tqdm(spins, desc="Lund", unit="speed", leave=False)), hi)
+    result = campbell(cfg.shaft, np.linspace(lo, hi, args.points), hi,
+                      progress=not args.no_progress and sys.stderr.isatty())
     d = {"name": cfg.shaft.name, "stations": cfg.shaft.stations, **result.to_dict()}
     d["method"] = result.modes[0].method
-    if plot is not None:
-        from matplotlib.figure import Figure
-
-        fig = Figure(figsize=(8, 6.5), layout="constrained")
-        result.plot(fig.subplots(2, 1, sharex=True))
-        _write_figure(fig, plot)
-        d["plot"] = str(plot)
-    if args.json:
-        print(json.dumps(d, indent=2, allow_nan=False))
+    if _plot_then_json(d, plot, (8, 6.5), lambda fig: result.plot(fig.subplots(2, 1, sharex=True)), args.json):
         return 0
     name = cfg.shaft.name
     print(f"Damped natural frequencies{' of ' + name if name else ''} (Lund's transfer matrices), "
@@ -126,13 +124,11 @@ def _campbell(args) -> int:
 def _unbalance(args) -> int:
     import numpy as np
 
-    from ..io.shaft_file import load_shaft
     from ..io.text import speed_point_text
     from ..rotor.speed import RAD_S_PER_RPM
     from ..shaft.unbalance import response_peaks, unbalance_response
 
-    plot = None if args.plot is None else _plot_path(args.plot)
-    cfg = load_shaft(args.shaft_file)
+    plot, cfg = _load(args)
     if not cfg.unbalances:
         raise ColemanError(f"{args.shaft_file}: no [[unbalance]] tables: the response needs an unbalance")
     lo, hi = _speed_range(args, cfg)
@@ -161,10 +157,7 @@ def _unbalance(args) -> int:
          "response": resp.to_dict(station), "peaks": rows,
          "method": "transfer matrices at s = i Omega with the unbalance forces (docs/shafts.md, eq. S6); peaks by "
                    "Brent's method, half-power speeds by brentq (API 684 amplification factor)"}
-    if plot is not None:
-        from matplotlib.figure import Figure
-
-        fig = Figure(figsize=(8, 6), layout="constrained")
+    def draw(fig):
         axes = fig.subplots(2, 1, sharex=True)
         axes[0].semilogy(speeds / RAD_S_PER_RPM, resp.amplitude(station) * 1e6)
         axes[0].set_ylabel(f"amplitude at station {station} [um]")
@@ -174,10 +167,8 @@ def _unbalance(args) -> int:
         for p in peaks:
             axes[0].axvline(p.speed / RAD_S_PER_RPM, color="0.6", lw=0.8, ls="--")
         axes[0].set_title("Unbalance response (Bode)", fontsize=9)
-        _write_figure(fig, plot)
-        d["plot"] = str(plot)
-    if args.json:
-        print(json.dumps(d, indent=2, allow_nan=False))
+
+    if _plot_then_json(d, plot, (8, 6), draw, args.json):
         return 0
     print(f"Unbalance response{' of ' + cfg.shaft.name if cfg.shaft.name else ''} at station {station}, "
           f"{len(speeds)} speeds {speeds[0] / RAD_S_PER_RPM:g} .. {hi / RAD_S_PER_RPM:g} rpm")
@@ -201,12 +192,10 @@ def _unbalance(args) -> int:
 def _map(args) -> int:
     import numpy as np
 
-    from ..io.shaft_file import load_shaft
     from ..rotor.speed import RAD_S_PER_RPM
     from ..shaft import critical_speed_map
 
-    plot = None if args.plot is None else _plot_path(args.plot)
-    cfg = load_shaft(args.shaft_file)
+    plot, cfg = _load(args)
     _, hi = _speed_range(args, cfg)
     if not args.k_min < args.k_max:
         raise ColemanError(f"--k-min {args.k_min:g} N/m must be below --k-max {args.k_max:g} N/m")
@@ -214,15 +203,7 @@ def _map(args) -> int:
     m = critical_speed_map(cfg.shaft, k, hi, modes=args.modes)
     d = {"name": cfg.shaft.name, **m.to_dict(),
          "method": "Prohl's transfer matrices at each bearing stiffness (every bearing the same, both planes)"}
-    if plot is not None:
-        from matplotlib.figure import Figure
-
-        fig = Figure(figsize=(7.5, 5.5), layout="constrained")
-        m.plot(fig.subplots())
-        _write_figure(fig, plot)
-        d["plot"] = str(plot)
-    if args.json:
-        print(json.dumps(d, indent=2, allow_nan=False))
+    if _plot_then_json(d, plot, (7.5, 5.5), lambda fig: m.plot(fig.subplots()), args.json):
         return 0
     rpm = lambda v: ", ".join(f"{w / RAD_S_PER_RPM:.1f}" for w in v) or "none"  # noqa: E731
     print(f"Critical speed map{' of ' + cfg.shaft.name if cfg.shaft.name else ''}: {args.points} bearing "
@@ -234,6 +215,20 @@ def _map(args) -> int:
     if plot is not None:
         print(f"Plot written to {plot}")
     return 0
+
+
+def _common(p, file_help: str, plot_help: str, *, rpm_max: str = "highest speed [rpm] (default: the file's)",
+            rpm_min: bool = True) -> None:
+    """The arguments every ``coleman shaft`` command takes: the file, the speed range, ``--plot``, ``--json``."""
+    from .options import number
+
+    p.add_argument("shaft_file", metavar="SHAFT.toml", help=file_help)
+    if rpm_min:
+        p.add_argument("--rpm-min", type=number("rpm-min", at_least=0.0),
+                       help="lowest speed [rpm] (default: the file's)")
+    p.add_argument("--rpm-max", type=number("rpm-max", above=0.0), help=rpm_max)
+    p.add_argument("--plot", metavar="FILE", help=f"write {plot_help} (.png/.svg/.pdf)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
 def add_shaft_parser(sub) -> None:
@@ -249,13 +244,9 @@ def add_shaft_parser(sub) -> None:
                                    "(Sylvester's inertia of the lumped model) and found by Brent's method. "
                                    "Forward and backward whirl differ by the discs' gyroscopic moments; "
                                    "anisotropic bearings give the x and y planes separately.")
-    cs.add_argument("shaft_file", metavar="SHAFT.toml", help="shaft file (sections, discs, bearings)")
-    cs.add_argument("--rpm-min", type=number("rpm-min", at_least=0.0), help="lowest speed [rpm] (default: the file's)")
-    cs.add_argument("--rpm-max", type=number("rpm-max", above=0.0), help="highest speed [rpm] (default: the file's)")
+    _common(cs, "shaft file (sections, discs, bearings)", "the mode shapes")
     cs.add_argument("--whirl", choices=("forward", "backward", "both"), default="both",
                     help="synchronous whirl direction (default both)")
-    cs.add_argument("--plot", metavar="FILE", help="write the mode shapes (.png/.svg/.pdf)")
-    cs.add_argument("--json", action="store_true", help="print one JSON object")
     cs.set_defaults(func=_critical_speeds)
     cp = ss.add_parser("campbell", help="damped natural frequencies and log decrements against speed (Lund)",
                        description="Damped natural frequencies and logarithmic decrements at each speed of a grid "
@@ -264,13 +255,9 @@ def add_shaft_parser(sub) -> None:
                                    "every root with damped frequency up to the top of the speed range and a "
                                    "damping ratio below 0.707 counted by the argument principle. Elastic bearings "
                                    "only (no pinned support).")
-    cp.add_argument("shaft_file", metavar="SHAFT.toml", help="shaft file (sections, discs, bearings)")
-    cp.add_argument("--rpm-min", type=number("rpm-min", at_least=0.0), help="lowest speed [rpm] (default: the file's)")
-    cp.add_argument("--rpm-max", type=number("rpm-max", above=0.0),
-                    help="highest speed and frequency [rpm, cpm] (default: the file's)")
+    _common(cp, "shaft file (sections, discs, bearings)", "the Campbell diagram",
+            rpm_max="highest speed and frequency [rpm, cpm] (default: the file's)")
     cp.add_argument("--points", type=integer("points", at_least=1), default=9, help="speeds (default 9)")
-    cp.add_argument("--plot", metavar="FILE", help="write the Campbell diagram (.png/.svg/.pdf)")
-    cp.add_argument("--json", action="store_true", help="print one JSON object")
     cp.add_argument("--no-progress", action="store_true", help="no progress bar")
     cp.set_defaults(func=_campbell)
     ub = ss.add_parser("unbalance", help="unbalance response against speed, peaks and amplification factors",
@@ -279,27 +266,20 @@ def add_shaft_parser(sub) -> None:
                                    "damping and cross-coupling, gyroscopic couples); each peak refined by Brent's "
                                    "method, its half-power speeds and API 684 amplification factor, and with "
                                    "--operating the separation margin beside API 684's requirement.")
-    ub.add_argument("shaft_file", metavar="SHAFT.toml", help="shaft file with [[unbalance]] tables")
+    _common(ub, "shaft file with [[unbalance]] tables", "the Bode plot")
     ub.add_argument("--station", type=integer("station", at_least=0),
                     help="station to report (default: the first unbalance's)")
-    ub.add_argument("--rpm-min", type=number("rpm-min", at_least=0.0), help="lowest speed [rpm] (default: the file's)")
-    ub.add_argument("--rpm-max", type=number("rpm-max", above=0.0), help="highest speed [rpm] (default: the file's)")
     ub.add_argument("--points", type=integer("points", at_least=3), default=200, help="speeds (default 200)")
     ub.add_argument("--operating", nargs=2, type=number("operating", above=0.0), metavar=("LO", "HI"),
                     help="operating speed range [rpm] for the separation margins")
-    ub.add_argument("--plot", metavar="FILE", help="write the Bode plot (.png/.svg/.pdf)")
-    ub.add_argument("--json", action="store_true", help="print one JSON object")
     ub.set_defaults(func=_unbalance)
     mp = ss.add_parser("map", help="critical speed map: critical speeds against bearing stiffness",
                        description="The lowest critical speeds (Prohl, forward whirl) with every bearing given the "
                                    "same stiffness, for log-spaced stiffnesses, with the free-free and "
                                    "rigid-bearing asymptotes; --plot draws the log-log map.")
-    mp.add_argument("shaft_file", metavar="SHAFT.toml", help="shaft file (its bearing stations are used)")
+    _common(mp, "shaft file (its bearing stations are used)", "the map", rpm_min=False)
     mp.add_argument("--k-min", type=number("k-min", above=0.0), default=1e6, help="lowest stiffness [N/m] (1e6)")
     mp.add_argument("--k-max", type=number("k-max", above=0.0), default=1e10, help="highest stiffness [N/m] (1e10)")
     mp.add_argument("--points", type=integer("points", at_least=2), default=25, help="stiffnesses (default 25)")
     mp.add_argument("--modes", type=integer("modes", at_least=1), default=4, help="branches (default 4)")
-    mp.add_argument("--rpm-max", type=number("rpm-max", above=0.0), help="highest speed [rpm] (default: the file's)")
-    mp.add_argument("--plot", metavar="FILE", help="write the map (.png/.svg/.pdf)")
-    mp.add_argument("--json", action="store_true", help="print one JSON object")
     mp.set_defaults(func=_map, rpm_min=None)

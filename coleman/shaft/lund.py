@@ -308,7 +308,7 @@ class Campbell:
         return plot_campbell(self, axes)
 
 
-def campbell(shaft: Shaft, spins, omega_max: float) -> Campbell:
+def campbell(shaft: Shaft, spins, omega_max: float, *, progress: bool = False) -> Campbell:
     """:func:`damped_modes` at each spin speed (a Campbell diagram).
 
     Parameters
@@ -318,6 +318,8 @@ def campbell(shaft: Shaft, spins, omega_max: float) -> Campbell:
         Spin speeds [rad/s], >= 0.
     omega_max : float
         Highest damped frequency sought [rad/s].
+    progress : bool
+        Show a tqdm progress bar over the speeds (on stderr).
 
     Returns
     -------
@@ -326,4 +328,9 @@ def campbell(shaft: Shaft, spins, omega_max: float) -> Campbell:
     spins = np.atleast_1d(np.asarray(spins, dtype=float))
     if spins.size == 0 or spins.size > 400:
         raise ParameterError("spins", spins.size, "must hold 1 .. 400 speeds")
-    return Campbell(tuple(damped_modes(shaft, omega_max, float(w)) for w in np.sort(spins)), float(omega_max))
+    grid = np.sort(spins)
+    if progress:
+        from tqdm import tqdm
+
+        grid = tqdm(grid, desc="Lund", unit="speed", leave=False)
+    return Campbell(tuple(damped_modes(shaft, omega_max, float(w)) for w in grid), float(omega_max))
