@@ -43,7 +43,6 @@ needs equal blades.  Errors name the field, modes counted from 0:
 
 from __future__ import annotations
 
-import difflib
 import warnings
 
 from ..errors import ConfigError, ParameterError, SuspiciousInput
@@ -76,13 +75,9 @@ def _mode(t, i: int, source: str) -> AirframeMode:
     where = f"[[airframe_mode]] #{i + 1}"
     if not isinstance(t, dict):
         raise ConfigError(f"{source}: {where}: must be a table")
-    unknown = [k for k in t if k not in AIRFRAME_MODE_KEYS]
-    if unknown:
-        parts = []
-        for k in unknown:
-            close = difflib.get_close_matches(k, AIRFRAME_MODE_KEYS, n=1, cutoff=0.6)
-            parts.append(f"unknown key {k!r}" + (f" (did you mean {close[0]!r}?)" if close else ""))
-        raise ConfigError(f"{source}: {where}: " + "; ".join(parts) + f"; allowed: {', '.join(AIRFRAME_MODE_KEYS)}")
+    from .rotor_file import check_keys
+
+    check_keys(t, AIRFRAME_MODE_KEYS, f"{source}: {where}")
     missing = [k for k in ("frequency", "modal_mass") if k not in t]
     if missing:
         raise ConfigError(f"{source}: {where}: missing required key{'s' if len(missing) > 1 else ''}: "

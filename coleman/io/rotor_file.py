@@ -126,7 +126,7 @@ from .rotor_example import dumps_example
 from .units import parse_quantity
 
 __all__ = ["RotorConfig", "load_rotor", "loads_rotor", "dumps_example", "ROTOR_KEYS", "KEY_DIMENSIONS",
-           "BLADE_KEYS", "parse_range", "warn_implausible"]
+           "BLADE_KEYS", "parse_range", "warn_implausible", "check_keys"]
 
 #: Dimension (see :data:`coleman.io.units.DIMENSIONS`) of every dimensional rotor key.
 KEY_DIMENSIONS: dict[str, str] = {
@@ -257,6 +257,27 @@ def _apply_overrides(base, r_top: float | None, overrides):
     except ParameterError as err:  # too few blades for an inter-blade damper given in [[blade]] only
         key = err.name.removesuffix("s")
         raise ParameterError(key, err.value, err.reason) from err
+
+
+def check_keys(table: dict, allowed, context: str) -> None:
+    """Refuse keys of ``table`` not in ``allowed``: one :class:`ConfigError` naming each, with a "did you mean".
+
+    Parameters
+    ----------
+    table : dict
+        A TOML table.
+    allowed : sequence of str
+        Its keys.
+    context : str
+        Where the table is, e.g. ``"rotor.toml: [[blade]] #2"``.
+    """
+    unknown = [k for k in table if k not in allowed]
+    if unknown:
+        parts = []
+        for k in unknown:
+            close = difflib.get_close_matches(k, allowed, n=1, cutoff=0.6)
+            parts.append(f"unknown key {k!r}" + (f" (did you mean {close[0]!r}?)" if close else ""))
+        raise ConfigError(f"{context}: " + "; ".join(parts) + f"; allowed: {', '.join(allowed)}")
 
 
 def _suggest(key: str) -> str:
@@ -397,13 +418,7 @@ def _parse_blade_overrides(tables, n: int, source: str, hinge_offset: float) -> 
     out, seen = [], {}
     for i, t in enumerate(tables):
         where = f"[[blade]] #{i + 1}"
-        unknown = [k for k in t if k not in BLADE_KEYS]
-        if unknown:
-            parts = []
-            for k in unknown:
-                close = difflib.get_close_matches(k, BLADE_KEYS, n=1, cutoff=0.6)
-                parts.append(f"unknown key {k!r}" + (f" (did you mean {close[0]!r}?)" if close else ""))
-            raise ConfigError(f"{source}: {where}: " + "; ".join(parts) + f"; allowed: {', '.join(BLADE_KEYS)}")
+        check_keys(t, BLADE_KEYS, f"{source}: {where}")
         if "index" not in t:
             raise ConfigError(f"{source}: {where}: missing required key: index (0 .. {n - 1})")
         k = t["index"]

@@ -37,7 +37,6 @@ negative value or a station that does not exist raises
 
 from __future__ import annotations
 
-import difflib
 import os
 import tomllib
 from pathlib import Path
@@ -46,7 +45,7 @@ from ..errors import ConfigError, ParameterError
 from ..shaft.model import Bearing, Disc, Section, Shaft
 from ..shaft.unbalance import Unbalance
 from .files import read_text_file
-from .rotor_file import parse_range
+from .rotor_file import check_keys, parse_range
 from .units import parse_quantity
 
 __all__ = ["ShaftConfig", "load_shaft", "loads_shaft", "SHAFT_KEYS"]
@@ -83,21 +82,12 @@ class ShaftConfig:
         self.unbalances = unbalances
 
 
-def _check_keys(table: dict, kind: str, where: str, source: str) -> None:
-    allowed = SHAFT_KEYS[kind]
-    for k in table:
-        if k not in allowed:
-            close = difflib.get_close_matches(k, allowed, n=1, cutoff=0.6)
-            hint = f" (did you mean {close[0]!r}?)" if close else ""
-            raise ConfigError(f"{source}: {where}: unknown key {k!r}{hint}; allowed: {', '.join(allowed)}")
-
-
 def _tables(doc: dict, kind: str, source: str) -> list[dict]:
     t = doc.get(kind, [])
     if not isinstance(t, list) or not all(isinstance(x, dict) for x in t):
         raise ParameterError(kind, t, f"must be [[{kind}]] tables")
     for i, x in enumerate(t):
-        _check_keys(x, kind, f"[[{kind}]] #{i + 1}", source)
+        check_keys(x, tuple(SHAFT_KEYS[kind]), f"{source}: [[{kind}]] #{i + 1}")
     return t
 
 
@@ -118,7 +108,7 @@ def _q(name: str, table: dict, key: str, kind: str, default=None):
 def _from_document(doc: dict, source: str) -> ShaftConfig:
     if not doc:
         raise ConfigError(f"{source}: no shaft (the file is empty)")
-    _check_keys(doc, "", "top level", source)
+    check_keys(doc, tuple(SHAFT_KEYS[""]), f"{source}: top level")
     sections_t = _tables(doc, "section", source)
     if not sections_t:
         raise ConfigError(f"{source}: missing [[section]] tables (a shaft needs at least one section)")
