@@ -38,20 +38,20 @@ matrix (``"auto"``) or Hill's method.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
 from .._generated import blades as gen
 from ..errors import ParameterError, check_real
 from ..rotor.airframe import AirframeMode, AirframeRotor, _check_modes
-from .model import Blade, _assemble_fixed, _check_blades, _check_interblade, _lag_coupling
+from .model import Blade, _assemble_fixed, _check_blades, _check_interblade, _IndividualBlades
 
 __all__ = ["ModalBladedRotor"]
 
 
 @dataclass(frozen=True)
-class ModalBladedRotor:
+class ModalBladedRotor(_IndividualBlades):
     """Individual blades on an airframe described by its modes at the hub (any consistent units, SI in the docs).
 
     Parameters
@@ -112,32 +112,7 @@ class ModalBladedRotor:
                              rotor.lag_spring, rotor.lag_damper, 2 * math.pi * k / n) for k in range(n))
         return cls(blades, rotor.modes, rotor.shaft_damping)
 
-    def with_blade(self, index: int, **changes) -> "ModalBladedRotor":
-        """A copy with blade ``index`` changed, e.g. ``with_blade(0, lag_damper=0)``.
-
-        Parameters
-        ----------
-        index : int
-            Blade index ``0 .. n-1``.
-        **changes
-            :class:`~coleman.floquet.model.Blade` fields.
-
-        Returns
-        -------
-        ModalBladedRotor
-        """
-        if isinstance(index, bool) or not isinstance(index, (int, np.integer)) or not 0 <= index < len(self.blades):
-            raise ParameterError("index", index, f"must be a blade index 0 .. {len(self.blades) - 1}")
-        blades = list(self.blades)
-        blades[index] = replace(blades[index], **changes)
-        return replace(self, blades=tuple(blades))
-
     # ------------------------------------------------------------- properties
-    @property
-    def n(self) -> int:
-        """Number of blades."""
-        return len(self.blades)
-
     @property
     def dof(self) -> int:
         """Degrees of freedom ``N + n`` (modes, then lag angles)."""
@@ -187,11 +162,6 @@ class ModalBladedRotor:
         out[:N, :N] = np.diag([m.modal_mass for m in self.modes]) + self.blade_mass_total * (Phi.T @ Phi)
         out[N:, N:] = np.diag([b.inertia for b in self.blades])
         return out
-
-    def lag_coupling(self) -> np.ndarray:
-        """The inter-blade dampers' ``n x n`` block on the lag rates (:meth:`BladedRotor.lag_coupling
-        <coleman.floquet.model.BladedRotor.lag_coupling>`, eq. D1)."""
-        return _lag_coupling(self)
 
     def fixed_matrices(self, t, omega: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``M(t), C(t), K(t)`` of ``M q'' + C q' + K q = 0`` on ``q = [q_1 .. q_N, beta_0 ..]``, fixed frame.

@@ -93,8 +93,44 @@ class _InterbladeTuples:
 _TUPLES = {"interblade_dampers": 1, "interblade2_dampers": 2}
 
 
+class _IndividualBlades:
+    """What every individual-blade rotor does with its ``blades`` and inter-blade dampers
+    (:class:`BladedRotor` on a pylon, :class:`~coleman.floquet.airframe_model.ModalBladedRotor` on airframe modes)."""
+
+    def with_blade(self, index: int, **changes):
+        """A copy with blade ``index`` changed, e.g. ``with_blade(0, lag_damper=0)``.
+
+        Parameters
+        ----------
+        index : int
+            Blade index ``0 .. n-1``.
+        **changes
+            :class:`Blade` fields.
+        """
+        if isinstance(index, bool) or not isinstance(index, (int, np.integer)) or not 0 <= index < len(self.blades):
+            raise ParameterError("index", index, f"must be a blade index 0 .. {len(self.blades) - 1}")
+        blades = list(self.blades)
+        blades[index] = replace(blades[index], **changes)
+        return replace(self, blades=tuple(blades))
+
+    @property
+    def n(self) -> int:
+        """Number of blades."""
+        return len(self.blades)
+
+    def lag_coupling(self) -> np.ndarray:
+        """The inter-blade dampers' ``n x n`` block of the damping matrix on the lag rates (eq. D1).
+
+        Each damper ``C`` between blades ``k`` and ``j`` adds the generated
+        ``interblade_pair(C)``, ``C [[1, -1], [-1, 1]]``, on ``(k, j)``; the
+        hub-to-blade dampers ``B_beta`` are not included.  The same in the
+        fixed and the rotating frame (lag angles are relative to the blades).
+        """
+        return _lag_coupling(self)
+
+
 @dataclass(frozen=True)
-class BladedRotor(_InterbladeTuples, PylonRest, PylonX, _BladeTuple):
+class BladedRotor(_IndividualBlades, _InterbladeTuples, PylonRest, PylonX, _BladeTuple):
     """A rotor of individual blades on a pylon (eqs. 15-21 without polar symmetry).
 
     Parameters
@@ -188,20 +224,7 @@ class BladedRotor(_InterbladeTuples, PylonRest, PylonX, _BladeTuple):
         return cls(blade_list, 1 - 2 * vals["A3"], 1.0, vals["mu"] - 2 * vals["A3"], vals["s"], vals["lambda_x"],
                    vals["lambda_y"] * vals["mu"], vals["lambda_a"])
 
-    def with_blade(self, index: int, **changes) -> "BladedRotor":
-        """A copy with blade ``index`` changed, e.g. ``with_blade(0, lag_damper=0)``."""
-        if isinstance(index, bool) or not isinstance(index, (int, np.integer)) or not 0 <= index < len(self.blades):
-            raise ParameterError("index", index, f"must be a blade index 0 .. {len(self.blades) - 1}")
-        blades = list(self.blades)
-        blades[index] = replace(blades[index], **changes)
-        return replace(self, blades=tuple(blades))
-
     # ------------------------------------------------------------- properties
-    @property
-    def n(self) -> int:
-        """Number of blades."""
-        return len(self.blades)
-
     @property
     def dof(self) -> int:
         """Degrees of freedom ``2 + n``."""
@@ -222,16 +245,6 @@ class BladedRotor(_InterbladeTuples, PylonRest, PylonX, _BladeTuple):
     def _pylon(self, omega):
         return gen.fixed_pylon(omega, self.pylon_mass_x, self.pylon_mass_y, self.stiffness_x, self.stiffness_y,
                                self.damping_x, self.damping_y, self.shaft_damping)
-
-    def lag_coupling(self) -> np.ndarray:
-        """The inter-blade dampers' ``n x n`` block of the damping matrix on the lag rates (eq. D1).
-
-        Each damper ``C`` between blades ``k`` and ``j`` adds the generated
-        ``interblade_pair(C)``, ``C [[1, -1], [-1, 1]]``, on ``(k, j)``; the
-        hub-to-blade dampers ``B_beta`` are not included.  The same in the
-        fixed and the rotating frame (lag angles are relative to the blades).
-        """
-        return _lag_coupling(self)
 
     def _blade_arrays(self) -> tuple[np.ndarray, ...]:
         """Per-blade parameters as arrays ``(m_b, a, b, I, K_beta, B_beta)`` and azimuths."""
