@@ -1,10 +1,10 @@
 """The API reference (docs/api/*.rst) lists every public name: each module's ``__all__``, in that module's section.
 
 A section starts at ``.. automodule:: M``; it lists a name through the directive's ``:members:``,
-an ``.. autodata:: M.NAME``, an ``.. autosummary::`` entry (a name re-exported from where it is
-defined) or an ``Aliases`` bullet (``* ``NAME``: :obj:`target```).  A public name added to an
-``__all__`` without a reference entry, or a public module without a section, fails here; Sphinx
-itself (``-W``) fails on an entry that does not import.
+an ``.. autodata:: M.NAME`` or ``.. autoclass:: M.NAME``, an ``.. autosummary::`` entry (a name
+re-exported from where it is defined) or an ``Aliases`` bullet (``* ``NAME``: :obj:`target```).
+A public name added to an ``__all__`` without a reference entry, or a public module without a
+section, fails here; Sphinx itself (``-W``) fails on an entry that does not import.
 """
 
 import importlib
@@ -41,7 +41,7 @@ def _listed():
                 listed.setdefault(current, set())
             elif m := re.match(r"\s+:members: (.+)", line):
                 listed[current] |= {n.strip() for n in m.group(1).split(",")}
-            elif m := re.match(r"\.\. autodata:: (\S+)", line):
+            elif m := re.match(r"\.\. auto(?:data|class):: (\S+)", line):
                 module, _, name = m.group(1).rpartition(".")
                 assert module == current, f"{page.name}: {line!r} outside the section of {module}"
                 listed[current].add(name)

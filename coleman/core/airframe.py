@@ -47,7 +47,7 @@ import numpy as np
 
 from ..rotor.airframe import ModalRotor
 from .critical import real_roots_in
-from .polynomial import batched_roots, deflate, polyder, polyval, structural_zeros
+from .polynomial import _DeflatedRoots, polyder, polyval
 
 __all__ = ["ModalPolynomial", "polymul"]
 
@@ -146,7 +146,7 @@ def _wsc(k, x: tuple) -> tuple:
     return (k * x[0], k * x[1], k * x[2])
 
 
-class ModalPolynomial:
+class ModalPolynomial(_DeflatedRoots):
     """The characteristic polynomial (fixed frame, whirl ``w_f``) of one :class:`~coleman.rotor.airframe.ModalRotor`.
 
     Parameters
@@ -261,21 +261,9 @@ class ModalPolynomial:
         """``d/d omega`` of :meth:`coefficients`, same layout."""
         return self._coefficients(omega, True)
 
-    @cached_property
-    def deflation(self) -> int:
-        """Number of roots at exactly ``0`` removed (none for modes of nonzero frequency)."""
-        return int(structural_zeros(self.coefficients(np.array([1.0, 2.0]))))
-
-    def reduced_coefficients(self, omega) -> np.ndarray:
-        """Coefficients with structural zero roots deflated and unit leading term."""
-        return deflate(self.coefficients(omega), self.deflation)
-
-    def own_roots(self, omega) -> np.ndarray:
-        """All ``2 N + 4`` whirl speeds ``w_f`` at each speed, ``(len(omega), 2 N + 4)``."""
-        omega = np.atleast_1d(np.asarray(omega, dtype=float))
-        return batched_roots(self.reduced_coefficients(omega))
-
-    roots = own_roots
+    def roots(self, omega) -> np.ndarray:
+        """All ``2 N + 4`` whirl speeds ``w_f`` at each speed, ``(len(omega), 2 N + 4)`` (no mirror roots)."""
+        return self.own_roots(omega)
 
     @property
     def degree(self) -> int:

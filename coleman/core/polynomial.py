@@ -210,8 +210,28 @@ def deflate(c: np.ndarray, k: int) -> np.ndarray:
     return c / c[..., :1]
 
 
+class _DeflatedRoots:
+    """Roots of a characteristic polynomial with its structural zero roots deflated, from its
+    ``coefficients(omega)`` (:class:`CharacteristicPolynomial`, :class:`~coleman.core.airframe.ModalPolynomial`)."""
+
+    @cached_property
+    def deflation(self) -> int:
+        """Number of roots at exactly ``0`` removed (neutral rigid-body modes)."""
+        return int(structural_zeros(self.coefficients(np.array([1.0, 2.0]))))
+
+    def reduced_coefficients(self, omega) -> np.ndarray:
+        """Coefficients with structural zero roots deflated and unit leading term."""
+        return deflate(self.coefficients(omega), self.deflation)
+
+    def own_roots(self, omega) -> np.ndarray:
+        """Roots of :meth:`reduced_coefficients` at each speed, ``(len(omega), degree)``: the polynomial that
+        ``evaluate`` uses (eq. 32 alone on an isotropic pylon)."""
+        omega = np.atleast_1d(np.asarray(omega, dtype=float))
+        return batched_roots(self.reduced_coefficients(omega))
+
+
 @dataclass(frozen=True)
-class CharacteristicPolynomial:
+class CharacteristicPolynomial(_DeflatedRoots):
     """The characteristic polynomial of one :class:`~coleman.rotor.nondimensional.Rotor`.
 
     Attributes
@@ -294,19 +314,6 @@ class CharacteristicPolynomial:
             out["s"] = -pad_degree(d0, deg) / s**2 if s > 1.0 else pad_degree(d1, deg)
         return out
 
-    @cached_property
-    def deflation(self) -> int:
-        """Number of roots at exactly ``0`` removed (neutral rigid-body modes)."""
-        return int(structural_zeros(self.coefficients(np.array([1.0, 2.0]))))
-
-    def reduced_coefficients(self, omega) -> np.ndarray:
-        """Coefficients with structural zero roots deflated and unit leading term."""
-        return deflate(self.coefficients(omega), self.deflation)
-
-    def own_roots(self, omega) -> np.ndarray:
-        """Roots of the polynomial that :meth:`evaluate` uses (eq. 32 alone on an isotropic pylon)."""
-        omega = np.atleast_1d(np.asarray(omega, dtype=float))
-        return batched_roots(self.reduced_coefficients(omega))
 
     def roots(self, omega) -> np.ndarray:
         """Whirl speeds at each ``omega`` in this polynomial's own frame, ``(N, d)``.
