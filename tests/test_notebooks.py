@@ -45,6 +45,8 @@ EXPECTED = {
                                            "| 200.0 | -0.344875917 | -0.344875917 |",
                                            "unstable ranges [rpm]: [(122.1, 161.1), (334.2, 'beyond')]",
                                            "smallest threshold 1.792 deg at 180 rpm"],
+    "06_shafts.ipynb": ["| 1 | 5866.74 | +30.4% |", "the shaft's band: 5866.7, 6829.4, 9139.9, 11791.0 rpm",
+                        "| 8685.7 | 319.47 | 209.38 | 209.50 |"],
 }
 
 MISSING = [m for m in ("nbformat", "nbclient", "ipykernel") if importlib.util.find_spec(m) is None]
