@@ -148,7 +148,7 @@ def _comm(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return a @ b - b @ a
 
 
-def step_maps(rotor: BladedRotor, omega: float, steps: int) -> np.ndarray:
+def step_maps(rotor: BladedRotor, omega: float, steps: int, *, state=None) -> np.ndarray:
     """The one-step propagators ``exp(Omega_j)`` over one period, stacked.
 
     Parameters
@@ -158,11 +158,18 @@ def step_maps(rotor: BladedRotor, omega: float, steps: int) -> np.ndarray:
         Rotor speed > 0.
     steps : int
         Steps per period.
+    state : callable, optional
+        ``state(t)``: the state matrices at the times ``t`` (any shape), stacked on the last two
+        axes; default :func:`state_matrix` of ``rotor``.  The imbalance response passes the state
+        matrix of the forced equations augmented by the forcing's oscillator
+        (:mod:`coleman.floquet.response`).
     """
     T = 2 * math.pi / omega
     h = T / steps
     t0 = np.arange(steps) * h
-    A1, A2, A3 = state_matrix(rotor, t0[None, :] + np.array(_GAUSS)[:, None] * h, omega)
+    if state is None:
+        state = lambda t: state_matrix(rotor, t, omega)  # noqa: E731
+    A1, A2, A3 = state(t0[None, :] + np.array(_GAUSS)[:, None] * h)
     # balance once (a diagonal similarity by powers of 2, exact): displacements,
     # velocities and mixed units otherwise inflate the norms the exponential sees
     from scipy.linalg import matrix_balance
