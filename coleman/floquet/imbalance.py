@@ -63,9 +63,12 @@ def rotor_imbalance(rotor: BladedRotor) -> complex:
     Returns
     -------
     complex
-        Zero (to rounding) for equal, equally spaced blades.
+        Exactly zero where the sum is below ``1e-13`` of ``sum_k m_k (a_k + b_k)`` (equal, equally
+        spaced blades, whose sum is zero but for rounding).
     """
-    return complex(sum(b.mass * (b.hinge_offset + b.cg_offset) * cmath.exp(1j * b.azimuth) for b in rotor.blades))
+    moments = [b.mass * (b.hinge_offset + b.cg_offset) for b in rotor.blades]
+    S = complex(sum(u * cmath.exp(1j * b.azimuth) for u, b in zip(moments, rotor.blades)))
+    return 0j if abs(S) <= 1e-13 * sum(moments) else S
 
 
 def imbalance_force(rotor: BladedRotor, omega: float, hub: HubImbalance | None = None) -> complex:
