@@ -41,6 +41,7 @@ _LAZY = (
     "floquet_sweep",
     "floquet_exponents",
     "simulate",
+    "imbalance_response",
     "keep_out",
     "min_damping",
     "check_ground_resonance",
@@ -110,6 +111,8 @@ def __getattr__(name: str):
             from .floquet.exponents import floquet_exponents as value
         case "simulate":
             from .floquet.simulate import simulate as value
+        case "imbalance_response":
+            from .floquet.response_sweep import imbalance_response as value
         case "keep_out":
             from .design.queries import keep_out as value
         case "min_damping":

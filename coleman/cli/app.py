@@ -71,6 +71,8 @@ def _registrar(module: str):
             from .report import add_report_parser as add
         case "shaft":
             from .shaft import add_shaft_parser as add
+        case "response":
+            from .response import add_response_parser as add
         case "limit_cycle":
             from .limit_cycle import add_limit_cycle_parser as add
     return add

@@ -46,10 +46,12 @@ from ..errors import ColemanError, ParameterError, check_real
 from .imbalance import HubImbalance, imbalance_force
 from .model import BladedRotor
 
-__all__ = ["SteadyResponse", "steady_response", "RESPONSE_METHODS", "HILL_RTOL", "MAX_HARMONICS",
-           "equal_blades"]
+__all__ = ["SteadyResponse", "steady_response", "multiblade_matrices", "equal_blades", "choose_method",
+           "RESPONSE_METHODS",
+           "HILL_RTOL", "MAX_HARMONICS"]
 
 RESPONSE_METHODS = ("auto", "rotating", "multiblade", "hill", "monodromy")
+"""The methods of :func:`steady_response` (module docstring)."""
 HILL_RTOL = 1e-12
 """Agreement of two harmonic-balance truncations (relative to the largest coefficient) that ends the doubling."""
 MAX_HARMONICS = 64
@@ -280,6 +282,32 @@ def equal_blades(rotor: BladedRotor) -> bool:
     return same and spaced and dampers
 
 
+def choose_method(rotor: BladedRotor, method: str = "auto") -> str:
+    """The method ``"auto"`` stands for, or ``method`` itself if it applies to ``rotor`` (module docstring).
+
+    Parameters
+    ----------
+    rotor : BladedRotor
+    method : str
+        One of :data:`RESPONSE_METHODS`.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``method`` when it is unknown or does not apply.
+    """
+    if method not in RESPONSE_METHODS:
+        raise ParameterError("method", method, f"must be one of {', '.join(RESPONSE_METHODS)}")
+    equal = rotor.n >= 3 and equal_blades(rotor)
+    if method == "auto":
+        return "rotating" if rotor.isotropic else "multiblade" if equal else "hill"
+    if method == "rotating" and not rotor.isotropic:
+        raise ParameterError("method", method, "needs an isotropic pylon (equal mass, stiffness and damping in x, y)")
+    if method == "multiblade" and not equal:
+        raise ParameterError("method", method, "needs three or more equal, equally spaced blades")
+    return method
+
+
 def _force_vector(rotor: BladedRotor, F: complex) -> np.ndarray:
     f = np.zeros(rotor.dof, dtype=complex)
     f[0], f[1] = F, -1j * F
@@ -474,15 +502,7 @@ def steady_response(rotor: BladedRotor, omega: float, hub: HubImbalance | None =
     omega = check_real("omega", omega, positive=True)
     if hub is not None and not isinstance(hub, HubImbalance):
         raise ParameterError("hub", hub, "must be a HubImbalance or None")
-    if method not in RESPONSE_METHODS:
-        raise ParameterError("method", method, f"must be one of {', '.join(RESPONSE_METHODS)}")
-    equal = rotor.n >= 3 and equal_blades(rotor)
-    if method == "auto":
-        method = "rotating" if rotor.isotropic else "multiblade" if equal else "hill"
-    if method == "rotating" and not rotor.isotropic:
-        raise ParameterError("method", method, "needs an isotropic pylon (equal mass, stiffness and damping in x, y)")
-    if method == "multiblade" and not equal:
-        raise ParameterError("method", method, "needs three or more equal, equally spaced blades")
+    method = choose_method(rotor, method)
     F = imbalance_force(rotor, omega, hub)
     if F == 0:
         raise ParameterError("hub", hub, "no imbalance: give a hub imbalance or make the blades unequal")

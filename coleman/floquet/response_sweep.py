@@ -2,7 +2,10 @@
 
 docs/theory.md, "Imbalance response", eqs. R10-R12.  :func:`imbalance_response` computes the
 steady response (:func:`~coleman.floquet.response.steady_response`) on a grid of speeds with the
-shaft-critical speeds inserted, and then
+shaft-critical speeds inserted, and around each of them the speeds ``omega_c (1 +- d)``,
+``d = 0.01, 0.02, 0.04, 0.08`` (so that a resonance peak near a shaft-critical speed is bracketed
+however coarse the grid; elsewhere a peak closer to another than the grid spacing can be missed, as
+an unstable range can: refine the grid), and then
 
 * **stability first**: for equal blades the unstable ranges are those of :func:`coleman.core.analysis.stability`
   (eq. 31, ends by root-finding), otherwise of :func:`~coleman.floquet.sweep.floquet_sweep`.  Inside an
@@ -31,7 +34,7 @@ import numpy as np
 from ..errors import ColemanError, FloquetRequired, ParameterError
 from .imbalance import HubImbalance
 from .model import BladedRotor
-from .response import RESPONSE_METHODS, SteadyResponse, equal_blades, steady_response
+from .response import SteadyResponse, choose_method, equal_blades, steady_response
 
 __all__ = ["ResponsePeak", "CriticalResponse", "ImbalanceResponse", "imbalance_response", "nominal_rotor",
            "MAX_RESPONSE_SPEEDS"]
@@ -40,6 +43,8 @@ MAX_RESPONSE_SPEEDS = 5000
 """Most grid speeds of one :func:`imbalance_response`."""
 _DIFF_STEP = 1e-6       # relative step of the central difference whose zero is the peak
 _XTOL = 1e-12           # relative tolerance of the Brent searches on speed
+_NEAR = (-0.08, -0.04, -0.02, -0.01, 0.01, 0.02, 0.04, 0.08)
+"""Relative offsets of the speeds added around each shaft-critical speed (module docstring)."""
 
 
 @dataclass(frozen=True)
@@ -215,8 +220,7 @@ class ImbalanceResponse:
                                                                     "unit": f"kg*{length_unit}"},
                                                       "angle": {"value": math.degrees(self.hub.angle), "unit": "deg"}},
                 "blades": {"magnitude": {"value": abs(S), "unit": f"kg*{length_unit}"},
-                           "angle": {"value": math.degrees(math.atan2(S.imag, S.real)) if abs(S) else 0.0,
-                                     "unit": "deg"},
+                           "angle": {"value": _degrees(S), "unit": "deg"},
                            "note": "sum_k m_k (a_k + b_k) e^{i phi_k} of the undeflected blades (eq. R3)"},
             },
             "method": self.method,
@@ -256,7 +260,8 @@ class ImbalanceResponse:
         return json.dumps(self.to_dict(length_unit, curves), allow_nan=False, **kwargs)
 
     def plot(self, axes=None, *, speed_scale: float = 1.0, amplitude_scale: float = 1.0,
-             speed_label: str = r"rotor speed $\Omega$", amplitude_label: str = "hub amplitude (1/rev semi-major axis)"):
+             speed_label: str = r"rotor speed $\Omega$",
+             amplitude_label: str = "hub amplitude (1/rev semi-major axis)"):
         """Bode plot: hub amplitude and phase against speed, shaft-critical speeds marked, unstable ranges shaded.
 
         Parameters
@@ -279,6 +284,11 @@ class ImbalanceResponse:
 
 
 # ------------------------------------------------------------------ helpers
+def _degrees(z: complex) -> float:
+    """The angle of ``z`` in degrees, rounded to 1e-9 deg (an imbalance at 0 deg is not written 1e-12 deg)."""
+    return round(math.degrees(math.atan2(z.imag, z.real)), 9) + 0.0 if z else 0.0
+
+
 def nominal_rotor(rotor):
     """The :class:`~coleman.rotor.physical.PhysicalRotor` of an equal-blade :class:`BladedRotor` (or ``None``).
 
@@ -354,8 +364,7 @@ def imbalance_response(rotor: BladedRotor, speeds, hub: HubImbalance | None = No
     """
     if not isinstance(rotor, BladedRotor):
         raise ParameterError("rotor", rotor, "must be a BladedRotor (a rotor on a pylon)")
-    if method not in RESPONSE_METHODS:
-        raise ParameterError("method", method, f"must be one of {', '.join(RESPONSE_METHODS)}")
+    method = choose_method(rotor, method)     # before any work: a method that does not apply is refused at once
     try:
         s = np.asarray(speeds, dtype=float).ravel()
     except (TypeError, ValueError):
@@ -387,7 +396,8 @@ def imbalance_response(rotor: BladedRotor, speeds, hub: HubImbalance | None = No
         source = "Floquet sweep of the individual-blade equations (ends by root-finding)" + (
             "; shaft-critical speeds from stability() of the nominal equal-blade rotor" if critical else "")
     critical = [w for w in critical if lo <= w <= hi]
-    grid = np.union1d(s, critical)
+    near = [w * (1 + d) for w in critical for d in _NEAR]
+    grid = np.union1d(s, critical + [w for w in near if lo < w < hi])
 
     def stable(w: float) -> bool:
         return not any(a <= w <= b for a, b in unstable)
@@ -401,11 +411,10 @@ def imbalance_response(rotor: BladedRotor, speeds, hub: HubImbalance | None = No
 
         it = tqdm(grid, desc="response", unit="speed", leave=False)
     responses = [solve(w) if stable(w) else None for w in it]
-    used = next((r.method for r in responses if r is not None), method)
     amp = np.array([np.nan if r is None else r.amplitude for r in responses])
     peaks = _peaks(grid, amp, lambda w: solve(w).amplitude, solve)
     rows = _pair(critical, peaks, stable, solve)
-    return ImbalanceResponse(rotor, hub, grid, responses, unstable, ranges, rows, peaks, used, source)
+    return ImbalanceResponse(rotor, hub, grid, responses, unstable, ranges, rows, peaks, method, source)
 
 
 def _peaks(grid: np.ndarray, amp: np.ndarray, f, solve) -> list[ResponsePeak]:

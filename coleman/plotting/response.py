@@ -58,6 +58,9 @@ def plot_imbalance_response(result, axes=None, *, speed_scale: float = 1.0, ampl
         for ax in axes:
             ax.axvspan(a * speed_scale, b * speed_scale, color="tab:red", alpha=0.15, lw=0,
                        label="self-excited: no steady response" if (k == 0 and ax is ax_a) else None)
+    top = np.nanmax(result.amplitude * amplitude_scale, initial=0.0)
+    if top > 0:   # the amplitude grows as omega^2 from zero speed: keep three decades below the peak
+        ax_a.set_ylim(bottom=max(np.nanmin(result.amplitude * amplitude_scale), 1e-3 * top))
     ax_a.set_ylabel(amplitude_label)
     ax_p.set_ylabel("phase lag [deg]")
     ax_p.set_ylim(0, 360)
