@@ -151,7 +151,7 @@ def test_multiblade_solve_against_the_reference_time_simulation():
     s = steady_response(rot, w, hub)
     t, q = simulate_steady(_reference(rot, hub), w, 16)
     err = np.abs(q - s.q(t)).max() / np.abs(s.q(t)).max()
-    assert s.method == "multiblade" and err < 1e-6, err
+    assert s.method == "multiblade" and err < 1e-7, err     # measured 1.9e-8: the transient left after 16 rev
 
 
 def test_periodic_steady_state_against_the_reference_time_simulation():
@@ -161,7 +161,7 @@ def test_periodic_steady_state_against_the_reference_time_simulation():
     s = steady_response(rot, w, hub)
     t, q = simulate_steady(_reference(rot, hub), w, 16)
     err = np.abs(q - s.q(t)).max() / np.abs(s.q(t)).max()
-    assert s.method == "hill" and err < 1e-6, err
+    assert s.method == "hill" and err < 1e-7, err           # measured 4.4e-10
 
 
 def test_heavier_blade_against_the_finite_lag_angle_equations():
@@ -175,7 +175,7 @@ def test_heavier_blade_against_the_finite_lag_angle_equations():
     last = sim.t >= 15 * T - 1e-9
     want = s.q(sim.t[last])
     err = np.abs(sim.q[last] - want).max() / np.abs(want).max()
-    assert err < 1e-6, err
+    assert err < 2e-7, err      # measured 3.0e-8, and 2.9e-7, 2.9e-6 with 10 and 100 times the mass: second order
 
 
 # -------------------------------------------------------- closed forms
