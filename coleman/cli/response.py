@@ -66,8 +66,6 @@ def _um(value) -> str:
 
 
 def _response(args) -> int:
-    import numpy as np
-
     from ..floquet.imbalance import HubImbalance, add_blade_mass, rotor_imbalance
     from ..floquet.response_sweep import imbalance_response
     from ..io.text import range_text, speed_point_text
@@ -138,14 +136,22 @@ def _response(args) -> int:
         if c.unstable:
             print(f"  {speed_point_text(cd['speed'])}: inside a self-excited range, no steady response")
             continue
-        text = f"  {speed_point_text(cd['speed'])}: {_um(c.amplitude)} ({100 * c.relative:.3g} % of the largest)"
+        text = (f"  {speed_point_text(cd['speed'])}: {_um(c.amplitude)} ({100 * c.relative:.3g} % of the largest), "
+                f"phase {c.response.phase('x'):.1f} deg")
         if c.peak is None:
-            text += ", no peak of its own: a weak resonance"
+            text += ", no peak of its own"
         else:
             af = "n/a" if c.peak.amplification_factor is None else f"{c.peak.amplification_factor:.4g}"
             text += (f"; peak {_um(c.peak.amplitude)} at {c.peak.speed / _RPM:.2f} rpm, "
                      f"amplification factor {af}")
         print(text)
+    periodic = [(c.speed, c.response) for c in res.critical if c.response is not None and c.response.order > 2]
+    if periodic:
+        print("Harmonic content of the hub at the shaft-critical speeds (periodic coefficients):")
+        for w, r in periodic:
+            h = r.hub_harmonics
+            cells = ", ".join(f"{m}/rev {_um(float(v))}" for m, v in enumerate(h) if v > 1e-9 * h.max())
+            print(f"  {w / _RPM:.2f} rpm: {cells}")
     paired = {id(c.peak) for c in res.critical if c.peak is not None}
     others = [p for p in res.peaks if id(p) not in paired]
     if others:
@@ -158,10 +164,6 @@ def _response(args) -> int:
         print("  none: stable over the speed range")
     for r in res.unstable_ranges:
         print("  " + range_text(r))
-    a = res.amplitude
-    if np.isfinite(a).any():
-        k = int(np.nanargmax(a))
-        print(f"Largest amplitude on the grid: {_um(float(a[k]))} at {res.speeds[k] / _RPM:.2f} rpm")
     if plot is not None:
         print(f"Plot written to {plot}")
     return 0

@@ -66,6 +66,8 @@ class ResponsePeak:
         ``omega_p / (omega_2 - omega_1)``.
     method : str
         ``"derivative root"`` or ``"bounded maximum"``.
+    response : SteadyResponse or None
+        The whole steady response at the peak (harmonic content, cyclic lag, lag angles).
     """
 
     speed: float
@@ -74,6 +76,7 @@ class ResponsePeak:
     half_power: tuple[float, float] | None
     amplification_factor: float | None
     method: str
+    response: SteadyResponse | None = field(default=None, repr=False)
 
     def to_dict(self, w_r: float, length_unit: str = "m") -> dict:
         """JSON form (speed points of :func:`coleman.core.results.speed_record`).
@@ -91,7 +94,8 @@ class ResponsePeak:
         return {"speed": speed_record(self.speed / w_r, w_r), "amplitude": {"value": self.amplitude,
                                                                              "unit": length_unit},
                 "phase_x": {"value": self.phase_x, "unit": "deg"}, "half_power": hp,
-                "amplification_factor": self.amplification_factor, "method": self.method}
+                "amplification_factor": self.amplification_factor, "method": self.method,
+                "response": None if self.response is None else self.response.to_dict(w_r, length_unit)}
 
 
 @dataclass(frozen=True)
@@ -110,6 +114,8 @@ class CriticalResponse:
         The resonance peak paired with ``omega_c`` (``None``: the response has no peak of its own there).
     relative : float or None
         ``amplitude`` over the largest ``amplitude`` of all the shaft-critical speeds.
+    response : SteadyResponse or None
+        The whole steady response at ``omega_c`` (``None`` when unstable).
     """
 
     speed: float
@@ -117,6 +123,7 @@ class CriticalResponse:
     amplitude: float | None
     peak: ResponsePeak | None
     relative: float | None = None
+    response: SteadyResponse | None = field(default=None, repr=False)
 
     def to_dict(self, w_r: float, length_unit: str = "m") -> dict:
         """JSON form.
@@ -133,6 +140,7 @@ class CriticalResponse:
         return {"speed": speed_record(self.speed / w_r, w_r), "unstable": self.unstable,
                 "amplitude": None if self.amplitude is None else {"value": self.amplitude, "unit": length_unit},
                 "relative_amplitude": self.relative,
+                "response": None if self.response is None else self.response.to_dict(w_r, length_unit),
                 "peak": None if self.peak is None else self.peak.to_dict(w_r, length_unit)}
 
 
@@ -453,7 +461,7 @@ def _peaks(grid: np.ndarray, amp: np.ndarray, f, solve) -> list[ResponsePeak]:
                 w1 = crossing(g, grid[left], wp, xtol=_XTOL * wp)
                 w2 = crossing(g, wp, grid[right], xtol=_XTOL * wp)
                 hp, af = (w1, w2), wp / (w2 - w1)
-            out.append(ResponsePeak(wp, peak.amplitude, peak.phase("x"), hp, af, how))
+            out.append(ResponsePeak(wp, peak.amplitude, peak.phase("x"), hp, af, how, peak))
     return out
 
 
@@ -465,7 +473,8 @@ def _pair(critical: list[float], peaks: list[ResponsePeak], stable, solve) -> li
             i = int(np.argmin([abs(p.speed - w) for w in critical]))
             if i not in got or abs(p.speed - critical[i]) < abs(got[i].speed - critical[i]):
                 got[i] = p
-    amps = [solve(w).amplitude if stable(w) else None for w in critical]
+    resp = [solve(w) if stable(w) else None for w in critical]
+    amps = [None if r is None else r.amplitude for r in resp]
     top = max((a for a in amps if a is not None), default=None)
-    return [CriticalResponse(w, not stable(w), a, got.get(i), None if a is None or not top else a / top)
-            for i, (w, a) in enumerate(zip(critical, amps))]
+    return [CriticalResponse(w, r is None, a, got.get(i), None if a is None or not top else a / top, r)
+            for i, (w, r, a) in enumerate(zip(critical, resp, amps))]
