@@ -137,7 +137,7 @@ def _response(args) -> int:
             print(f"  {speed_point_text(cd['speed'])}: inside a self-excited range, no steady response")
             continue
         text = (f"  {speed_point_text(cd['speed'])}: {_um(c.amplitude)} ({100 * c.relative:.3g} % of the largest), "
-                f"phase {c.response.phase('x'):.1f} deg")
+                f"phase x {c.response.phase('x'):.1f}, y {c.response.phase('y'):.1f} deg")
         if c.peak is None:
             text += ", no peak of its own"
         else:

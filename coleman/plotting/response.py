@@ -40,9 +40,12 @@ def plot_imbalance_response(result, axes=None, *, speed_scale: float = 1.0, ampl
     ax_a, ax_p = axes
     w = result.speeds * speed_scale
     ax_a.semilogy(w, result.amplitude * amplitude_scale, color="k", lw=1.2, label="semi-major axis")
+    amp = result.amplitude * amplitude_scale
     minor = np.array([np.nan if r is None else r.semi_minor for r in result.responses]) * amplitude_scale
-    if np.nanmax(minor, initial=0.0) > 1e-6 * np.nanmax(result.amplitude * amplitude_scale, initial=0.0):
+    low = np.nanmin(amp, initial=np.inf)
+    if np.nanmax(minor, initial=0.0) > 1e-6 * np.nanmax(amp, initial=0.0):
         ax_a.semilogy(w, minor, color="0.55", lw=0.9, ls="-.", label="semi-minor axis")
+        low = min(low, np.nanmin(minor, initial=np.inf))
     ax_p.plot(w, result.phase("x"), color="k", lw=1.2, label="x behind $Q_x$")
     ax_p.plot(w, result.phase("y"), color="tab:blue", lw=0.9, ls="--", label="y behind $Q_y$")
     for k, c in enumerate(result.critical):
@@ -58,9 +61,9 @@ def plot_imbalance_response(result, axes=None, *, speed_scale: float = 1.0, ampl
         for ax in axes:
             ax.axvspan(a * speed_scale, b * speed_scale, color="tab:red", alpha=0.15, lw=0,
                        label="self-excited: no steady response" if (k == 0 and ax is ax_a) else None)
-    top = np.nanmax(result.amplitude * amplitude_scale, initial=0.0)
+    top = np.nanmax(amp, initial=0.0)
     if top > 0:   # the amplitude grows as omega^2 from zero speed: keep three decades below the peak
-        ax_a.set_ylim(bottom=max(np.nanmin(result.amplitude * amplitude_scale), 1e-3 * top))
+        ax_a.set_ylim(bottom=max(0.8 * low, 1e-3 * top), top=1.5 * top)
     ax_a.set_ylabel(amplitude_label)
     ax_p.set_ylabel("phase lag [deg]")
     ax_p.set_ylim(0, 360)

@@ -40,7 +40,7 @@ def test_text_names_each_shaft_critical_speed_with_its_response(capsys):
     crit = [ln for ln in lines if "rpm:" in ln and "% of the largest" in ln]
     assert len(crit) == 2
     assert "no peak of its own" in crit[0] and "amplification factor" in crit[1]
-    assert "phase 9" in crit[0]                 # the x resonance: about 90 deg behind the force
+    assert "phase x 9" in crit[0]               # the x resonance: about 90 deg behind the force
     assert "none: stable over the speed range" in out
 
 
