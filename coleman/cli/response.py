@@ -188,7 +188,8 @@ def add_response_parser(sub) -> None:
     p.add_argument("--hub-imbalance", dest="hub_imbalance", metavar="U",
                    help="hub imbalance, mass times eccentricity, e.g. '0.2 kg*m', '500 g*mm'")
     p.add_argument("--hub-angle", dest="hub_angle", metavar="ANGLE",
-                   help="its angle from blade 0, in the sense of rotation, e.g. '30 deg' (default 0)")
+                   help="its azimuth at t = 0 from the x axis (blade 0's), in the sense of rotation, e.g. '30 deg' "
+                        "(default 0)")
     p.add_argument("--blade-mass", dest="blade_mass", action="append", metavar="K:MASS[@RADIUS]",
                    help="a point mass on blade K, at its centre of mass or at RADIUS from its lag hinge, e.g. "
                         "'0:0.5 kg' or '0:0.5 kg@4 m' (repeatable)")

@@ -36,8 +36,8 @@ class HubImbalance:
     magnitude : float
         ``U`` >= 0 [kg m].
     angle : float
-        ``theta`` [rad], from blade 0's azimuth at ``t = 0`` (the fixed ``x`` axis), in the sense
-        of rotation.
+        ``theta`` [rad]: the imbalance's azimuth at ``t = 0``, from the fixed ``x`` axis (where blade 0
+        is at ``t = 0`` unless its azimuth is offset), in the sense of rotation.
     """
 
     magnitude: float

@@ -358,9 +358,10 @@ def imbalance_response(rotor: BladedRotor, speeds, hub: HubImbalance | None = No
     hub : HubImbalance, optional
         A hub imbalance (eq. R1).
     nominal : PhysicalRotor or BladedRotor, optional
-        The equal-blade rotor whose shaft-critical speeds (eq. 39) are reported; default ``rotor``
-        itself when its blades are equal.  Without one (unequal blades) no shaft-critical speed is
-        reported, only the peaks.
+        For a rotor with unequal blades, the equal-blade rotor whose shaft-critical speeds (eq. 39)
+        are reported (the rotor file's top-level rotor, say).  Ignored when the blades of ``rotor``
+        are equal: its own shaft-critical speeds and unstable ranges are those of ``stability()``.
+        Without one, a rotor with unequal blades reports no shaft-critical speed, only its peaks.
     method : str
         As :func:`~coleman.floquet.response.steady_response`.
     progress : bool

@@ -152,6 +152,12 @@ def test_multiblade_solve_against_the_reference_time_simulation():
     t, q = simulate_steady(_reference(rot, hub), w, 16)
     err = np.abs(q - s.q(t)).max() / np.abs(s.q(t)).max()
     assert s.method == "multiblade" and err < 1e-7, err     # measured 1.9e-8: the transient left after 16 rev
+    # the cyclic lag of the simulated blades, beta_1c = (2/n) sum beta_k cos psi_k, against (B_1c, B_1s)
+    psi = w * t[:, None] + np.array([b.azimuth for b in rot.blades])
+    Bc, Bs = s.cyclic_lag
+    for trig, B in ((np.cos, Bc), (np.sin, Bs)):
+        sim = 2 / rot.n * np.sum(q[:, 2:] * trig(psi), axis=1)
+        assert np.abs(sim - (B * np.exp(1j * w * t)).real).max() < 1e-6 * s.cyclic_lag_amplitude
 
 
 def test_periodic_steady_state_against_the_reference_time_simulation():
