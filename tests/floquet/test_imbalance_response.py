@@ -316,3 +316,20 @@ def test_bad_input_names_the_parameter():
     undamped = replace(r, damping_x=0.0, damping_y=0.0, blades=tuple(replace(b, lag_damper=0.0) for b in r.blades))
     with pytest.raises(ParameterError, match="damping"):
         imbalance_response(undamped, [1.0, 2.0, 3.0], HubImbalance(0.1))
+
+
+def test_five_blades_with_inter_blade_dampers_take_eq_D2_in_the_multiblade_equations():
+    """interblade_5blade.toml: the projection's cyclic lag damping is B_beta^eq of eq. D2, and the methods agree."""
+    cfg, r = _example("interblade_5blade")
+    w = 20.0
+    _, Ct, _ = multiblade_matrices(r, w)
+    assert Ct[2, 2] == pytest.approx(cfg.rotor.equivalent_lag_damper, rel=1e-12)
+    assert Ct[2, 2] > 2 * r.blades[0].lag_damper
+    hub = HubImbalance(0.3, 1.1)
+    ref = steady_response(r, w, hub)
+    assert ref.method == "multiblade"
+    assert _coefficients_close(steady_response(r, w, hub, "hill"), ref) < 1e-13
+    assert _coefficients_close(steady_response(r, w, hub, "monodromy"), ref) < 1e-9
+    one = load_rotor(EXAMPLES / "interblade_5blade_one_inoperative.toml", per_blade=True).bladed_rotor()
+    a, b = steady_response(one, w, hub), steady_response(one, w, hub, "monodromy")
+    assert a.method == "hill" and _coefficients_close(a, b) < 1e-9
