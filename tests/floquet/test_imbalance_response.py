@@ -333,3 +333,37 @@ def test_five_blades_with_inter_blade_dampers_take_eq_D2_in_the_multiblade_equat
     one = load_rotor(EXAMPLES / "interblade_5blade_one_inoperative.toml", per_blade=True).bladed_rotor()
     a, b = steady_response(one, w, hub), steady_response(one, w, hub, "monodromy")
     assert a.method == "hill" and _coefficients_close(a, b) < 1e-9
+
+
+# ------------------------------------------------------------ properties
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+from coleman import Rotor  # noqa: E402
+
+#: Damped rotors of 3-6 equal blades on an anisotropic pylon (as ``strategies.anisotropic_rotors``, damping >= 0.02).
+damped_rotors = st.builds(
+    lambda n, A1, A2, frac, mu, s, lx, ly, lb: Rotor(A1=A1, A2=A2, A3=frac * 0.5 * min(1.0, mu), s=s, mu=mu, blades=n,
+                                                   lambda_x=lx, lambda_y=ly, lambda_beta=lb),
+    n=st.integers(3, 6), A1=st.floats(0.0, 0.3), A2=st.floats(0.02, 1.0), frac=st.floats(0.05, 0.8),
+    mu=st.floats(0.7, 1.5), s=st.floats(0.3, 3.0), lx=st.floats(0.02, 0.1), ly=st.floats(0.02, 0.1),
+    lb=st.floats(0.02, 0.1))
+
+
+@settings(max_examples=25, deadline=None)
+@given(rotor=damped_rotors, omega=st.floats(0.1, 2.5), angle=st.floats(-3.0, 3.0), shift=st.floats(0.1, 3.0))
+def test_property_multiblade_equals_harmonic_balance_and_the_angle_is_a_time_shift(rotor, omega, angle, shift):
+    """Any 3-6 equal blades on an anisotropic pylon: eq. R7 and eq. R8 give the same periodic response (it is the
+    linear equations' periodic solution, stable or not, away from an exact resonance), and turning the imbalance
+    by ``shift`` turns the hub's and the cyclic lag's 1/rev coefficients by ``e^{+-i shift}``: the same hub orbit,
+    ``shift / omega`` earlier."""
+    r = BladedRotor.from_rotor(rotor)
+    a = steady_response(r, omega, HubImbalance(1e-3, angle), "multiblade")
+    b = steady_response(r, omega, HubImbalance(1e-3, angle), "hill")
+    assert _coefficients_close(a, b) < 1e-9
+    c = steady_response(r, omega, HubImbalance(1e-3, angle + shift), "multiblade")
+    for m in (-1, 1):   # the hub (the multiblade equations are time-invariant; single blades are not)
+        np.testing.assert_allclose(c.coefficient(m)[:2], a.coefficient(m)[:2] * np.exp(1j * m * shift),
+                                   atol=1e-12 * np.abs(a.harmonics).max())
+    np.testing.assert_allclose(c.cyclic_lag, np.array(a.cyclic_lag) * np.exp(1j * shift),
+                               atol=1e-12 * np.abs(a.cyclic_lag).max())
+    assert c.amplitude == pytest.approx(a.amplitude, rel=1e-12)
