@@ -115,7 +115,7 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
 
 def _major(X: np.ndarray, Y: np.ndarray) -> np.ndarray:
     """Semi-major axis of the orbit ``(Re(X e^{it}), Re(Y e^{it}))``."""
-    fwd, bwd = np.abs(X - 1j * Y) / 2, np.abs(X + 1j * Y) / 2   # forward and backward circular parts
+    fwd, bwd = np.abs(X + 1j * Y) / 2, np.abs(X - 1j * Y) / 2   # forward and backward circular parts
     return fwd + bwd
 
 
