@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 PKG = ROOT / "coleman"
 HEAVY = ("sympy", "matplotlib", "pint", "tqdm")
 #: Numeric packages and modules: no sympy, matplotlib or pint at import, directly or transitively.
-NUMERIC = ("core", "rotor", "theory", "floquet", "uncertainty", "_generated", "errors", "models")
+NUMERIC = ("core", "rotor", "theory", "floquet", "uncertainty", "drillstring", "_generated", "errors", "models")
 
 
 def _modname(path: Path) -> str:

@@ -73,6 +73,8 @@ def _registrar(module: str):
             from .shaft import add_shaft_parser as add
         case "limit_cycle":
             from .limit_cycle import add_limit_cycle_parser as add
+        case "drillstring":
+            from .drillstring import add_drillstring_parser as add
     return add
 
 

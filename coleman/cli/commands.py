@@ -24,6 +24,7 @@ COMMANDS = (
     ("limit-cycle", "limit_cycle"),
     ("report", "report"),
     ("shaft", "shaft"),
+    ("drillstring", "drillstring"),
 )
 
 #: The one-line help of each command, as ``coleman --help`` lists it.
@@ -38,4 +39,5 @@ HELP = {
     "limit-cycle": "limit cycles and threshold amplitudes with a nonlinear lag damper",
     "report": "ground-resonance compliance report (HTML, JSON, PDF) of one rotor",
     "shaft": "critical speeds of a flexible shaft on bearings (Prohl's transfer matrices)",
+    "drillstring": "bottom-hole-assembly whirl during backreaming: simulations and maps",
 }

@@ -42,6 +42,8 @@ Dimensions accepted by :func:`parse_quantity`
 ``"moment"``             N m              ``"150 N*m"``, ``"110 ft*lbf"``
 ``"force"``              N                ``"2 kN"``, ``"450 lbf"``
 ``"angle"``              rad              ``"2 deg"``, ``"0.035 rad"``
+``"velocity"``           m/s              ``"0.1 m/s"``, ``"20 ft/min"``
+``"drag"``               kg/m             ``"50 kg/m"``, ``"50 N*s^2/m^2"``
 =======================  ===============  ==================================
 
 Because the radian is dimensionless, ``"N*m/rad"`` and ``"N*m"`` are the same
@@ -90,6 +92,8 @@ DIMENSIONS: dict[str, tuple[str, str]] = {
     "moment": ("N*m", "a moment [N m]"),
     "force": ("N", "a force [N]"),
     "angle": ("rad", "an angle [rad or deg]"),
+    "velocity": ("m/s", "a speed [m/s]"),
+    "drag": ("kg/m", "a quadratic drag coefficient, force per speed squared [kg/m = N s^2/m^2]"),
 }
 
 # Definitions added to (or replacing those of) the private registry.
