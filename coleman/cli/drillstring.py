@@ -124,7 +124,8 @@ def _simulate(args) -> int:
     r = d["run"]
     print(f"Drillstring{' ' + cfg.model.name if cfg.model.name else ''}: {r['speed']['rpm']:.1f} rpm "
           f"(speed ratio {r['speed_ratio']:.4g} of the natural frequency "
-          f"{cfg.model.natural_frequency / RAD_S_PER_RPM:.1f} rpm), pull-out {pull:g} m/s, stabilizer friction {r['stabilizer_friction']:g}")
+          f"{cfg.model.natural_frequency / RAD_S_PER_RPM:.1f} rpm), pull-out {pull:g} m/s, "
+          f"stabilizer friction {r['stabilizer_friction']:g}")
     print(f"  whirl: {r['whirl']}; wall contact {100 * r['wall_contact_fraction']:.1f} % of the window, "
           f"stabilizers {100 * r['stabilizer_contact_fraction']:.1f} %")
     print(f"  RMS acceleration {r['acceleration_rms']['value']:.4g} omega^2 c_o, impulse {r['impulse']['value']:.4g}, "
