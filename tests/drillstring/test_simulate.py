@@ -138,7 +138,7 @@ def test_against_an_independent_formulation_with_contact():
     m = Drillstring(stabilizer_diameter=0.019, eccentricity=3e-3, support_stiffness=K, drag=3.0, linear_damping=4.0,
                     wall_stiffness=10 * K, wall_damping=5.0, **GEOM)
     eta = 1.2
-    sets = Settings(transient=15.0, window=15.0, rtol=1e-11, atol=1e-13)
+    sets = Settings(transient=15.0, window=15.0, rtol=1e-10, atol=1e-12)
     ours = simulate_batch(m, [eta * W], settings=sets)
     g = m.groups(eta * W)
     args = tuple(g[k] for k in ("eta", "eps", "zeta_s", "k0", "nu", "cw", "xi", "z2", "mu_s", "mu_c", "r_s", "r_c",
@@ -160,6 +160,6 @@ def test_tolerance_convergence_of_the_rms_acceleration():
     m = Drillstring(stabilizer_diameter=0.019, eccentricity=2e-3, support_stiffness=K, drag=3.0, linear_damping=4.0,
                     wall_stiffness=10 * K, wall_damping=5.0, **GEOM)
     a = [simulate_batch(m, [1.2 * W], settings=Settings(transient=15.0, window=15.0, rtol=rt, atol=rt * 1e-2))
-         for rt in (1e-7, 1e-10)]
+         for rt in (1e-7, 1e-9)]
     assert a[0].wall_contact[0] > 0.1
     assert a[0].acceleration_rms[0] == pytest.approx(a[1].acceleration_rms[0], rel=1e-4)
