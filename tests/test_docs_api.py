@@ -17,8 +17,8 @@ import pytest
 import coleman
 
 API = Path(__file__).resolve().parents[1] / "docs" / "api"
-SUBPACKAGES = ("rotor", "core", "theory", "floquet", "design", "uncertainty", "identify", "io", "plotting", "cli",
-               "symbolic", "models", "errors", "config")
+SUBPACKAGES = ("rotor", "core", "theory", "floquet", "drillstring", "design", "uncertainty", "identify", "io",
+               "plotting", "cli", "symbolic", "models", "errors", "config")
 
 
 def _public_modules():

@@ -3,7 +3,8 @@
 * ``builder-inited`` writes ``docs/commands/<command>.rst`` (one page per entry of
   :data:`coleman.cli.commands.COMMANDS`, each an ``argparse`` directive on
   :func:`coleman.cli.app.build_parser`) and ``docs/commands/index.rst``.
-* ``.. coleman-keys:: rotor | blade | airframe-mode | analysis | uncertainty | uncertainty-parameter | dimensions``
+* ``.. coleman-keys:: rotor | blade | airframe-mode | analysis | uncertainty | uncertainty-parameter | dimensions |
+  drillstring``
   renders the keys of a file format with their units and defaults, read from
   :data:`coleman.io.rotor_file.KEY_DIMENSIONS`, :data:`coleman.io.units.DIMENSIONS`,
   the fields of :class:`~coleman.rotor.physical.PhysicalRotor` and
@@ -201,6 +202,18 @@ def _dimension_rows():
     return rows
 
 
+def _drillstring_rows():
+    from coleman.io.drillstring_file import DRILLSTRING_KEYS
+    from coleman.io.units import DIMENSIONS
+
+    rows = []
+    for table, keys in DRILLSTRING_KEYS.items():
+        for key, (dim, what, default, _) in keys.items():
+            unit = f"``{DIMENSIONS[dim][0]}``" if dim else "--"
+            rows.append([f"``{table + '.' if table else ''}{key}``", unit, what, default])
+    return rows
+
+
 _KINDS = {
     "rotor": (["key", "SI unit (plain numbers)", "what", "default"], _rotor_rows, [22, 14, 34, 30]),
     "analysis": (["key", "SI unit (plain numbers)", "meaning", "default"], _analysis_rows, [12, 14, 44, 30]),
@@ -209,6 +222,7 @@ _KINDS = {
     "uncertainty": (["key", "SI unit", "meaning", "default"], _uncertainty_rows, [12, 10, 48, 30]),
     "uncertainty-parameter": (["key", "meaning", "default"], _parameter_rows, [14, 50, 36]),
     "dimensions": (["dimension", "SI unit", "meaning", "rotor-file keys"], _dimension_rows, [16, 12, 36, 36]),
+    "drillstring": (["key", "SI unit (plain numbers)", "meaning", "default"], _drillstring_rows, [24, 14, 38, 24]),
 }
 
 
