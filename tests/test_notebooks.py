@@ -45,6 +45,8 @@ EXPECTED = {
                                            "| 200.0 | -0.344875917 | -0.344875917 |",
                                            "unstable ranges [rpm]: [(122.1, 161.1), (334.2, 'beyond')]",
                                            "smallest threshold 1.792 deg at 180 rpm"],
+    "07_drillstring_backreaming.ipynb": ["first bending frequency 40.6 Hz = 2437 rpm",
+                                         "whirl: no contact", "(critical 2438 rpm)"],
 }
 
 MISSING = [m for m in ("nbformat", "nbclient", "ipykernel") if importlib.util.find_spec(m) is None]

@@ -2,7 +2,7 @@
 
 :func:`map_points` lays the grid out as a flat list of operating points (the friction varying fastest:
 the order of :func:`numpy.meshgrid` with ``indexing="ij"``), :func:`map_chunk` integrates one slice of them
-together (:func:`~coleman.drillstring.simulate.simulate_batch`; a module-level function, so that the
+together (:func:`~coleman.drillstring.simulation.simulate_batch`; a module-level function, so that the
 project's sweep machinery, :func:`coleman.uncertainty.executors.run_chunks`, can send it to other
 processes or a dask cluster and resume a results file), and :func:`assemble` puts the chunks back into
 a :class:`DrillstringMap`.  :func:`drillstring_map` does all three in this process.
@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import ParameterError
 from ..rotor.speed import speed_point
 from .model import Drillstring
-from .simulate import Measures, Settings, simulate_batch
+from .simulation import Measures, Settings, simulate_batch
 from .whirl import WHIRL_CLASSES
 
 __all__ = ["DrillstringMap", "map_points", "map_chunk", "assemble", "drillstring_map", "MAX_POINTS"]

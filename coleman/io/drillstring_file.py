@@ -35,7 +35,7 @@ import tomllib
 from pathlib import Path
 
 from ..drillstring.model import Drillstring
-from ..drillstring.simulate import Settings
+from ..drillstring.simulation import Settings
 from ..errors import ConfigError, ParameterError
 from .files import read_text_file
 from .rotor_file import check_keys

@@ -1,6 +1,6 @@
 """Drillstring charts: the BHA's orbit in the borehole and maps over speed and pull-out speed (docs/drillstring.md).
 
-Used by :meth:`coleman.drillstring.simulate.Simulation.plot` and
+Used by :meth:`coleman.drillstring.simulation.Simulation.plot` and
 :meth:`coleman.drillstring.map.DrillstringMap.plot`.
 """
 
@@ -21,7 +21,7 @@ def plot_orbit(sim, ax=None):
 
     Parameters
     ----------
-    sim : coleman.drillstring.simulate.Simulation
+    sim : coleman.drillstring.simulation.Simulation
     ax : matplotlib Axes, optional
 
     Returns
@@ -50,7 +50,7 @@ def plot_history(sim, ax=None):
 
     Parameters
     ----------
-    sim : coleman.drillstring.simulate.Simulation
+    sim : coleman.drillstring.simulation.Simulation
     ax : sequence of two matplotlib Axes, optional
 
     Returns

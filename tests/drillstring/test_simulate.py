@@ -143,7 +143,7 @@ def test_against_an_independent_formulation_with_contact():
     g = m.groups(eta * W)
     args = tuple(g[k] for k in ("eta", "eps", "zeta_s", "k0", "nu", "cw", "xi", "z2", "mu_s", "mu_c", "r_s", "r_c",
                                 "v", "s_eps", "pe"))
-    from coleman.drillstring.simulate import initial_state
+    from coleman.drillstring.simulation import initial_state
     from coleman.drillstring.model import parameter_matrix
 
     y0 = list(initial_state(parameter_matrix([g]))[:4, 0]) + [0.0]

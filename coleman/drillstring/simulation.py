@@ -213,7 +213,7 @@ class Measures:
 
 @dataclass
 class Simulation:
-    """One run with its time history (from :func:`simulate`).
+    """One run with its time history (from :func:`~coleman.drillstring.simulation.simulate`).
 
     Attributes
     ----------
