@@ -29,10 +29,11 @@ from scipy.integrate import solve_ivp
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-# The rig (coleman/examples/drillstring_backreaming.toml) with ten times its unbalance, SI units.
+# The rig (coleman/examples/drillstring_backreaming.toml, rigid pipe) with ten times its unbalance, SI units.
 RIG = dict(length=0.73, outer_diameter=0.012, stabilizer_diameter=0.019, borehole_diameter=0.021,
            eccentricity=0.2e-3, youngs_modulus=2.1e11, density=7850.0, wall_stiffness=2.7e5, wall_damping=5.0,
-           wall_friction=0.2, stabilizer_friction=0.13, fluid_density=1070.0, drag=30.0)
+           wall_friction=0.2, stabilizer_friction=0.13, fluid_density=1070.0, drag=3.0, linear_damping=4.0,
+           support_stiffness=2.68e4)
 TRANSIENT, WINDOW = 100.0, 100.0
 
 
@@ -47,11 +48,12 @@ def groups(p: dict, speed: float, pull: float) -> tuple:
     w = math.sqrt(k / M)
     c = 0.5 * (dh - dc)
     return (speed / w, m * p["eccentricity"] / (M * c), 0.5 * (dh - p["stabilizer_diameter"]) / c,
-            p["wall_stiffness"] / k, p["wall_damping"] / (M * w), p["drag"] * c / M, p["stabilizer_friction"],
+            p["support_stiffness"] / k, p["wall_stiffness"] / k, p["wall_damping"] / (M * w), p["drag"] * c / M,
+            p["linear_damping"] / (M * w), p["stabilizer_friction"],
             p["wall_friction"], 0.5 * p["stabilizer_diameter"] / c, 0.5 * dc / c, pull / (w * c))
 
 
-def peer_rhs(t, y, eta, eps, zs, nu, cw, xi, mus, muc, rs, rc, v):
+def peer_rhs(t, y, eta, eps, zs, k0, nu, cw, xi, z2, mus, muc, rs, rc, v):
     """Plain-Python right-hand side: rigid pipe, state y1, y2, u1, u2, int a1^2."""
     y1, y2, u1, u2, _ = y
     phi = eta * t
@@ -65,9 +67,9 @@ def peer_rhs(t, y, eta, eps, zs, nu, cw, xi, mus, muc, rs, rc, v):
     nw = max(nu * p + cw * dd * min(p / 1e-3, 1.0), 0.0) if p > 0 else 0.0
     stw = cross / d + rc * eta
     gw = muc * nw / math.sqrt(stw * stw + v * v + 1e-6)
-    damp = xi * math.hypot(u1, u2)
+    damp = z2 + xi * math.hypot(u1, u2)
     ft = -gs * sts * zs / d - gw * stw
-    nr = ns + nw
+    nr = ns + nw + k0 * d
     a1 = -damp * u1 - nr * y1 / d - ft * y2 / d + eps * eta * eta * math.cos(phi)
     a2 = -damp * u2 - nr * y2 / d + ft * y1 / d + eps * eta * eta * math.sin(phi)
     return [u1, u2, a1, a2, a1 * a1]
@@ -78,7 +80,7 @@ def peer_map(points, rtol, atol) -> np.ndarray:
     for speed, pull in points:
         g = groups(RIG, speed, pull)
         eta, eps = g[0], g[1]
-        z = eps * eta**2 / (1 - eta**2 + 0.05j * eta)
+        z = eps * eta**2 / (g[3] - eta**2 + 1j * (g[7] + 0.05) * eta)
         z *= min(1.0, 0.9 / abs(z))
         y0 = [z.real, z.imag, -eta * z.imag, eta * z.real, 0.0]
         a = solve_ivp(peer_rhs, (0.0, TRANSIENT), y0, method="RK45", rtol=rtol, atol=atol, args=g,
