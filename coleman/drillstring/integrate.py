@@ -107,6 +107,7 @@ def integrate_runs(f, y0, P, t_window, t_end, *, rtol: float = 1e-7, atol: float
 
     idx = np.arange(N)                    # runs still going
     Yw, Pw, tw_w, te_w, t_w, h_w = y.copy(), P.copy(), tw.copy(), te.copy(), t.copy(), h.copy()
+    st_w, rj_w, rm_w = np.zeros(N, dtype=np.int64), np.zeros(N, dtype=np.int64), np.zeros(N)
     gate = (t_w >= tw_w).astype(float)
     k1 = f(t_w, Yw, Pw, gate)
     attempts = 0
@@ -117,9 +118,11 @@ def integrate_runs(f, y0, P, t_window, t_end, *, rtol: float = 1e-7, atol: float
             raise ColemanError(f"the integration needed more than {max_steps} steps (all runs together): "
                                "loosen rtol/atol or shorten the run")
         # land exactly on the window start and on the end
-        limit = np.where(t_w < tw_w, tw_w - t_w, te_w - t_w)
+        before = t_w < tw_w
+        target = np.where(before, tw_w, te_w)
+        limit = target - t_w
         hs = np.minimum(h_w, limit)
-        gate = (t_w >= tw_w).astype(float)
+        gate = 1.0 - before
         Kw = np.empty((7, n, m))
         Kw[0] = k1
         flat = Kw.reshape(7, n * m)
@@ -130,38 +133,36 @@ def integrate_runs(f, y0, P, t_window, t_end, *, rtol: float = 1e-7, atol: float
         err = (_E @ flat).reshape(n, m)[:nc] * hs
         scale = atol + rtol * np.maximum(np.abs(Yw[:nc]), np.abs(ynew[:nc]))
         en = np.sqrt(np.mean((err / scale) ** 2, axis=0))
-        ok = en <= 1.0
-        fac = np.where(en > 0, 0.9 * np.maximum(en, 1e-30) ** -0.2, 5.0)
-        fac = np.clip(fac, 0.2, 5.0)
-        fac = np.where(ok, fac, np.minimum(fac, 1.0))
-        if not np.all(np.isfinite(ynew[:, ok])):
+        if not np.all(np.isfinite(en)):     # a non-finite state or error: no step size would help
             raise ColemanError("the integration produced a non-finite state (check the parameters)")
+        ok = en <= 1.0
+        fac = np.minimum(0.9 * np.maximum(en, 1e-10) ** -0.2, np.where(ok, 5.0, 1.0))
+        fac = np.maximum(fac, 0.2)
         # accept
-        before = t_w < tw_w
-        t_w = np.where(ok, np.where(hs >= limit, np.where(t_w < tw_w, tw_w, te_w), t_w + hs), t_w)
-        Yw[:, ok] = ynew[:, ok]
+        landed = hs >= limit
+        t_w = np.where(ok, np.where(landed, target, t_w + hs), t_w)
+        Yw = np.where(ok, ynew, Yw)
         k1 = np.where(ok, Kw[6], k1)
-        entered = ok & before & (t_w >= tw_w)
+        entered = ok & before & landed
         if entered.any():                   # the gate opens: the first stage needs the window integrands
             k1[:, entered] = f(t_w[entered], Yw[:, entered], Pw[:, entered], np.ones(int(entered.sum())))
-        h_w = np.where(ok & (hs < limit), hs * fac, np.where(ok, np.maximum(h_w, hs * fac), hs * fac))
-        steps[idx] += ok
-        rejected[idx] += ~ok
-        inwin = ok & (t_w > tw_w)
-        if inwin.any():
-            r = np.sqrt(Yw[0] ** 2 + Yw[1] ** 2)
-            rmax[idx] = np.where(inwin, np.maximum(rmax[idx], r), rmax[idx])
+        h_w = np.where(ok & landed, np.maximum(h_w, hs * fac), hs * fac)
+        st_w += ok
+        rj_w += ~ok
+        rm_w = np.maximum(rm_w, (ok & ~before) * np.sqrt(Yw[0] * Yw[0] + Yw[1] * Yw[1]))
         if record:
             for i in np.flatnonzero(ok):
                 hist[idx[i]][0].append(float(t_w[i]))
                 hist[idx[i]][1].append(Yw[:, i].copy())
         done = ok & (t_w >= te_w)
         if done.any():
-            y[:, idx[done]] = Yw[:, done]
+            j = idx[done]
+            y[:, j], steps[j], rejected[j], rmax[j] = Yw[:, done], st_w[done], rj_w[done], rm_w[done]
             keep = ~done
             idx = idx[keep]
             Yw, Pw, tw_w, te_w, t_w, h_w, k1 = (Yw[:, keep], Pw[:, keep], tw_w[keep], te_w[keep], t_w[keep],
                                                 h_w[keep], k1[:, keep])
+            st_w, rj_w, rm_w = st_w[keep], rj_w[keep], rm_w[keep]
     history = None
     if record:
         history = [(np.array(ts), np.array(ys).T) for ts, ys in hist]

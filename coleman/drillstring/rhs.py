@@ -34,16 +34,21 @@ def _core(tau, Y, P):
     eta, eps, zs = P[_P["eta"]], P[_P["eps"]], P[_P["zeta_s"]]
     y1, y2, u1, u2, psi, dpsi, w, dw = Y[0], Y[1], Y[2], Y[3], Y[4], Y[5], Y[6], Y[7]
     rt, ra = P[_P["rigid_t"]], P[_P["rigid_a"]]
-    phi = eta * tau + psi
-    dphi = eta + dpsi
-    dz = P[_P["v"]] + dw
+    rigid = bool(rt.all() and ra.all())   # every run with a rigid pipe: no twist, no axial lag (fewer operations)
+    if rigid:
+        phi, dphi, dz = eta * tau, eta, P[_P["v"]]
+    else:
+        phi = eta * tau + psi
+        dphi = eta + dpsi
+        dz = P[_P["v"]] + dw
     s, c = np.sin(phi), np.cos(phi)
     d = np.maximum(np.sqrt(y1 * y1 + y2 * y2), 1e-300)
     inv = 1.0 / d
     cross = y1 * u2 - y2 * u1              # delta^2 theta'
     dd = (y1 * u1 + y2 * u2) * inv         # delta'
     thd = cross * inv * inv                # theta'
-    slip2 = dz * dz + P[_P["s_eps"]] ** 2
+    dz2 = dz * dz
+    slip2 = dz2 + P[_P["s_eps"]] ** 2
     # stabilizers (B3) and their friction (B5)
     ns = stabilizer_force(d, zs)
     sts = zs * thd + P[_P["r_s"]] * dphi
@@ -56,28 +61,36 @@ def _core(tau, Y, P):
     speed = np.sqrt(u1 * u1 + u2 * u2)
     damp = P[_P["z2"]] + P[_P["xi"]] * speed
     gss, gws = gs * sts, gw * stw
-    ft = -(gss * zs * inv + gws)            # tangential, along e_theta = (-y2, y1)/delta
+    ft = -(gss * zs * inv + gws) * inv      # tangential (over delta), along e_theta = (-y2, y1)/delta
     nr = (ns + nw) * inv + P[_P["k0"]]
-    ft = ft * inv
     q1 = -damp * u1 - nr * y1 - ft * y2
     q2 = -damp * u2 - nr * y2 + ft * y1
     fric_t = -(gss * P[_P["r_s"]] + gws * P[_P["r_c"]])
-    fric_a = -(gs + gw) * dz
+    gsum = gs + gw
+    lat = c * q2 - s * q1
+    dphi2 = dphi * dphi
+    friction = gss * sts + gws * stw + gsum * dz2
+    if rigid:
+        # B8 with phi'' = 0; the input is the work of the torque and the force that hold the speeds
+        zero = np.zeros_like(y1)
+        a1 = q1 + eps * dphi2 * c
+        a2 = q2 + eps * dphi2 * s
+        p_in = eta * (eps * lat - fric_t) + dz * gsum * dz
+        dissip = (damp * speed * speed, (nw - P[_P["nu"]] * pw) * dd, friction, zero)
+        return (u1, u2, a1, a2, zero, zero, zero, zero, p_in, dissip, ns, nw, pw, thd, d, stw)
+    fric_a = -gsum * dz
     drive_t = -P[_P["kt"]] * psi - P[_P["ct"]] * dpsi
     drive_a = -P[_P["ka"]] * w - P[_P["ca"]] * dw
     # B8: eliminate the lateral accelerations
-    lat = c * q2 - s * q1
     ddphi = (1.0 - rt) * (drive_t + fric_t - eps * lat) / (P[_P["j"]] - eps * eps)
-    dphi2 = dphi * dphi
     a1 = q1 + eps * (ddphi * s + dphi2 * c)
     a2 = q2 - eps * (ddphi * c - dphi2 * s)
     ddz = (1.0 - ra) * (drive_a + fric_a) / P[_P["mua"]]
     # input power: the drives' work, or with a rigid pipe the work of the torque / force that holds the speed
     p_in = (eta * (rt * (eps * lat - fric_t - drive_t) + drive_t)
             + P[_P["v"]] * (drive_a - ra * (fric_a + drive_a)))
-    dz2 = dz * dz
-    dissip = (damp * speed * speed, (nw - P[_P["nu"]] * pw) * dd,
-              gss * sts + gws * stw + (gs + gw) * dz2, P[_P["ct"]] * dpsi * dpsi + P[_P["ca"]] * dw * dw)
+    dissip = (damp * speed * speed, (nw - P[_P["nu"]] * pw) * dd, friction,
+              P[_P["ct"]] * dpsi * dpsi + P[_P["ca"]] * dw * dw)
     return (u1, u2, a1, a2, dpsi, ddphi, dw, ddz, p_in, dissip, ns, nw, pw, thd, d, stw)
 
 
