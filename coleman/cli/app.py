@@ -75,6 +75,8 @@ def _registrar(module: str):
             from .response import add_response_parser as add
         case "limit_cycle":
             from .limit_cycle import add_limit_cycle_parser as add
+        case "drillstring":
+            from .drillstring import add_drillstring_parser as add
     return add
 
 
