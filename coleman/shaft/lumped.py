@@ -14,6 +14,7 @@ import numpy as np
 import scipy.linalg as sla
 
 from ..errors import ParameterError
+from .field import section_stiffness
 from .model import Shaft
 
 __all__ = ["PLANES", "WHIRLS", "plane_matrices", "count_below", "dense_frequencies", "coupled_matrices",
@@ -56,10 +57,7 @@ def plane_matrices(shaft: Shaft, plane: str = "x", whirl: str = "forward", ratio
     n = shaft.stations
     K = np.zeros((2 * n, 2 * n))
     for i, s in enumerate(shaft.sections):
-        l, ei = s.length, s.bending_stiffness
-        k = ei / l**3 * np.array([[12, 6 * l, -12, 6 * l], [6 * l, 4 * l * l, -6 * l, 2 * l * l],
-                                  [-12, -6 * l, 12, -6 * l], [6 * l, 2 * l * l, -6 * l, 4 * l * l]])
-        K[2 * i:2 * i + 4, 2 * i:2 * i + 4] += k
+        K[2 * i:2 * i + 4, 2 * i:2 * i + 4] += section_stiffness(s)
     pinned = []
     for b in shaft.bearings:
         if b.rigid:

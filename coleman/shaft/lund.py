@@ -25,6 +25,7 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..rotor.speed import speed_point
+from .field import balanced_fields, carry
 from .model import Shaft
 
 __all__ = ["DampedModes", "damped_modes", "determinant", "Campbell", "campbell", "ROUNDING"]
@@ -53,7 +54,7 @@ def _setup(shaft: Shaft, spin: float):
         k = (b.kxx, b.kxy, b.kyx, b.kyy) if b else (0.0,) * 4
         c = (b.cxx, b.cxy, b.cyx, b.cyy) if b else (0.0,) * 4
         st.append((m[i], idm[i], ip[i] * spin, k, c))
-    fields = [(s.length / ell, ei0 / s.bending_stiffness) for s in shaft.sections]
+    fields = balanced_fields(shaft.sections, ell, ei0)
     return ell, ei0, st, fields
 
 
@@ -102,12 +103,8 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
             A[..., :, j] /= r[..., None]
             log_scale += np.log(r)
         if i < len(fields):
-            L, f = fields[i]
             for o in (0, 4):
-                yv, t, M, V = (A[..., o + q, :].copy() for q in range(4))
-                A[..., o, :] = yv + L * t + f * (L * L / 2 * M + L**3 / 6 * V)
-                A[..., o + 1, :] = t + f * (L * M + L * L / 2 * V)
-                A[..., o + 2, :] = M + L * V
+                A[..., o:o + 3, :] = np.stack(carry(*(A[..., o + q, :] for q in range(4)), *fields[i]), axis=-2)
     D = np.linalg.det(A[..., [2, 3, 6, 7], :])
     return D, log_scale
 

@@ -1,7 +1,9 @@
 """A flexible shaft on bearings, lumped as Prohl's method lumps it (docs/shafts.md, "The lumped model").
 
-Stations ``0 .. N`` are joined by ``N`` massless Euler-Bernoulli sections; each
-section's mass ``rho A l`` is split in halves to its two end stations.  Discs
+Stations ``0 .. N`` are joined by ``N`` massless Euler-Bernoulli sections (or
+Timoshenko ones, ``shear = True``: shear flexibility, eqs. S7-S8); each section's
+mass ``rho A l`` is split in halves to its two end stations, and a Timoshenko
+section's rotary inertia too (diametral ``rho I l``, polar ``2 rho I l``).  Discs
 (mass, polar and diametral moments of inertia) and bearings (springs and
 dashpots to the ground, direct and cross-coupled) sit at stations.  All values
 are SI floats; a bearing's ``rigid = True`` pins its station (zero deflection,
@@ -15,6 +17,7 @@ import numbers
 from dataclasses import dataclass, field
 
 from ..errors import ParameterError, check_real
+from .field import cowper_shear_coefficient
 
 __all__ = ["Section", "Disc", "Bearing", "Shaft"]
 
@@ -37,6 +40,16 @@ class Section:
         ``E`` > 0 [Pa].
     density : float
         ``rho`` >= 0 [kg/m^3] (0: a massless section).
+    shear : bool
+        A Timoshenko section: the shear flexibility ``l / (kappa G A)`` (docs/shafts.md, eqs. S7-S8) and
+        the section's rotary inertia (diametral ``rho I l``, polar ``2 rho I l``, halves lumped to its end
+        stations).  ``False`` (default): Euler-Bernoulli, no rotary inertia.
+    poissons_ratio : float or None
+        ``nu`` in ``(-1, 0.5)``, for the shear modulus ``G = E / (2 (1 + nu))`` and Cowper's ``kappa``;
+        ``None``: 0.3, or from ``shear_modulus`` when that is given.  Used only with ``shear``.
+    shear_modulus : float or None
+        ``G`` > 0 [Pa] instead of ``poissons_ratio`` (then ``nu = E / (2 G) - 1``, which must lie in
+        ``(-1, 0.5)``).  Give one of the two, not both.
     """
 
     length: float
@@ -44,6 +57,9 @@ class Section:
     inner_diameter: float = 0.0
     youngs_modulus: float = 2.1e11
     density: float = 7850.0
+    shear: bool = False
+    poissons_ratio: float | None = None
+    shear_modulus: float | None = None
 
     def __post_init__(self) -> None:
         for f, pos in (("length", True), ("outer_diameter", True), ("inner_diameter", False),
@@ -52,6 +68,43 @@ class Section:
         if self.inner_diameter >= self.outer_diameter:
             raise ParameterError("inner_diameter", self.inner_diameter,
                                  f"must be < outer_diameter = {self.outer_diameter:g} m")
+        if not isinstance(self.shear, bool):
+            raise ParameterError("shear", self.shear, "must be true or false")
+        if self.poissons_ratio is not None and self.shear_modulus is not None:
+            raise ParameterError("shear_modulus", self.shear_modulus, "give poissons_ratio or shear_modulus, not both")
+        if self.poissons_ratio is not None:
+            nu = check_real("poissons_ratio", self.poissons_ratio, signed=True)
+            if not -1.0 < nu < 0.5:
+                raise ParameterError("poissons_ratio", nu, "must lie in (-1, 0.5)")
+            object.__setattr__(self, "poissons_ratio", nu)
+        if self.shear_modulus is not None:
+            g = check_real("shear_modulus", self.shear_modulus, positive=True)
+            nu = self.youngs_modulus / (2.0 * g) - 1.0
+            if not -1.0 < nu < 0.5:
+                raise ParameterError("shear_modulus", g, f"gives Poisson's ratio E / (2 G) - 1 = {nu:.4g} with "
+                                     f"E = {self.youngs_modulus:g} Pa; it must lie in (-1, 0.5)")
+            object.__setattr__(self, "shear_modulus", g)
+
+    def _nu_g(self) -> tuple[float, float]:
+        if self.shear_modulus is not None:
+            return self.youngs_modulus / (2.0 * self.shear_modulus) - 1.0, self.shear_modulus
+        nu = 0.3 if self.poissons_ratio is None else self.poissons_ratio
+        return nu, self.youngs_modulus / (2.0 * (1.0 + nu))
+
+    @property
+    def shear_coefficient(self) -> float:
+        """Cowper's ``kappa`` of the tube (eq. S7; :func:`coleman.shaft.field.cowper_shear_coefficient`)."""
+        return cowper_shear_coefficient(self.outer_diameter, self.inner_diameter, self._nu_g()[0])
+
+    @property
+    def shear_stiffness(self) -> float:
+        """``kappa G A`` [N] (eq. S8)."""
+        return self.shear_coefficient * self._nu_g()[1] * self.area
+
+    @property
+    def rotary_inertia(self) -> float:
+        """Diametral rotary inertia ``rho I l`` [kg m^2] (lumped to the stations only for a ``shear`` section)."""
+        return self.density * self.second_moment * self.length
 
     @property
     def area(self) -> float:
@@ -204,8 +257,15 @@ class Shaft:
         return m
 
     def station_inertias(self) -> tuple[list[float], list[float]]:
-        """Polar and diametral inertia of the discs at each station [kg m^2] (sections lump no rotary inertia)."""
+        """Polar and diametral inertia at each station [kg m^2]: the discs, and half of each adjoining
+        Timoshenko section's (``shear``; diametral ``rho I l``, polar ``2 rho I l``); Euler-Bernoulli
+        sections lump no rotary inertia."""
         ip, idm = [0.0] * self.stations, [0.0] * self.stations
+        for i, s in enumerate(self.sections):
+            if s.shear:
+                for j in (i, i + 1):
+                    idm[j] += 0.5 * s.rotary_inertia
+                    ip[j] += s.rotary_inertia
         for d in self.discs:
             ip[d.station] += d.polar_inertia
             idm[d.station] += d.diametral_inertia

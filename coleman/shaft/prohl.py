@@ -30,6 +30,7 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..rotor.speed import speed_point
+from .field import balanced_fields, carry
 from .lumped import WHIRLS, count_below, plane_matrices
 from .model import Shaft
 
@@ -57,8 +58,7 @@ def _setup(shaft: Shaft, plane: str, whirl: str, ratio: float):
     """Balancing length and stiffness, the sections' field data and the stations' point data."""
     ell = sum(s.length for s in shaft.sections) / len(shaft.sections)
     ei0 = max(s.bending_stiffness for s in shaft.sections)
-    fields = [(s.length / ell, ei0 / s.bending_stiffness) for s in shaft.sections]
-    return ell, ei0, fields, _stations(shaft, plane, whirl, ratio)
+    return ell, ei0, balanced_fields(shaft.sections, ell, ei0), _stations(shaft, plane, whirl, ratio)
 
 
 def _sweep(shaft: Shaft, omega: float, plane: str, whirl: str, ratio: float, keep: bool = False):
@@ -96,12 +96,8 @@ def _sweep(shaft: Shaft, omega: float, plane: str, whirl: str, ratio: float, kee
             T = np.array([[n0, 0.0], [n1, 0.0]]) if pinned else np.eye(2)
             record.append((np.column_stack([a, b]), T @ Rinv))
         if i < len(fields):
-            L, f = fields[i]
             for c in (a, b):
-                y, t, M, V = c
-                c[0] = y + L * t + f * (L * L / 2 * M + L**3 / 6 * V)
-                c[1] = t + f * (L * M + L * L / 2 * V)
-                c[2] = M + L * V
+                c[0], c[1], c[2] = carry(*c, *fields[i])
     return np.column_stack([a, b]), record, ell
 
 

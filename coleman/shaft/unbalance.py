@@ -22,6 +22,7 @@ import numpy as np
 
 from ..errors import ParameterError, check_real
 from ..rotor.speed import speed_point
+from .field import carry
 from .lund import _setup
 from .model import Shaft
 
@@ -94,12 +95,8 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
         A = np.column_stack([Q, A[:, 4] - Q @ c])
         record.append((A.copy(), R, c))
         if i < len(fields):
-            L, f = fields[i]
             for o in (0, 4):
-                yv, t, M, V = (A[o + q].copy() for q in range(4))
-                A[o] = yv + L * t + f * (L * L / 2 * M + L**3 / 6 * V)
-                A[o + 1] = t + f * (L * M + L * L / 2 * V)
-                A[o + 2] = M + L * V
+                A[o:o + 3] = carry(*A[o:o + 4], *fields[i])
     ends = [2, 3, 6, 7]
     u = np.linalg.solve(A[ends, :4], -A[ends, 4])   # far end: M = V = 0
     X, Y = np.zeros(shaft.stations, dtype=complex), np.zeros(shaft.stations, dtype=complex)
