@@ -7,12 +7,15 @@ Read with :mod:`tomllib` only; values with units through
     youngs_modulus = "211 GPa"         # default of every section (default 211 GPa)
     density = "7850 kg/m^3"            # default of every section (default 7850 kg/m^3)
     range = ["0 rpm", "30000 rpm"]     # speeds to search (required by the commands)
+    shear = true                       # optional: Timoshenko sections (default false: Euler-Bernoulli)
+    poissons_ratio = 0.3               # optional, with shear (default 0.3); or shear_modulus = "81 GPa"
 
     [[section]]                        # section i joins stations i and i + 1, in file order
     length = "0.1 m"
     outer_diameter = "60 mm"
     inner_diameter = "0 mm"            # optional, default 0 (solid)
     repeat = 4                         # optional: this section 4 times in a row (stations in between)
+    # shear, poissons_ratio, shear_modulus: optional, as at the top level (this section's own)
 
     [[disc]]
     station = 3
@@ -53,9 +56,11 @@ __all__ = ["ShaftConfig", "load_shaft", "loads_shaft", "SHAFT_KEYS"]
 #: Keys of each table, with their dimension (``None``: not a quantity).
 SHAFT_KEYS: dict[str, dict[str, str | None]] = {
     "": {"name": None, "youngs_modulus": "pressure", "density": "density", "range": None,
+         "shear": None, "poissons_ratio": None, "shear_modulus": "pressure",
          "section": None, "disc": None, "bearing": None, "unbalance": None},
     "section": {"length": "length", "outer_diameter": "length", "inner_diameter": "length",
-                "youngs_modulus": "pressure", "density": "density", "repeat": None},
+                "youngs_modulus": "pressure", "density": "density", "shear": None, "poissons_ratio": None,
+                "shear_modulus": "pressure", "repeat": None},
     "disc": {"station": None, "mass": "mass", "polar_inertia": "inertia", "diametral_inertia": "inertia"},
     "unbalance": {"station": None, "magnitude": "unbalance", "angle": "angle"},
     "bearing": {"station": None, "kxx": "stiffness", "kyy": "stiffness", "kxy": "stiffness", "kyx": "stiffness",
@@ -105,6 +110,26 @@ def _q(name: str, table: dict, key: str, kind: str, default=None):
     return parse_quantity(name, table[key], SHAFT_KEYS[kind][key])
 
 
+def _shear(table: dict, kind: str, prefix: str) -> dict:
+    """The ``shear``, ``poissons_ratio`` and ``shear_modulus`` keys of a table, as Section keywords."""
+    out = {}
+    if "shear" in table:
+        if not isinstance(table["shear"], bool):
+            raise ParameterError(f"{prefix}shear", table["shear"], "must be true or false")
+        out["shear"] = table["shear"]
+    if "poissons_ratio" in table:
+        nu = table["poissons_ratio"]
+        if isinstance(nu, bool) or not isinstance(nu, (int, float)):
+            raise ParameterError(f"{prefix}poissons_ratio", nu, "must be a plain number in (-1, 0.5)")
+        out["poissons_ratio"] = float(nu)
+    if "shear_modulus" in table:
+        out["shear_modulus"] = _q(f"{prefix}shear_modulus", table, "shear_modulus", kind)
+    if "poissons_ratio" in out and "shear_modulus" in out:
+        raise ParameterError(f"{prefix}shear_modulus", table["shear_modulus"],
+                             "give poissons_ratio or shear_modulus, not both")
+    return out
+
+
 def _from_document(doc: dict, source: str) -> ShaftConfig:
     if not doc:
         raise ConfigError(f"{source}: no shaft (the file is empty)")
@@ -114,15 +139,20 @@ def _from_document(doc: dict, source: str) -> ShaftConfig:
         raise ConfigError(f"{source}: missing [[section]] tables (a shaft needs at least one section)")
     E = _q("youngs_modulus", doc, "youngs_modulus", "", 2.11e11)
     rho = _q("density", doc, "density", "", 7850.0)
+    shear_top = _shear(doc, "", "")
     sections = []
     for i, t in enumerate(sections_t):
         w = f"section[{i}]"
         try:
+            own = _shear(t, "section", f"{w}.")
+            shear = {"shear": own.get("shear", shear_top.get("shear", False))}
+            given = {k: v for k, v in own.items() if k != "shear"}
+            shear.update(given or {k: v for k, v in shear_top.items() if k != "shear"})
             sec = Section(_q(f"{w}.length", t, "length", "section"), _q(f"{w}.outer_diameter", t, "outer_diameter",
                                                                         "section"),
                           _q(f"{w}.inner_diameter", t, "inner_diameter", "section", 0.0),
                           _q(f"{w}.youngs_modulus", t, "youngs_modulus", "section", E),
-                          _q(f"{w}.density", t, "density", "section", rho))
+                          _q(f"{w}.density", t, "density", "section", rho), **shear)
         except ParameterError as err:
             raise ParameterError(err.name if err.name.startswith("section[") else f"{w}.{err.name}", err.value,
                                  err.reason) from None
