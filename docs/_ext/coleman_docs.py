@@ -3,9 +3,11 @@
 * ``builder-inited`` writes ``docs/commands/<command>.rst`` (one page per entry of
   :data:`coleman.cli.commands.COMMANDS`, each an ``argparse`` directive on
   :func:`coleman.cli.app.build_parser`) and ``docs/commands/index.rst``.
-* ``.. coleman-keys:: rotor | blade | airframe-mode | analysis | uncertainty | uncertainty-parameter | dimensions``
+* ``.. coleman-keys:: rotor | blade | airframe-mode | analysis | uncertainty | uncertainty-parameter | dimensions
+  | shaft``
   renders the keys of a file format with their units and defaults, read from
   :data:`coleman.io.rotor_file.KEY_DIMENSIONS`, :data:`coleman.io.units.DIMENSIONS`,
+  :data:`coleman.io.shaft_file.SHAFT_KEYS`,
   the fields of :class:`~coleman.rotor.physical.PhysicalRotor` and
   :class:`~coleman.uncertainty.spec.UncertaintySpec`, and the key tuples of the readers.
   A key the tables add without a note here stops the build (``ExtensionError``).
@@ -190,6 +192,59 @@ def _parameter_rows():
     return rows
 
 
+_SHAFT_KEY_NOTES = {  # key: (what, default); the unit comes from SHAFT_KEYS
+    "name": ("any string, shown in reports", "none"),
+    "range": ("two angular speeds ``[lo, hi]``, the speeds the commands search", "``--rpm-min/--rpm-max``"),
+    "youngs_modulus": ("``E > 0`` (top level: of every section)", "211 GPa"),
+    "density": ("``rho >= 0`` (top level: of every section)", "7850 kg/m^3"),
+    "shear": ("``true``: Timoshenko sections, shear flexibility and the sections' rotary inertia (docs/shafts.md, "
+              "eqs. S7-S8; top level: of every section)", "``false`` (Euler-Bernoulli)"),
+    "poissons_ratio": ("``nu`` in ``(-1, 0.5)``, a plain number, for ``G = E / (2 (1 + nu))`` and Cowper's "
+                       "shear coefficient; with ``shear``", "0.3"),
+    "shear_modulus": ("``G > 0`` instead of ``poissons_ratio`` (not both); ``E / (2 G) - 1`` in ``(-1, 0.5)``",
+                      "from ``poissons_ratio``"),
+    "section": ("``[[section]]`` tables, in order along the shaft", "**required** (at least one)"),
+    "disc": ("``[[disc]]`` tables", "none"),
+    "bearing": ("``[[bearing]]`` tables", "none"),
+    "unbalance": ("``[[unbalance]]`` tables (``coleman shaft unbalance``)", "none"),
+    "length": ("``l > 0``", "**required**"),
+    "outer_diameter": ("``D > 0``", "**required**"),
+    "inner_diameter": ("``0 <= d < D``", "0 (solid)"),
+    "repeat": ("integer >= 1: the section this many times in a row", "1"),
+    "station": ("integer ``0 .. N`` (``N`` sections)", "**required**"),
+    "mass": ("``>= 0``", "**required**"),
+    "polar_inertia": ("``I_p >= 0``", "0"),
+    "diametral_inertia": ("``I_d >= 0``", "0"),
+    "magnitude": ("``m e > 0``, mass times eccentricity", "**required**"),
+    "angle": ("from ``x``, in the sense of rotation", "0"),
+    "kxx": ("direct stiffness ``>= 0``", "**required** unless ``rigid``"),
+    "kyy": ("direct stiffness ``>= 0``", "``kxx``"),
+    "kxy": ("cross-coupled stiffness, any sign", "0"),
+    "kyx": ("cross-coupled stiffness, any sign", "0"),
+    "cxx": ("direct damping ``>= 0``", "0"),
+    "cyy": ("direct damping ``>= 0``", "``cxx``"),
+    "cxy": ("cross-coupled damping, any sign", "0"),
+    "cyx": ("cross-coupled damping, any sign", "0"),
+    "rigid": ("``true``: a pinned support (no stiffness keys)", "``false``"),
+}
+
+
+def _shaft_rows():
+    from coleman.io.shaft_file import SHAFT_KEYS
+    from coleman.io.units import DIMENSIONS
+
+    rows = []
+    for table, keys in SHAFT_KEYS.items():
+        for key, dim in keys.items():
+            if key not in _SHAFT_KEY_NOTES:
+                raise ExtensionError(f"coleman-keys: no description of shaft-file key {key!r}; add it to "
+                                     "_SHAFT_KEY_NOTES in docs/_ext/coleman_docs.py")
+            what, default = _SHAFT_KEY_NOTES[key]
+            unit = f"``{DIMENSIONS[dim][0]}``" if dim else ("rad/s" if key == "range" else "--")
+            rows.append([f"``[[{table}]]``" if table else "top level", f"``{key}``", unit, what, default])
+    return rows
+
+
 def _dimension_rows():
     from coleman.io.rotor_file import KEY_DIMENSIONS
     from coleman.io.units import DIMENSIONS
@@ -209,6 +264,7 @@ _KINDS = {
     "uncertainty": (["key", "SI unit", "meaning", "default"], _uncertainty_rows, [12, 10, 48, 30]),
     "uncertainty-parameter": (["key", "meaning", "default"], _parameter_rows, [14, 50, 36]),
     "dimensions": (["dimension", "SI unit", "meaning", "rotor-file keys"], _dimension_rows, [16, 12, 36, 36]),
+    "shaft": (["table", "key", "SI unit (plain numbers)", "what", "default"], _shaft_rows, [12, 16, 12, 40, 20]),
 }
 
 
