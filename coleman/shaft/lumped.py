@@ -138,7 +138,8 @@ def coupled_matrices(shaft: Shaft, spin: float = 0.0):
 
     Bearings add their direct and cross-coupled stiffness and damping on the deflections; a disc's
     gyroscopic couple ``I_p Omega`` couples the two slopes (``+I_p Omega`` in the ``theta_x`` row on
-    ``theta_y'``, ``-I_p Omega`` in the ``theta_y`` row on ``theta_x'``).  Pinned supports are not allowed.
+    ``theta_y'``, ``-I_p Omega`` in the ``theta_y`` row on ``theta_x'``).  Pinned supports are not allowed
+    here (their deflections are no degrees of freedom; :func:`dense_eigenvalues` removes them).
 
     Parameters
     ----------
@@ -146,6 +147,15 @@ def coupled_matrices(shaft: Shaft, spin: float = 0.0):
     spin : float
         Spin speed ``Omega`` [rad/s].
     """
+    for b in shaft.bearings:
+        if b.rigid:
+            raise ParameterError("bearings", b, "pinned supports are not in the coupled (damped) model")
+    M, C, K, _ = _coupled(shaft, spin)
+    return M, C, K
+
+
+def _coupled(shaft: Shaft, spin: float):
+    """:func:`coupled_matrices` with the pinned stations' deflection dofs listed (last), not refused."""
     Kx, Mx, _ = plane_matrices(Shaft(shaft.sections, shaft.discs, ()), "x", ratio=0.0)   # J = I_d
     n = shaft.stations
     N = 4 * n
@@ -160,20 +170,22 @@ def coupled_matrices(shaft: Shaft, spin: float = 0.0):
     for i in range(n):
         C[4 * i + 1, 4 * i + 3] += ip[i] * spin
         C[4 * i + 3, 4 * i + 1] -= ip[i] * spin
+    pinned = []
     for b in shaft.bearings:
-        if b.rigid:
-            raise ParameterError("bearings", b, "pinned supports are not in the coupled (damped) model")
         x, y = 4 * b.station, 4 * b.station + 2
+        if b.rigid:
+            pinned += [x, y]
+            continue
         K[np.ix_([x, y], [x, y])] += [[b.kxx, b.kxy], [b.kyx, b.kyy]]
         C[np.ix_([x, y], [x, y])] += [[b.cxx, b.cxy], [b.cyx, b.cyy]]
-    return M, C, K
+    return M, C, K, pinned
 
 
 def dense_eigenvalues(shaft: Shaft, spin: float = 0.0) -> np.ndarray:
     """Every finite eigenvalue ``s`` of ``M s^2 + (C + Omega G) s + K`` by a dense solver (the check of Lund's method).
 
     Rows without inertia (slopes of stations without a disc) are condensed statically first, so the
-    first-order matrix is regular.
+    first-order matrix is regular; the deflections of pinned stations are removed.
 
     Parameters
     ----------
@@ -181,7 +193,9 @@ def dense_eigenvalues(shaft: Shaft, spin: float = 0.0) -> np.ndarray:
     spin : float
         Spin speed [rad/s].
     """
-    M, C, K = coupled_matrices(shaft, spin)
+    M, C, K, pinned = _coupled(shaft, spin)
+    free = np.setdiff1d(np.arange(M.shape[0]), pinned)
+    M, C, K = (X[np.ix_(free, free)] for X in (M, C, K))
     d = np.diag(M)
     a = np.flatnonzero(d != 0)       # dofs with inertia
     z = np.flatnonzero(d == 0)       # massless dofs, K_zz q_z + K_za q_a = 0 (no damping on them)

@@ -13,7 +13,8 @@ principle: the winding number of ``D`` around the rectangle.  The columns are ca
 positive triangular factors, which changes the modulus of ``D`` but not its argument, so the count is exact
 when the contour is sampled finely enough (each step is refined until ``D`` turns by less than ``pi / 4``).
 The rectangle is split until each piece holds one root, which Muller's method then finds on ``D`` itself.
-Pinned supports are not modelled here (give the bearing's stiffness); Prohl's method takes them.
+A pinned support (zero deflection, eq. S10) adds its two reactions to the unknowns and its two conditions
+``x = y = 0`` to the far end's equations, so ``D`` stays the exact (entire) determinant.
 """
 
 from __future__ import annotations
@@ -38,11 +39,6 @@ _SPLIT = 0.4871  # where a rectangle is cut (off-centre: no cut through a root o
 
 
 def _setup(shaft: Shaft, spin: float):
-    for b in shaft.bearings:
-        if b.rigid:
-            raise ParameterError(f"bearing at station {b.station}", "rigid",
-                                 "Lund's damped method takes elastic bearings (give kxx, kyy); a pinned support "
-                                 "is for Prohl's undamped method")
     ell = sum(s.length for s in shaft.sections) / len(shaft.sections)
     ei0 = max(s.bending_stiffness for s in shaft.sections)
     m = shaft.station_masses()
@@ -50,11 +46,25 @@ def _setup(shaft: Shaft, spin: float):
     st = []
     for i in range(shaft.stations):
         b = shaft.bearing_at(i)
-        k = (b.kxx, b.kxy, b.kyx, b.kyy) if b else (0.0,) * 4
-        c = (b.cxx, b.cxy, b.cyx, b.cyy) if b else (0.0,) * 4
-        st.append((m[i], idm[i], ip[i] * spin, k, c))
+        pinned = b is not None and b.rigid
+        k = (b.kxx, b.kxy, b.kyx, b.kyy) if b and not pinned else (0.0,) * 4
+        c = (b.cxx, b.cxy, b.cyx, b.cyy) if b and not pinned else (0.0,) * 4
+        st.append((m[i], idm[i], ip[i] * spin, k, c, pinned))
     fields = [(s.length / ell, ei0 / s.bending_stiffness) for s in shaft.sections]
     return ell, ei0, st, fields
+
+
+def _pin(A: np.ndarray, p: int) -> np.ndarray:
+    """A pinned station (``x = y = 0``, eq. S10): its two reactions join the unknowns as two new columns
+    (unit jumps of ``V_x``, ``V_y``) and its two conditions are kept as rows ``8 + 2p``, ``9 + 2p`` (the
+    deflections ``x``, ``y`` there), which the far end's determinant takes with ``M = V = 0``."""
+    A = A.copy()
+    A[..., 8 + 2 * p, :] = A[..., 0, :]
+    A[..., 9 + 2 * p, :] = A[..., 4, :]
+    R = np.zeros(A.shape[:-1] + (2,), dtype=A.dtype)
+    R[..., 3, 0] = 1.0
+    R[..., 7, 1] = 1.0
+    return np.concatenate([A, R], axis=-1)
 
 
 def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
@@ -77,13 +87,15 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
     """
     s = np.atleast_1d(np.asarray(s, dtype=complex))
     ell, ei0, stations, fields = _setup(shaft, spin)
-    A = np.zeros(s.shape + (8, 4), dtype=complex)
+    npin = sum(st[-1] for st in stations)
+    A = np.zeros(s.shape + (8 + 2 * npin, 4), dtype=complex)
     for j, row in enumerate((0, 1, 4, 5)):
         A[..., row, j] = 1.0
     log_scale = np.zeros(s.shape)
     s2 = s * s
     fv, fm = ell**3 / ei0, ell / ei0
-    for i, (m, Id, gyro, (kxx, kxy, kyx, kyy), (cxx, cxy, cyx, cyy)) in enumerate(stations):
+    pins = 0
+    for i, (m, Id, gyro, (kxx, kxy, kyx, kyy), (cxx, cxy, cyx, cyy), pinned) in enumerate(stations):
         x, tx, y, ty = A[..., 0, :], A[..., 1, :], A[..., 4, :], A[..., 5, :]
         dvx = -((m * s2 + kxx + s * cxx)[..., None] * x + (kxy + s * cxy)[..., None] * y) * fv
         dvy = -((kyx + s * cyx)[..., None] * x + (m * s2 + kyy + s * cyy)[..., None] * y) * fv
@@ -93,8 +105,11 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
         A[..., 7, :] += dvy
         A[..., 2, :] += dmx
         A[..., 6, :] += dmy
+        if pinned:
+            A = _pin(A, pins)
+            pins += 1
         # modified Gram-Schmidt: positive real diagonal, so D keeps its argument
-        for j in range(4):
+        for j in range(A.shape[-1]):
             for k in range(j):
                 A[..., :, j] -= np.sum(np.conj(A[..., :, k]) * A[..., :, j], axis=-1)[..., None] * A[..., :, k]
             r = np.sqrt(np.sum(np.abs(A[..., :, j]) ** 2, axis=-1))
@@ -108,7 +123,7 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
                 A[..., o, :] = yv + L * t + f * (L * L / 2 * M + L**3 / 6 * V)
                 A[..., o + 1, :] = t + f * (L * M + L * L / 2 * V)
                 A[..., o + 2, :] = M + L * V
-    D = np.linalg.det(A[..., [2, 3, 6, 7], :])
+    D = np.linalg.det(A[..., [2, 3, 6, 7] + list(range(8, 8 + 2 * npin)), :])
     return D, log_scale
 
 
@@ -220,7 +235,7 @@ def damped_modes(shaft: Shaft, omega_max: float, spin: float = 0.0) -> DampedMod
     Parameters
     ----------
     shaft : Shaft
-        Elastic bearings only (no pinned support).
+        Elastic bearings and pinned supports.
     omega_max : float
         Highest damped frequency sought [rad/s], > 0.
     spin : float

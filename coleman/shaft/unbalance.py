@@ -22,7 +22,7 @@ import numpy as np
 
 from ..errors import ParameterError, check_real
 from ..rotor.speed import speed_point
-from .lund import _setup
+from .lund import _pin, _setup
 from .model import Shaft
 
 __all__ = ["Unbalance", "UnbalanceResponse", "unbalance_response", "response_at", "ResponsePeak", "response_peaks"]
@@ -56,7 +56,7 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
     Parameters
     ----------
     shaft : Shaft
-        Elastic bearings (as Lund's method).
+        Elastic bearings and pinned supports (as Lund's method).
     unbalances : sequence of Unbalance
     speed : float
         [rad/s], > 0.
@@ -74,25 +74,32 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
             raise ParameterError("unbalance.station", u.station, f"must be a station 0 .. {shaft.stations - 1}")
         force[u.station] += u.magnitude * W * W * np.exp(1j * u.angle)
     fv, fm = ell**3 / ei0, ell / ei0
-    # five columns: four homogeneous (unknowns x0, theta_x0, y0, theta_y0) and the particular one (last)
-    A = np.zeros((8, 5), dtype=complex)
+    npin = sum(st[-1] for st in stations)
+    # four homogeneous columns (unknowns x0, theta_x0, y0, theta_y0; a pinned station adds its two reactions)
+    # and the particular one (last); rows 8 + 2p, 9 + 2p hold pinned station p's deflections (eq. S10)
+    A = np.zeros((8 + 2 * npin, 5), dtype=complex)
     for j, row in enumerate((0, 1, 4, 5)):
         A[row, j] = 1.0
     record = []
-    for i, (m, Id, gyro, (kxx, kxy, kyx, kyy), (cxx, cxy, cyx, cyy)) in enumerate(stations):
+    pins = 0
+    for i, (m, Id, gyro, (kxx, kxy, kyx, kyy), (cxx, cxy, cyx, cyy), pinned) in enumerate(stations):
         x, tx, y, ty = A[0].copy(), A[1].copy(), A[4].copy(), A[5].copy()
         A[3] -= ((m * s * s + kxx + s * cxx) * x + (kxy + s * cxy) * y) * fv
         A[7] -= ((kyx + s * cyx) * x + (m * s * s + kyy + s * cyy) * y) * fv
         A[2] += (Id * s * s * tx + gyro * s * ty) * fm
         A[6] += (Id * s * s * ty - gyro * s * tx) * fm
         # the unbalance force in balanced units (V l^2 / EI), on the particular column
-        A[3, 4] += force[i] * ell**2 / ei0
-        A[7, 4] += -1j * force[i] * ell**2 / ei0
+        A[:, -1][3] += force[i] * ell**2 / ei0
+        A[:, -1][7] += -1j * force[i] * ell**2 / ei0
+        if pinned:
+            A = _pin(A, pins)
+            A = A[:, [*range(A.shape[1] - 3), -2, -1, -3]]   # the particular column stays last
+            pins += 1
         # orthonormalise the homogeneous columns; remove their part from the particular one
-        Q, R = np.linalg.qr(A[:, :4])
-        c = Q.conj().T @ A[:, 4]
-        A = np.column_stack([Q, A[:, 4] - Q @ c])
-        record.append((A.copy(), R, c))
+        Q, R = np.linalg.qr(A[:, :-1])
+        c = Q.conj().T @ A[:, -1]
+        A = np.column_stack([Q, A[:, -1] - Q @ c])
+        record.append((A.copy(), R, c, pinned))
         if i < len(fields):
             L, f = fields[i]
             for o in (0, 4):
@@ -100,16 +107,19 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
                 A[o] = yv + L * t + f * (L * L / 2 * M + L**3 / 6 * V)
                 A[o + 1] = t + f * (L * M + L * L / 2 * V)
                 A[o + 2] = M + L * V
-    ends = [2, 3, 6, 7]
-    u = np.linalg.solve(A[ends, :4], -A[ends, 4])   # far end: M = V = 0
+    ends = [2, 3, 6, 7] + list(range(8, 8 + 2 * npin))
+    u = np.linalg.solve(A[ends, :-1], -A[ends, -1])   # far end: M = V = 0, and x = y = 0 at each pinned station
     X, Y = np.zeros(shaft.stations, dtype=complex), np.zeros(shaft.stations, dtype=complex)
     for i in range(shaft.stations - 1, -1, -1):
-        Ai, R, c = record[i]
-        state = Ai[:, :4] @ u + Ai[:, 4]
+        Ai, R, c, pinned = record[i]
+        state = Ai[:, :-1] @ u + Ai[:, -1]
         X[i], Y[i] = state[0] * ell, state[4] * ell
         # back to the unknowns before this station's orthonormalisation: A_old u_old + p_old = Q u + p_new
-        # with A_old = Q R and p_new = p_old - Q c, so u = R u_old + c
+        # with A_old = Q R and p_new = p_old - Q c, so u = R u_old + c; a pinned station's two reactions
+        # (the last two unknowns there) are dropped
         u = np.linalg.solve(R, u - c)
+        if pinned:
+            u = u[:-2]
     return X, Y
 
 

@@ -8,6 +8,8 @@
   eigenvalues give exact growth rates.
 * :mod:`reference.airframe_model` -- the same blades on an airframe given by modes at the hub
   (the hub constrained to ``[x, y] = Phi q``), in multiblade coordinates, for the airframe-mode model.
+* :mod:`reference.shaft_model` -- a shaft on bearings (and pedestals) as finite-element matrices, written
+  separately from the package's transfer matrices: eigenvalues and the unbalance response.
 * :mod:`reference.isotropic_mp` -- the damped isotropic characteristic equation solved
   with mpmath at 40 digits.
 

@@ -66,9 +66,7 @@ def test_log_decrement_and_vocabulary():
     assert abs(D[0]) < 1e-9 * abs(D[1])
 
 
-def test_pinned_supports_and_bad_input_are_refused():
+def test_bad_input_is_refused():
     secs = [Section(0.1, 0.05)] * 4
-    with pytest.raises(ParameterError, match="bearing at station 0.*elastic bearings"):
-        damped_modes(Shaft(secs, bearings=(Bearing(0, rigid=True), Bearing(4, 1e7))), 100.0)
     with pytest.raises(ParameterError, match="^spin"):
         damped_modes(Shaft(secs, bearings=(Bearing(0, 1e7), Bearing(4, 1e7))), 100.0, spin=-1.0)

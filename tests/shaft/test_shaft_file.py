@@ -119,6 +119,16 @@ def test_campbell_on_the_command_line(tmp_path):
     assert (tmp_path / "c.png").stat().st_size > 10_000
 
 
-def test_campbell_refuses_pinned_supports_in_one_line():
-    out = _run("campbell", str(EXAMPLES / "tail_rotor_drive_shaft.toml"), "--points", "2")
-    assert out.returncode == 2 and len(out.stderr.strip().splitlines()) == 1 and "elastic bearings" in out.stderr
+def test_campbell_takes_pinned_supports():
+    """The tail-rotor shaft on pinned hangers: Lund's frequencies at zero spin are Prohl's, each in both planes."""
+    out = _run("campbell", str(EXAMPLES / "tail_rotor_drive_shaft.toml"), "--points", "2", "--json", "--no-progress")
+    assert out.returncode == 0, out.stderr
+    d = json.loads(out.stdout)
+    cfg = load_shaft(EXAMPLES / "tail_rotor_drive_shaft.toml")
+    from coleman.shaft import Disc, Shaft
+
+    still = Shaft(cfg.shaft.sections, tuple(Disc(x.station, x.mass, 0.0, x.diametral_inertia) for x in cfg.shaft.discs),
+                  cfg.shaft.bearings)
+    prohl = critical_speeds(still, cfg.speed_range[1]).speeds
+    got = sorted({round(m["frequency"]["rad_s"], 6) for m in d["speeds"][0]["modes"]})
+    assert got == pytest.approx(list(prohl), rel=1e-9)
