@@ -25,6 +25,17 @@ Read with :mod:`tomllib` only; values with units through
     kxx = "50 MN/m"                    # kyy defaults to kxx; kxy, kyx default 0
     # rigid = true                     # a pinned support instead (no stiffness keys)
 
+    [[bearing]]                        # coefficients tabulated against speed (linear in between)
+    station = 12
+    speeds = ["1000 rpm", "5000 rpm", "9000 rpm"]
+    kxx = ["40 MN/m", "45 MN/m", "52 MN/m"]   # a list per tabulated coefficient, one value per speed
+    kxy = ["2 MN/m", "9 MN/m", "17 MN/m"]
+    kyx = ["-2 MN/m", "-9 MN/m", "-17 MN/m"]
+    cxx = "30 kN*s/m"                  # a plain value holds at every speed
+    pedestal_mass = "80 kg"            # optional support mass between bearing and ground
+    pedestal_kxx = "200 MN/m"          # its stiffness to the ground (pedestal_kyy defaults to it)
+    pedestal_cxx = "20 kN*s/m"         # its damping to the ground (pedestal_cyy defaults to it)
+
     [[unbalance]]                      # for coleman shaft unbalance
     station = 3
     magnitude = "50 g*mm"              # mass times eccentricity
@@ -59,7 +70,9 @@ SHAFT_KEYS: dict[str, dict[str, str | None]] = {
     "disc": {"station": None, "mass": "mass", "polar_inertia": "inertia", "diametral_inertia": "inertia"},
     "unbalance": {"station": None, "magnitude": "unbalance", "angle": "angle"},
     "bearing": {"station": None, "kxx": "stiffness", "kyy": "stiffness", "kxy": "stiffness", "kyx": "stiffness",
-                "cxx": "damping", "cyy": "damping", "cxy": "damping", "cyx": "damping", "rigid": None},
+                "cxx": "damping", "cyy": "damping", "cxy": "damping", "cyx": "damping", "rigid": None,
+                "speeds": "angular_speed", "pedestal_mass": "mass", "pedestal_kxx": "stiffness",
+                "pedestal_kyy": "stiffness", "pedestal_cxx": "damping", "pedestal_cyy": "damping"},
 }
 _MAX_REPEAT = 10_000
 
@@ -95,6 +108,15 @@ def _int(name: str, value, lo: int = 0, hi: int | None = None) -> int:
     if isinstance(value, bool) or not isinstance(value, int) or value < lo or (hi is not None and value > hi):
         raise ParameterError(name, value, f"must be an integer >= {lo}" + (f" and <= {hi}" if hi is not None else ""))
     return value
+
+
+def _value(name: str, value, dimension: str):
+    """A quantity, or a list of quantities (a coefficient tabulated against speed) as a tuple."""
+    if isinstance(value, list):
+        if not value:
+            raise ParameterError(name, value, "must hold at least one value")
+        return tuple(parse_quantity(f"{name}[{i}]", v, dimension) for i, v in enumerate(value))
+    return parse_quantity(name, value, dimension)
 
 
 def _q(name: str, table: dict, key: str, kind: str, default=None):
@@ -151,7 +173,19 @@ def _from_document(doc: dict, source: str) -> ShaftConfig:
             raise ParameterError(f"{w}.{given[0]}", t[given[0]], "a rigid bearing takes no stiffness or damping")
         if not rigid and "kxx" not in t:
             raise ParameterError(f"{w}.kxx", None, "is required (or rigid = true)")
-        kw = {k: parse_quantity(f"{w}.{k}", t[k], SHAFT_KEYS["bearing"][k]) for k in given}
+        kw = {k: _value(f"{w}.{k}", t[k], SHAFT_KEYS["bearing"][k]) for k in given}
+        if "speeds" in kw and not isinstance(kw["speeds"], tuple):
+            raise ParameterError(f"{w}.speeds", t["speeds"], 'must be a list of speeds, e.g. ["1000 rpm", "5000 rpm"]')
+        lists = [k for k in given if k != "speeds" and isinstance(kw[k], tuple)]
+        if lists and "speeds" not in kw:
+            raise ParameterError(f"{w}.{lists[0]}", t[lists[0]], "a list of values needs speeds = [...] in the "
+                                 "same [[bearing]] table")
+        for k in lists:
+            if k.startswith("pedestal_"):
+                raise ParameterError(f"{w}.{k}", t[k], "pedestal coefficients are constant (one value)")
+            if len(kw[k]) != len(kw["speeds"]):
+                raise ParameterError(f"{w}.{k}", t[k], f"has {len(kw[k])} values; speeds has {len(kw['speeds'])} "
+                                     "(one value per speed)")
         try:
             bearings.append(Bearing(st, rigid=rigid, **kw))
         except ParameterError as err:

@@ -32,11 +32,13 @@ def _check(plane: str, whirl: str) -> None:
 
 
 def plane_matrices(shaft: Shaft, plane: str = "x", whirl: str = "forward", ratio: float = 1.0):
-    """``K`` and ``M`` of one plane, on ``(y_0, theta_0, y_1, ...)`` with pinned deflections removed.
+    """``K`` and ``M`` of one plane, on ``(y_0, theta_0, y_1, ...)`` with pinned deflections removed, then one
+    deflection per pedestal (in the order of ``shaft.bearings``).
 
     Parameters
     ----------
     shaft : Shaft
+        Constant bearing coefficients (a tabulated shaft: :meth:`~coleman.shaft.model.Shaft.at` a speed first).
     plane : {"x", "y"}
         Which direct bearing stiffness (``kxx`` or ``kyy``) acts.
     whirl : {"forward", "backward"}
@@ -50,28 +52,41 @@ def plane_matrices(shaft: Shaft, plane: str = "x", whirl: str = "forward", ratio
     K, M : ndarray
         Symmetric; ``M`` is diagonal (station masses and effective inertias).
     keep : ndarray of int
-        The kept degrees of freedom of the full ``2 (N + 1)`` list.
+        The kept degrees of freedom of the full ``2 (N + 1) + pedestals`` list.
     """
     _check(plane, whirl)
+    if shaft.speed_dependent:
+        raise ParameterError("shaft", shaft.name, "has bearing coefficients tabulated against speed: evaluate it "
+                             "at a spin speed first (Shaft.at)")
     n = shaft.stations
-    K = np.zeros((2 * n, 2 * n))
+    peds = [b for b in shaft.bearings if b.has_pedestal]
+    K = np.zeros((2 * n + len(peds), 2 * n + len(peds)))
     for i, s in enumerate(shaft.sections):
         l, ei = s.length, s.bending_stiffness
         k = ei / l**3 * np.array([[12, 6 * l, -12, 6 * l], [6 * l, 4 * l * l, -6 * l, 2 * l * l],
                                   [-12, -6 * l, 12, -6 * l], [6 * l, 2 * l * l, -6 * l, 4 * l * l]])
         K[2 * i:2 * i + 4, 2 * i:2 * i + 4] += k
     pinned = []
+    m = np.zeros(2 * n + len(peds))
+    p = 2 * n
     for b in shaft.bearings:
+        u = 2 * b.station
         if b.rigid:
-            pinned.append(2 * b.station)
-        else:
-            K[2 * b.station, 2 * b.station] += b.kxx if plane == "x" else b.kyy
+            pinned.append(u)
+            continue
+        kb = b.kxx if plane == "x" else b.kyy
+        K[u, u] += kb
+        if b.has_pedestal:   # eq. S12: the bearing joins the station to the pedestal, the pedestal to the ground
+            K[u, p] -= kb
+            K[p, u] -= kb
+            K[p, p] += kb + (b.pedestal_kxx if plane == "x" else b.pedestal_kyy)
+            m[p] = b.pedestal_mass
+            p += 1
     ip, idm = shaft.station_inertias()
     sign = WHIRLS[whirl]
-    m = np.zeros(2 * n)
-    m[0::2] = shaft.station_masses()
-    m[1::2] = np.asarray(idm) + sign * ratio * np.asarray(ip)
-    keep = np.array([d for d in range(2 * n) if d not in pinned])
+    m[0:2 * n:2] = shaft.station_masses()
+    m[1:2 * n:2] = np.asarray(idm) + sign * ratio * np.asarray(ip)
+    keep = np.array([d for d in range(m.size) if d not in pinned])
     return K[np.ix_(keep, keep)], np.diag(m[keep]), keep
 
 
@@ -136,7 +151,9 @@ def dense_frequencies(K: np.ndarray, M: np.ndarray) -> np.ndarray:
 def coupled_matrices(shaft: Shaft, spin: float = 0.0):
     """``M``, ``C + Omega G``, ``K`` of both planes on ``(x_0, theta_x0, y_0, theta_y0, x_1, ...)`` (eq. S5).
 
-    Bearings add their direct and cross-coupled stiffness and damping on the deflections; a disc's
+    Bearings add their direct and cross-coupled stiffness and damping on the deflections, with their
+    coefficients at ``spin`` (eq. S11); a pedestal adds two dofs ``(x_p, y_p)`` after the stations' (in the
+    order of ``shaft.bearings``), its bearing acting on the relative motion (eq. S12); a disc's
     gyroscopic couple ``I_p Omega`` couples the two slopes (``+I_p Omega`` in the ``theta_x`` row on
     ``theta_y'``, ``-I_p Omega`` in the ``theta_y`` row on ``theta_x'``).  Pinned supports are not allowed
     here (their deflections are no degrees of freedom; :func:`dense_eigenvalues` removes them).
@@ -158,7 +175,8 @@ def _coupled(shaft: Shaft, spin: float):
     """:func:`coupled_matrices` with the pinned stations' deflection dofs listed (last), not refused."""
     Kx, Mx, _ = plane_matrices(Shaft(shaft.sections, shaft.discs, ()), "x", ratio=0.0)   # J = I_d
     n = shaft.stations
-    N = 4 * n
+    peds = [b for b in shaft.bearings if b.has_pedestal]
+    N = 4 * n + 2 * len(peds)
     M, C, K = np.zeros((N, N)), np.zeros((N, N)), np.zeros((N, N))
     xi, yi = np.arange(n) * 4, np.arange(n) * 4 + 2
     px = np.ravel(np.column_stack([xi, xi + 1]))
@@ -171,13 +189,27 @@ def _coupled(shaft: Shaft, spin: float):
         C[4 * i + 1, 4 * i + 3] += ip[i] * spin
         C[4 * i + 3, 4 * i + 1] -= ip[i] * spin
     pinned = []
+    q = 4 * n
     for b in shaft.bearings:
         x, y = 4 * b.station, 4 * b.station + 2
         if b.rigid:
             pinned += [x, y]
             continue
-        K[np.ix_([x, y], [x, y])] += [[b.kxx, b.kxy], [b.kyx, b.kyy]]
-        C[np.ix_([x, y], [x, y])] += [[b.cxx, b.cxy], [b.cyx, b.cyy]]
+        b = b.at(spin)
+        kb, cb = np.array([[b.kxx, b.kxy], [b.kyx, b.kyy]]), np.array([[b.cxx, b.cxy], [b.cyx, b.cyy]])
+        u = [x, y]
+        K[np.ix_(u, u)] += kb
+        C[np.ix_(u, u)] += cb
+        if b.has_pedestal:
+            v = [q, q + 1]
+            q += 2
+            for X, B in ((K, kb), (C, cb)):
+                X[np.ix_(u, v)] -= B
+                X[np.ix_(v, u)] -= B
+                X[np.ix_(v, v)] += B
+            K[np.ix_(v, v)] += np.diag([b.pedestal_kxx, b.pedestal_kyy])
+            C[np.ix_(v, v)] += np.diag([b.pedestal_cxx, b.pedestal_cyy])
+            M[np.ix_(v, v)] += b.pedestal_mass * np.eye(2)
     return M, C, K, pinned
 
 

@@ -39,6 +39,8 @@ _SPLIT = 0.4871  # where a rectangle is cut (off-centre: no cut through a root o
 
 
 def _setup(shaft: Shaft, spin: float):
+    """Balancing scales, per station (mass, ``I_d``, ``I_p Omega``, the bearing at ``spin`` or ``None``, pinned)
+    and the sections' field data."""
     ell = sum(s.length for s in shaft.sections) / len(shaft.sections)
     ei0 = max(s.bending_stiffness for s in shaft.sections)
     m = shaft.station_masses()
@@ -47,11 +49,17 @@ def _setup(shaft: Shaft, spin: float):
     for i in range(shaft.stations):
         b = shaft.bearing_at(i)
         pinned = b is not None and b.rigid
-        k = (b.kxx, b.kxy, b.kyx, b.kyy) if b and not pinned else (0.0,) * 4
-        c = (b.cxx, b.cxy, b.cyx, b.cyy) if b and not pinned else (0.0,) * 4
-        st.append((m[i], idm[i], ip[i] * spin, k, c, pinned))
+        st.append((m[i], idm[i], ip[i] * spin, None if b is None or pinned else b.at(spin), pinned))
     fields = [(s.length / ell, ei0 / s.bending_stiffness) for s in shaft.sections]
     return ell, ei0, st, fields
+
+
+def _impedance(bearing, s):
+    """``zxx, zxy, zyx, zyy`` of a station's bearing at ``s`` (eq. S12; zeros without one)."""
+    if bearing is None:
+        z = np.zeros(np.shape(s), dtype=complex)
+        return z, z, z, z
+    return bearing.dynamic_stiffness(s)
 
 
 def _pin(A: np.ndarray, p: int) -> np.ndarray:
@@ -81,7 +89,8 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
     Returns
     -------
     D_scaled : ndarray of complex
-        ``D`` divided by the positive product of the discarded triangular factors (same argument as ``D``).
+        ``D`` divided by the positive product of the discarded triangular factors (same argument as ``D``);
+        times the pedestals' ``det P(s)`` (eq. S12), so that it has no poles.
     log_scale : ndarray of float
         The logarithm of that product (up to a constant of the shaft).
     """
@@ -95,10 +104,14 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
     s2 = s * s
     fv, fm = ell**3 / ei0, ell / ei0
     pins = 0
-    for i, (m, Id, gyro, (kxx, kxy, kyx, kyy), (cxx, cxy, cyx, cyy), pinned) in enumerate(stations):
+    poles = np.ones(s.shape, dtype=complex)
+    for i, (m, Id, gyro, brg, pinned) in enumerate(stations):
         x, tx, y, ty = A[..., 0, :], A[..., 1, :], A[..., 4, :], A[..., 5, :]
-        dvx = -((m * s2 + kxx + s * cxx)[..., None] * x + (kxy + s * cxy)[..., None] * y) * fv
-        dvy = -((kyx + s * cyx)[..., None] * x + (m * s2 + kyy + s * cyy)[..., None] * y) * fv
+        zxx, zxy, zyx, zyy = _impedance(brg, s)
+        if brg is not None and brg.has_pedestal:
+            poles = poles * brg.pedestal_determinant(s)
+        dvx = -((m * s2 + zxx)[..., None] * x + zxy[..., None] * y) * fv
+        dvy = -(zyx[..., None] * x + (m * s2 + zyy)[..., None] * y) * fv
         dmx = ((Id * s2)[..., None] * tx + (gyro * s)[..., None] * ty) * fm
         dmy = ((Id * s2)[..., None] * ty - (gyro * s)[..., None] * tx) * fm
         A[..., 3, :] += dvx
@@ -123,7 +136,7 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
                 A[..., o, :] = yv + L * t + f * (L * L / 2 * M + L**3 / 6 * V)
                 A[..., o + 1, :] = t + f * (L * M + L * L / 2 * V)
                 A[..., o + 2, :] = M + L * V
-    D = np.linalg.det(A[..., [2, 3, 6, 7] + list(range(8, 8 + 2 * npin)), :])
+    D = np.linalg.det(A[..., [2, 3, 6, 7] + list(range(8, 8 + 2 * npin)), :]) * poles
     return D, log_scale
 
 

@@ -12,11 +12,14 @@ from __future__ import annotations
 
 import math
 import numbers
-from dataclasses import dataclass, field
+import warnings
+from dataclasses import dataclass, field, replace
 
-from ..errors import ParameterError, check_real
+import numpy as np
 
-__all__ = ["Section", "Disc", "Bearing", "Shaft"]
+from ..errors import ParameterError, SuspiciousInput, check_real
+
+__all__ = ["COEFFICIENTS", "Section", "Disc", "Bearing", "Shaft"]
 
 
 
@@ -98,46 +101,191 @@ class Disc:
             object.__setattr__(self, f, check_real(f, getattr(self, f)))
 
 
+#: The bearing coefficients that may be tabulated against speed, in the order of :meth:`Bearing.at`.
+COEFFICIENTS = ("kxx", "kyy", "kxy", "kyx", "cxx", "cyy", "cxy", "cyx")
+_SIGNED = ("kxy", "kyx", "cxy", "cyx")
+
+
 @dataclass(frozen=True)
 class Bearing:
-    """A bearing (or support) at a station: stiffness and damping to the ground.
+    """A bearing (or support) at a station: stiffness and damping to the ground, or to a pedestal.
 
     Parameters
     ----------
     station : int
         ``0 .. N``.
-    kxx, kyy : float
+    kxx, kyy : float or sequence of float
         Direct stiffness [N/m], >= 0.
-    kxy, kyx : float
+    kxy, kyx : float or sequence of float
         Cross-coupled stiffness [N/m], any sign (an oil film, a seal).
-    cxx, cyy, cxy, cyx : float
+    cxx, cyy, cxy, cyx : float or sequence of float
         Damping [N s/m]; ``cxx, cyy >= 0``.
     rigid : bool
         A pinned support: zero deflection in both planes, free slope (the stiffnesses are then unused).
+    speeds : sequence of float or None
+        Spin speeds [rad/s], increasing, at which the coefficients given as sequences are tabulated (each
+        such sequence as long as ``speeds``; a plain number holds at every speed).  Between two speeds a
+        coefficient is interpolated linearly; outside the table it is held at the nearest end, with a
+        :class:`~coleman.errors.SuspiciousInput` warning (docs/shafts.md, eq. S11).
+    pedestal_mass : float or None
+        A support mass ``m_p`` > 0 [kg] between the bearing and the ground (``None``: the bearing acts on
+        the ground).  The bearing joins the shaft to the pedestal, the pedestal springs and dashpots join it
+        to the ground (eq. S12).
+    pedestal_kxx, pedestal_kyy : float
+        The pedestal's stiffness to the ground [N/m], >= 0 (``pedestal_kyy`` defaults to ``pedestal_kxx``).
+    pedestal_cxx, pedestal_cyy : float
+        The pedestal's damping to the ground [N s/m], >= 0 (``pedestal_cyy`` defaults to ``pedestal_cxx``).
     """
 
     station: int
-    kxx: float = 0.0
-    kyy: float | None = None
-    kxy: float = 0.0
-    kyx: float = 0.0
-    cxx: float = 0.0
-    cyy: float | None = None
-    cxy: float = 0.0
-    cyx: float = 0.0
+    kxx: float | tuple = 0.0
+    kyy: float | tuple | None = None
+    kxy: float | tuple = 0.0
+    kyx: float | tuple = 0.0
+    cxx: float | tuple = 0.0
+    cyy: float | tuple | None = None
+    cxy: float | tuple = 0.0
+    cyx: float | tuple = 0.0
     rigid: bool = False
+    speeds: tuple | None = None
+    pedestal_mass: float | None = None
+    pedestal_kxx: float = 0.0
+    pedestal_kyy: float | None = None
+    pedestal_cxx: float = 0.0
+    pedestal_cyy: float | None = None
 
     def __post_init__(self) -> None:
         if self.kyy is None:
             object.__setattr__(self, "kyy", self.kxx)
         if self.cyy is None:
             object.__setattr__(self, "cyy", self.cxx)
-        for f in ("kxx", "kyy", "cxx", "cyy"):
-            object.__setattr__(self, f, check_real(f, getattr(self, f)))
-        for f in ("kxy", "kyx", "cxy", "cyx"):
-            object.__setattr__(self, f, check_real(f, getattr(self, f), signed=True))
+        if self.speeds is not None:
+            sp = self.speeds
+            if isinstance(sp, (str, bytes)) or not hasattr(sp, "__len__") or len(sp) < 2:
+                raise ParameterError("speeds", sp, "must be a list of at least two speeds [rad/s]")
+            sp = tuple(check_real(f"speeds[{i}]", v) for i, v in enumerate(sp))
+            for i in range(1, len(sp)):
+                if not sp[i] > sp[i - 1]:
+                    raise ParameterError("speeds", list(sp), f"must increase (speeds[{i}] = {sp[i]:g} rad/s is not "
+                                         f"above speeds[{i - 1}] = {sp[i - 1]:g} rad/s)")
+            object.__setattr__(self, "speeds", sp)
+        for f in COEFFICIENTS:
+            v = getattr(self, f)
+            if isinstance(v, numbers.Real) and not isinstance(v, bool):
+                object.__setattr__(self, f, check_real(f, v, signed=f in _SIGNED))
+                continue
+            if self.speeds is None:
+                raise ParameterError(f, v, "a list of values needs speeds = [...] to tabulate it against")
+            if isinstance(v, (str, bytes)) or not hasattr(v, "__len__") or len(v) != len(self.speeds):
+                n = len(v) if hasattr(v, "__len__") else 1
+                raise ParameterError(f, v, f"has {n} values; speeds has {len(self.speeds)} (one value per speed)")
+            object.__setattr__(self, f, tuple(check_real(f"{f}[{i}]", x, signed=f in _SIGNED) for i, x in enumerate(v)))
+        if self.speeds is not None and not self.speed_dependent:
+            raise ParameterError("speeds", list(self.speeds), "tabulates no coefficient (give one as a list)")
         if not isinstance(self.rigid, bool):
             raise ParameterError("rigid", self.rigid, "must be true or false")
+        if self.pedestal_kyy is None:
+            object.__setattr__(self, "pedestal_kyy", self.pedestal_kxx)
+        if self.pedestal_cyy is None:
+            object.__setattr__(self, "pedestal_cyy", self.pedestal_cxx)
+        for f in ("pedestal_kxx", "pedestal_kyy", "pedestal_cxx", "pedestal_cyy"):
+            object.__setattr__(self, f, check_real(f, getattr(self, f)))
+        if self.pedestal_mass is None:
+            given = [f for f in ("pedestal_kxx", "pedestal_kyy", "pedestal_cxx", "pedestal_cyy") if getattr(self, f)]
+            if given:
+                raise ParameterError(given[0], getattr(self, given[0]), "needs pedestal_mass (the support mass)")
+        else:
+            object.__setattr__(self, "pedestal_mass", check_real("pedestal_mass", self.pedestal_mass, positive=True))
+            if self.rigid:
+                raise ParameterError("pedestal_mass", self.pedestal_mass, "a pinned (rigid) bearing takes no "
+                                     "pedestal (give the bearing's stiffness)")
+
+    @property
+    def speed_dependent(self) -> bool:
+        """Some coefficient is tabulated against ``speeds``."""
+        return any(isinstance(getattr(self, f), tuple) for f in COEFFICIENTS)
+
+    @property
+    def has_pedestal(self) -> bool:
+        """A support mass sits between the bearing and the ground."""
+        return self.pedestal_mass is not None
+
+    def at(self, spin: float) -> Bearing:
+        """The bearing with its coefficients at the spin speed ``spin`` [rad/s] (eq. S11).
+
+        Linear interpolation between the tabulated speeds; outside the table the nearest end's value,
+        with a :class:`~coleman.errors.SuspiciousInput` warning.  A bearing without a table is returned as it is.
+
+        Parameters
+        ----------
+        spin : float
+            [rad/s].
+
+        Returns
+        -------
+        Bearing
+            With plain-number coefficients.
+        """
+        if not self.speed_dependent:
+            return self
+        sp = self.speeds
+        if spin < sp[0] or spin > sp[-1]:
+            warnings.warn(f"bearing at station {self.station}: spin {spin:g} rad/s is outside its table "
+                          f"{sp[0]:g} .. {sp[-1]:g} rad/s; its coefficients are held at the table's end",
+                          SuspiciousInput, stacklevel=2)
+        kw = {f: (float(np.interp(spin, sp, getattr(self, f))) if isinstance(getattr(self, f), tuple)
+                  else getattr(self, f)) for f in COEFFICIENTS}
+        return replace(self, speeds=None, **kw)
+
+    def dynamic_stiffness(self, s):
+        """``Z(s)``: the force on the shaft is ``-Z(s) [x, y]`` (eq. S12), at complex ``s`` (array_like).
+
+        Without a pedestal ``Z = K + s C``; with one, the bearing ``Z_b = K + s C`` in series with the
+        pedestal ``P = Z_b + diag(k_px + s c_px, k_py + s c_py) + m_p s^2``:
+        ``Z = Z_b - Z_b P^{-1} Z_b``, exact at every ``s``.  Constant coefficients only (:meth:`at` first).
+
+        Parameters
+        ----------
+        s : complex or array_like
+
+        Returns
+        -------
+        zxx, zxy, zyx, zyy : ndarray of complex
+        """
+        if self.speed_dependent:
+            raise ParameterError("bearing", self, "evaluate a tabulated bearing at a spin speed first (Bearing.at)")
+        s = np.asarray(s, dtype=complex)
+        b = [self.kxx + s * self.cxx, self.kxy + s * self.cxy, self.kyx + s * self.cyx, self.kyy + s * self.cyy]
+        if self.pedestal_mass is None:
+            return tuple(b)
+        p = self.pedestal_mass * s * s
+        pxx, pxy, pyx, pyy = (b[0] + self.pedestal_kxx + s * self.pedestal_cxx + p, b[1], b[2],
+                              b[3] + self.pedestal_kyy + s * self.pedestal_cyy + p)
+        det = pxx * pyy - pxy * pyx
+        ixx, ixy, iyx, iyy = pyy / det, -pxy / det, -pyx / det, pxx / det   # P^-1
+        # Z_b P^-1 Z_b
+        t = [b[0] * ixx + b[1] * iyx, b[0] * ixy + b[1] * iyy, b[2] * ixx + b[3] * iyx, b[2] * ixy + b[3] * iyy]
+        q = [t[0] * b[0] + t[1] * b[2], t[0] * b[1] + t[1] * b[3], t[2] * b[0] + t[3] * b[2], t[2] * b[1] + t[3] * b[3]]
+        return tuple(bi - qi for bi, qi in zip(b, q))
+
+    def pedestal_determinant(self, s):
+        """``det P(s)``, scaled by the positive ``(k_xx + k_pxx + 1) (k_yy + k_pyy + 1)`` (1 without a pedestal).
+
+        Its zeros are the poles of :meth:`dynamic_stiffness`; it multiplies the transfer-matrix determinant
+        so that the product stays entire (eq. S12).  Constant coefficients only.
+
+        Parameters
+        ----------
+        s : complex or array_like
+        """
+        s = np.asarray(s, dtype=complex)
+        if self.pedestal_mass is None:
+            return np.ones(s.shape, dtype=complex)
+        p = self.pedestal_mass * s * s
+        pxx = self.kxx + s * self.cxx + self.pedestal_kxx + s * self.pedestal_cxx + p
+        pyy = self.kyy + s * self.cyy + self.pedestal_kyy + s * self.pedestal_cyy + p
+        det = pxx * pyy - (self.kxy + s * self.cxy) * (self.kyx + s * self.cyx)
+        return det / ((self.kxx + self.pedestal_kxx + 1.0) * (self.kyy + self.pedestal_kyy + 1.0))
 
 
 @dataclass(frozen=True)
@@ -222,5 +370,24 @@ class Shaft:
 
     @property
     def isotropic(self) -> bool:
-        """Every bearing has ``kxx == kyy`` and no cross-coupled stiffness: the two planes are the same."""
-        return all(b.rigid or (b.kxx == b.kyy and b.kxy == 0 and b.kyx == 0) for b in self.bearings)
+        """Every bearing has ``kxx == kyy`` and no cross-coupled stiffness (and its pedestal
+        ``pedestal_kxx == pedestal_kyy``): the two planes are the same."""
+        return all(b.rigid or (b.kxx == b.kyy and not np.any(b.kxy) and not np.any(b.kyx)
+                               and b.pedestal_kxx == b.pedestal_kyy) for b in self.bearings)
+
+    @property
+    def speed_dependent(self) -> bool:
+        """Some bearing's coefficients are tabulated against speed."""
+        return any(b.speed_dependent for b in self.bearings)
+
+    def at(self, spin: float) -> Shaft:
+        """The shaft with every bearing's coefficients at the spin speed ``spin`` [rad/s] (:meth:`Bearing.at`).
+
+        Parameters
+        ----------
+        spin : float
+            [rad/s].
+        """
+        if not self.speed_dependent:
+            return self
+        return replace(self, bearings=tuple(b.at(spin) for b in self.bearings))

@@ -40,7 +40,8 @@ _MAX_DEPTH = 80
 
 
 def _stations(shaft: Shaft, plane: str, whirl: str, ratio: float):
-    """Per station: lumped mass, effective diametral inertia, bearing stiffness, pinned."""
+    """Per station: lumped mass, effective diametral inertia, bearing stiffness, pinned, pedestal
+    ``(m_p, k_p)`` or ``None``."""
     ip, idm = shaft.station_inertias()
     m = shaft.station_masses()
     sign = WHIRLS[whirl]
@@ -48,7 +49,9 @@ def _stations(shaft: Shaft, plane: str, whirl: str, ratio: float):
     for i in range(shaft.stations):
         b = shaft.bearing_at(i)
         k = 0.0 if b is None or b.rigid else (b.kxx if plane == "x" else b.kyy)
-        out.append((m[i], idm[i] + sign * ratio * ip[i], k, b is not None and b.rigid))
+        ped = None if b is None or not b.has_pedestal else \
+            (b.pedestal_mass, b.pedestal_kxx if plane == "x" else b.pedestal_kyy)
+        out.append((m[i], idm[i] + sign * ratio * ip[i], k, b is not None and b.rigid, ped))
     return out
 
 
@@ -74,7 +77,13 @@ def _sweep(shaft: Shaft, omega: float, plane: str, whirl: str, ratio: float, kee
     ell, ei0, fields, stations = _setup(shaft, plane, whirl, ratio)
     a, b = [1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]   # the two columns [y, theta, M, V]
     record = []
-    for i, (m, J, k, pinned) in enumerate(stations):
+    poles = 1.0
+    for i, (m, J, k, pinned, ped) in enumerate(stations):
+        if ped is not None:   # eq. S12 in one plane: k (k_p - m_p w^2) / (k + k_p - m_p w^2), its pole factored out
+            mp, kp = ped
+            den = k + kp - mp * w2
+            poles *= den / (k + kp + 1.0)
+            k = k * (kp - mp * w2) / den if den != 0.0 else 1e300
         pv, pm = (m * w2 - k) * ell**3 / ei0, J * w2 * ell / ei0
         for c in (a, b):
             c[3] += pv * c[0]
@@ -102,11 +111,12 @@ def _sweep(shaft: Shaft, omega: float, plane: str, whirl: str, ratio: float, kee
                 c[0] = y + L * t + f * (L * L / 2 * M + L**3 / 6 * V)
                 c[1] = t + f * (L * M + L * L / 2 * V)
                 c[2] = M + L * V
-    return np.column_stack([a, b]), record, ell
+    return np.column_stack([a, b]), record, ell, poles
 
 
 def residual(shaft: Shaft, omega: float, plane: str = "x", whirl: str = "forward", ratio: float = 1.0) -> float:
-    """``D(omega)``: the far end's ``M = V = 0`` determinant (eqs. S1-S3), divided by a positive factor.
+    """``D(omega)``: the far end's ``M = V = 0`` determinant (eqs. S1-S3), divided by a positive factor;
+    times each pedestal's ``k + k_p - m_p omega^2`` (eq. S12), so that it has no poles.
 
     Parameters
     ----------
@@ -116,8 +126,8 @@ def residual(shaft: Shaft, omega: float, plane: str = "x", whirl: str = "forward
     plane, whirl, ratio
         As :func:`coleman.shaft.lumped.plane_matrices`.
     """
-    A, _, _ = _sweep(shaft, omega, plane, whirl, ratio)
-    return float(A[2, 0] * A[3, 1] - A[2, 1] * A[3, 0])
+    A, _, _, poles = _sweep(shaft, omega, plane, whirl, ratio)
+    return float(A[2, 0] * A[3, 1] - A[2, 1] * A[3, 0]) * poles
 
 
 def mode_shape(shaft: Shaft, omega: float, plane: str = "x", whirl: str = "forward", ratio: float = 1.0):
@@ -135,7 +145,7 @@ def mode_shape(shaft: Shaft, omega: float, plane: str = "x", whirl: str = "forwa
     -------
     y, theta : ndarray (N + 1,)
     """
-    A, record, ell = _sweep(shaft, omega, plane, whirl, ratio, keep=True)
+    A, record, ell, _ = _sweep(shaft, omega, plane, whirl, ratio, keep=True)
     B = A[2:4]
     u = np.array([B[0, 1], -B[0, 0]]) if np.abs(B[0]).sum() >= np.abs(B[1]).sum() else np.array([B[1, 1], -B[1, 0]])
     y, th = np.zeros(shaft.stations), np.zeros(shaft.stations)
@@ -200,6 +210,26 @@ class CriticalSpeeds:
                 "positions_m": [float(p) for p in self.positions]}
 
 
+def _banded(shaft: Shaft, plane: str, whirl: str):
+    """``K``, ``M`` of :func:`~coleman.shaft.lumped.plane_matrices` with each pedestal's dof moved next to its
+    station's (Sylvester's inertia does not change under the permutation; the band stays narrow)."""
+    K, M, keep = plane_matrices(shaft, plane, whirl)
+    n2 = 2 * shaft.stations
+    where = {}
+    p = n2
+    for b in shaft.bearings:
+        if b.has_pedestal:
+            where[p] = 2 * b.station + 1.5
+            p += 1
+    order = np.argsort([where.get(d, d) for d in keep], kind="stable")
+    return K[np.ix_(order, order)], M[np.ix_(order, order)]
+
+
+def _count(shaft: Shaft, plane: str, whirl: str, omega: float) -> int:
+    K, M = _banded(shaft, plane, whirl)
+    return count_below(K, M, omega)
+
+
 def _brent(f, a: float, b: float) -> float:
     from scipy.optimize import brentq
 
@@ -222,6 +252,13 @@ def critical_speeds(shaft: Shaft, omega_max: float, *, omega_min: float = 0.0, p
     whirl : {"forward", "backward"}
         Synchronous forward or backward whirl (eq. S4).
 
+    With bearing coefficients tabulated against speed, a critical speed is a speed ``Omega`` at which a
+    natural frequency of the shaft with its bearings at ``Omega`` equals ``Omega`` (eq. S13): the roots of
+    ``D(Omega; k(Omega))``, bracketed where the count of the frozen shaft's natural frequencies below
+    ``Omega`` changes and found by Brent's method.  A natural frequency that crosses ``Omega`` twice between
+    two bisection points that the count cannot tell apart (it rises and falls back) would be missed; bearing
+    stiffness that varies slowly with speed gives one crossing per mode.
+
     Returns
     -------
     CriticalSpeeds
@@ -237,18 +274,26 @@ def critical_speeds(shaft: Shaft, omega_max: float, *, omega_min: float = 0.0, p
             raise ParameterError(name, v, "must be a finite speed >= 0 [rad/s]")
     if omega_max <= omega_min:
         raise ParameterError("omega_max", omega_max, f"must be > omega_min = {omega_min:g} rad/s")
-    K, M, _ = plane_matrices(shaft, plane, whirl)
     # K is positive definite when two stations are held (the sections join them elastically)
-    held = {b.station for b in shaft.bearings if b.rigid or (b.kxx if plane == "x" else b.kyy) > 0}
-    if len(held) < 2 and np.any(np.diag(M) < 0):
+    frozen = shaft.at(omega_max)
+    held = {b.station for b in frozen.bearings if b.rigid or (b.kxx if plane == "x" else b.kyy) > 0}
+    if len(held) < 2 and np.any(np.diag(plane_matrices(frozen, plane, whirl)[1]) < 0):
         raise ParameterError("bearings", shaft.bearings, "a shaft without support needs every disc's effective "
                              "diametral inertia >= 0 (I_d >= I_p in forward whirl) for its roots to be counted")
-    f = lambda w: residual(shaft, w, plane, whirl)  # noqa: E731
+    if shaft.speed_dependent:
+        # eq. S13: the bearings at the speed itself; a root of D(Omega; k(Omega)) is where a natural frequency
+        # of the shaft frozen at Omega equals Omega, and the count of those below Omega steps there
+        f = lambda w: residual(shaft.at(w), w, plane, whirl)  # noqa: E731
+        count = lambda w: _count(shaft.at(w), plane, whirl, w)  # noqa: E731
+    else:
+        f = lambda w: residual(shaft, w, plane, whirl)  # noqa: E731
+        K, M = _banded(shaft, plane, whirl)
+        count = lambda w: count_below(K, M, w)  # noqa: E731
     roots: list[float] = []
 
     def solve(a: float, b: float, na: int, nb: int, depth: int) -> None:
-        k = nb - na
-        if k <= 0:
+        k = abs(nb - na)
+        if k == 0:
             return
         fa, fb = f(a), f(b)
         if k == 1 and fa * fb < 0:
@@ -258,13 +303,14 @@ def critical_speeds(shaft: Shaft, omega_max: float, *, omega_min: float = 0.0, p
             roots.extend([0.5 * (a + b)] * k)  # a multiple root (k coincident frequencies)
             return
         c = 0.5 * (a + b)
-        nc = count_below(K, M, c)
+        nc = count(c)
         solve(a, c, na, nc, depth + 1)
         solve(c, b, nc, nb, depth + 1)
 
     lo = omega_min
-    solve(lo, omega_max, count_below(K, M, lo), count_below(K, M, omega_max), 0)
+    solve(lo, omega_max, count(lo), count(omega_max), 0)
     roots.sort()
-    shapes = np.array([mode_shape(shaft, w, plane, whirl)[0] for w in roots]).reshape(len(roots), shaft.stations)
+    shapes = np.array([mode_shape(shaft.at(w), w, plane, whirl)[0] for w in roots]).reshape(len(roots),
+                                                                                          shaft.stations)
     return CriticalSpeeds(np.array(roots), plane, whirl, (float(omega_min), float(omega_max)), shapes,
                           np.array(shaft.positions))

@@ -22,7 +22,7 @@ import numpy as np
 
 from ..errors import ParameterError, check_real
 from ..rotor.speed import speed_point
-from .lund import _pin, _setup
+from .lund import _impedance, _pin, _setup
 from .model import Shaft
 
 __all__ = ["Unbalance", "UnbalanceResponse", "unbalance_response", "response_at", "ResponsePeak", "response_peaks"]
@@ -82,10 +82,11 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
         A[row, j] = 1.0
     record = []
     pins = 0
-    for i, (m, Id, gyro, (kxx, kxy, kyx, kyy), (cxx, cxy, cyx, cyy), pinned) in enumerate(stations):
+    for i, (m, Id, gyro, brg, pinned) in enumerate(stations):
         x, tx, y, ty = A[0].copy(), A[1].copy(), A[4].copy(), A[5].copy()
-        A[3] -= ((m * s * s + kxx + s * cxx) * x + (kxy + s * cxy) * y) * fv
-        A[7] -= ((kyx + s * cyx) * x + (m * s * s + kyy + s * cyy) * y) * fv
+        zxx, zxy, zyx, zyy = (complex(z) for z in _impedance(brg, s))   # eqs. S11, S12 at the spin
+        A[3] -= ((m * s * s + zxx) * x + zxy * y) * fv
+        A[7] -= (zyx * x + (m * s * s + zyy) * y) * fv
         A[2] += (Id * s * s * tx + gyro * s * ty) * fm
         A[6] += (Id * s * s * ty - gyro * s * tx) * fm
         # the unbalance force in balanced units (V l^2 / EI), on the particular column
