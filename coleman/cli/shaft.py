@@ -1,5 +1,6 @@
-"""``coleman shaft critical-speeds|campbell|unbalance|map``: critical speeds (Prohl), damped frequencies (Lund),
-the unbalance response and the critical speed map of a shaft on bearings (docs/shafts.md)."""
+"""``coleman shaft critical-speeds|campbell|threshold|unbalance|map``: critical speeds (Prohl), damped frequencies
+(Lund) with the damped critical speeds, the stability threshold speed, the unbalance response and the critical
+speed map of a shaft on bearings (docs/shafts.md)."""
 
 from __future__ import annotations
 
@@ -93,16 +94,23 @@ def _critical_speeds(args) -> int:
 def _campbell(args) -> int:
     import numpy as np
 
+    from ..io.text import speed_point_text
     from ..rotor.speed import RAD_S_PER_RPM
-    from ..shaft import campbell
+    from ..shaft import campbell, damped_critical_speeds, threshold_speed
 
     plot, cfg = _load(args)
     lo, hi = _speed_range(args, cfg)
     result = campbell(cfg.shaft, np.linspace(lo, hi, args.points), hi,
                       progress=not args.no_progress and sys.stderr.isatty())
+    critical = damped_critical_speeds(cfg.shaft, (lo, hi), hi, grid=result) if args.points >= 2 else []
+    onset = threshold_speed(cfg.shaft, (lo, hi), hi, grid=result) if args.points >= 2 else None
     d = {"name": cfg.shaft.name, "stations": cfg.shaft.stations, **result.to_dict()}
+    d["damped_critical_speeds"] = [c.to_dict() for c in critical]
+    if onset is not None:
+        d["stability"] = onset.to_dict()
     d["method"] = result.modes[0].method
-    if _plot_then_json(d, plot, (8, 6.5), lambda fig: result.plot(fig.subplots(2, 1, sharex=True)), args.json):
+    if _plot_then_json(d, plot, (8, 6.5),
+                       lambda fig: result.plot(fig.subplots(2, 1, sharex=True), critical, onset), args.json):
         return 0
     name = cfg.shaft.name
     print(f"Damped natural frequencies{' of ' + name if name else ''} (Lund's transfer matrices), "
@@ -111,11 +119,52 @@ def _campbell(args) -> int:
         cells = ", ".join(f"{z.imag / RAD_S_PER_RPM:.1f} cpm (log dec {ld if abs(ld) > 2e-8 else 0.0:.4g})"
                           for z, ld in zip(m.eigenvalues, m.log_decrements)) or "none"
         print(f"  {m.spin / RAD_S_PER_RPM:8.1f} rpm: {cells}")
-    unstable = [(m.spin, z) for m in result.modes for z, g in zip(m.eigenvalues, m.growing) if g]
-    if unstable:
-        w, z = unstable[0]
-        print(f"Growing mode from {w / RAD_S_PER_RPM:.1f} rpm on the grid: {z.imag / RAD_S_PER_RPM:.1f} cpm, "
-              f"growth {z.real:.4g} 1/s")
+    if args.points >= 2:
+        print("Damped critical speeds (damped frequency = spin, by Brent's method):"
+              + ("" if critical else " none in the range"))
+        for c, row in zip(critical, d["damped_critical_speeds"]):
+            print(f"  {speed_point_text(row['speed'])}, {c.whirl} whirl, log dec {c.log_decrement:.4g}")
+        _threshold_text(onset)
+    if plot is not None:
+        print(f"Plot written to {plot}")
+    return 0
+
+
+def _threshold_text(onset) -> None:
+    from ..io.text import speed_point_text
+
+    d = onset.to_dict()
+    if onset.unstable_at_lowest_speed:
+        print("Stability: a mode already grows at the lowest speed (the threshold speed lies below the range)")
+    elif onset.speed is None:
+        print("Stability: no mode grows in the speed range (no threshold speed)")
+    else:
+        t = d["threshold"]
+        print(f"Stability threshold speed: {speed_point_text(t['speed'])}; whirl at onset "
+              f"{speed_point_text(t['whirl_frequency'])}, whirl ratio {onset.whirl_ratio:.4f}")
+
+
+def _threshold(args) -> int:
+    import numpy as np
+
+    from ..rotor.speed import RAD_S_PER_RPM, speed_point
+    from ..shaft import campbell, threshold_speed
+
+    plot, cfg = _load(args)
+    lo, hi = _speed_range(args, cfg)
+    top = hi if args.cpm_max is None else args.cpm_max * RAD_S_PER_RPM
+    grid = campbell(cfg.shaft, np.linspace(lo, hi, args.points), top,
+                    progress=not args.no_progress and sys.stderr.isatty())
+    onset = threshold_speed(cfg.shaft, (lo, hi), top, grid=grid)
+    d = {"name": cfg.shaft.name, "stations": cfg.shaft.stations, **onset.to_dict(),
+         "frequency_range": [speed_point(0.0), speed_point(top)], "points": args.points}
+    if _plot_then_json(d, plot, (8, 6.5), lambda fig: grid.plot(fig.subplots(2, 1, sharex=True), (), onset),
+                       args.json):
+        return 0
+    name = cfg.shaft.name
+    print(f"Stability threshold{' of ' + name if name else ''}: Lund's damped modes at {args.points} speeds "
+          f"{lo / RAD_S_PER_RPM:g} .. {hi / RAD_S_PER_RPM:g} rpm bracket the onset; Brent's method on the growth rate")
+    _threshold_text(onset)
     if plot is not None:
         print(f"Plot written to {plot}")
     return 0
@@ -158,17 +207,11 @@ def _unbalance(args) -> int:
          "method": "transfer matrices at s = i Omega with the unbalance forces (docs/shafts.md, eq. S6); peaks by "
                    "Brent's method, half-power speeds by brentq (API 684 amplification factor)"}
     def draw(fig):
-        axes = fig.subplots(2, 1, sharex=True)
-        axes[0].semilogy(speeds / RAD_S_PER_RPM, resp.amplitude(station) * 1e6)
-        axes[0].set_ylabel(f"amplitude at station {station} [um]")
-        axes[1].plot(speeds / RAD_S_PER_RPM, resp.phase(station))
-        axes[1].set_ylabel("phase lag [deg]")
-        axes[1].set_xlabel("rotor speed [rpm]")
-        for p in peaks:
-            axes[0].axvline(p.speed / RAD_S_PER_RPM, color="0.6", lw=0.8, ls="--")
-        axes[0].set_title("Unbalance response (Bode)", fontsize=9)
+        from ..plotting.shaft import _unbalance_axes
 
-    if _plot_then_json(d, plot, (8, 6), draw, args.json):
+        resp.plot(station, _unbalance_axes(fig), peaks)
+
+    if _plot_then_json(d, plot, (11, 6), draw, args.json):
         return 0
     print(f"Unbalance response{' of ' + cfg.shaft.name if cfg.shaft.name else ''} at station {station}, "
           f"{len(speeds)} speeds {speeds[0] / RAD_S_PER_RPM:g} .. {hi / RAD_S_PER_RPM:g} rpm")
@@ -236,7 +279,8 @@ def add_shaft_parser(sub) -> None:
     from .options import integer, number
 
     sp = sub.add_parser("shaft", help=HELP["shaft"], description=HELP["shaft"] + " (docs/shafts.md).")
-    ss = sp.add_subparsers(dest="shaft_command", required=True, metavar="{critical-speeds,campbell,unbalance,map}")
+    ss = sp.add_subparsers(dest="shaft_command", required=True,
+                           metavar="{critical-speeds,campbell,threshold,unbalance,map}")
     cs = ss.add_parser("critical-speeds", help="undamped critical speeds by Prohl's transfer-matrix method",
                        description="Every undamped critical speed (synchronous whirl) of the shaft in the speed "
                                    "range, by Prohl's transfer matrices: roots of the boundary residual, "
@@ -253,20 +297,36 @@ def add_shaft_parser(sub) -> None:
                                    "by Lund's transfer matrices with complex frequency (both planes together: "
                                    "bearing damping and cross-coupled stiffness, the discs' gyroscopic couples), "
                                    "every root with damped frequency up to the top of the speed range and a "
-                                   "damping ratio below 0.707 counted by the argument principle. Elastic bearings "
-                                   "only (no pinned support).")
+                                   "damping ratio below 0.707 counted by the argument principle; bearing "
+                                   "coefficients at each speed. The damped critical speeds (a damped frequency equal "
+                                   "to the spin, forward or backward whirl) and the stability threshold speed are "
+                                   "found by root-finding on the followed modes, the grid only bracketing them.")
     _common(cp, "shaft file (sections, discs, bearings)", "the Campbell diagram",
             rpm_max="highest speed and frequency [rpm, cpm] (default: the file's)")
     cp.add_argument("--points", type=integer("points", at_least=1), default=9, help="speeds (default 9)")
     cp.add_argument("--no-progress", action="store_true", help="no progress bar")
     cp.set_defaults(func=_campbell)
+    th = ss.add_parser("threshold", help="stability threshold speed: onset of self-excited whirl (Lund)",
+                       description="The lowest speed at which a damped mode starts to grow (cross-coupled "
+                                   "stiffness of an oil film or a seal against the damping), with the whirl "
+                                   "frequency and the whirl ratio at onset. Lund's damped modes on a speed grid "
+                                   "bracket the onset; the growing mode is followed by continuation and the zero "
+                                   "of its growth rate found by Brent's method.")
+    _common(th, "shaft file (sections, discs, bearings)", "the Campbell diagram with the threshold")
+    th.add_argument("--points", type=integer("points", at_least=2), default=25,
+                    help="speeds of the bracketing grid (default 25)")
+    th.add_argument("--cpm-max", type=number("cpm-max", above=0.0),
+                    help="highest damped frequency searched [cpm] (default: the highest speed)")
+    th.add_argument("--no-progress", action="store_true", help="no progress bar")
+    th.set_defaults(func=_threshold)
     ub = ss.add_parser("unbalance", help="unbalance response against speed, peaks and amplification factors",
                        description="Amplitude and phase at a station against speed for the file's [[unbalance]] "
                                    "tables, by transfer matrices with the unbalance forces (both planes, bearing "
                                    "damping and cross-coupling, gyroscopic couples); each peak refined by Brent's "
                                    "method, its half-power speeds and API 684 amplification factor, and with "
-                                   "--operating the separation margin beside API 684's requirement.")
-    _common(ub, "shaft file with [[unbalance]] tables", "the Bode plot")
+                                   "--operating the separation margin beside API 684's requirement. --plot draws the "
+                                   "Bode plot (amplitude and phase lag against speed) and the polar plot.")
+    _common(ub, "shaft file with [[unbalance]] tables", "the Bode and polar plots")
     ub.add_argument("--station", type=integer("station", at_least=0),
                     help="station to report (default: the first unbalance's)")
     ub.add_argument("--points", type=integer("points", at_least=3), default=200, help="speeds (default 200)")

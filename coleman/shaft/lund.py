@@ -28,7 +28,7 @@ from ..errors import ParameterError
 from ..rotor.speed import speed_point
 from .model import Shaft
 
-__all__ = ["DampedModes", "damped_modes", "determinant", "Campbell", "campbell", "ROUNDING"]
+__all__ = ["DampedModes", "damped_modes", "determinant", "damped_mode_shape", "Campbell", "campbell", "ROUNDING"]
 
 _ARG_STEP = math.pi / 4
 #: Relative size of a growth rate that is rounding, not growth (the roots are found to ~1e-13 relative).
@@ -75,7 +75,7 @@ def _pin(A: np.ndarray, p: int) -> np.ndarray:
     return np.concatenate([A, R], axis=-1)
 
 
-def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+def determinant(shaft: Shaft, s, spin: float = 0.0, *, record: list | None = None) -> tuple[np.ndarray, np.ndarray]:
     """``D(s)`` for an array of complex ``s``, as ``(D_scaled, log_scale)``: ``D = D_scaled e^{log_scale}``.
 
     Parameters
@@ -84,7 +84,11 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
     s : complex or array_like
         Complex frequencies [1/s].
     spin : float
-        Spin speed ``Omega`` [rad/s] (gyroscopic couples).
+        Spin speed ``Omega`` [rad/s] (gyroscopic couples; bearing coefficients at ``Omega``, eq. S11).
+    record : list, optional
+        If given, each station appends ``(before, after, pinned)``: the carried columns after its point matrix
+        (with a pinned station's reaction columns) and after their orthonormalisation (for
+        :func:`damped_mode_shape`).
 
     Returns
     -------
@@ -121,6 +125,7 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
         if pinned:
             A = _pin(A, pins)
             pins += 1
+        before = None if record is None else A.copy()
         # modified Gram-Schmidt: positive real diagonal, so D keeps its argument
         for j in range(A.shape[-1]):
             for k in range(j):
@@ -129,6 +134,8 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
             r = np.where(r > 0, r, 1.0)
             A[..., :, j] /= r[..., None]
             log_scale += np.log(r)
+        if record is not None:
+            record.append((before, A.copy(), pinned))
         if i < len(fields):
             L, f = fields[i]
             for o in (0, 4):
@@ -137,7 +144,47 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
                 A[..., o + 1, :] = t + f * (L * M + L * L / 2 * V)
                 A[..., o + 2, :] = M + L * V
     D = np.linalg.det(A[..., [2, 3, 6, 7] + list(range(8, 8 + 2 * npin)), :]) * poles
+    if record is not None:
+        record.append((None, A, False))
     return D, log_scale
+
+
+def damped_mode_shape(shaft: Shaft, s: complex, spin: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """The complex deflections ``X, Y`` at every station of the mode at the eigenvalue ``s`` (a root of
+    :func:`determinant`), largest ``|X|, |Y|`` of modulus 1.
+
+    The null vector of the far end's equations (the smallest singular vector) is carried back through the
+    stations' recorded columns.  The mode's motion is ``x = Re(X e^{s t})``, ``y = Re(Y e^{s t})``; its
+    forward-whirling part at a station is ``|X + i Y| / 2``, its backward part ``|X - i Y| / 2``.
+
+    Parameters
+    ----------
+    shaft : Shaft
+    s : complex
+        An eigenvalue at ``spin`` [1/s].
+    spin : float
+        Spin speed [rad/s].
+
+    Returns
+    -------
+    X, Y : ndarray of complex (N + 1,)
+    """
+    record: list = []
+    determinant(shaft, np.array([s], dtype=complex), spin, record=record)
+    A = record.pop()[1][0]
+    npin = A.shape[-1] - 4
+    ends = A[[2, 3, 6, 7] + list(range(8, 8 + npin)), :]
+    u = np.linalg.svd(ends)[2][-1].conj()
+    X = np.zeros(shaft.stations, dtype=complex)
+    Y = np.zeros(shaft.stations, dtype=complex)
+    for i in range(shaft.stations - 1, -1, -1):
+        before, after, pinned = record[i]
+        u = np.linalg.lstsq(before[0], after[0] @ u, rcond=None)[0]   # the same vector on the columns before
+        X[i], Y[i] = before[0][0] @ u, before[0][4] @ u
+        if pinned:
+            u = u[:-2]
+    big = max(np.abs(X).max(), np.abs(Y).max())
+    return X / big, Y / big
 
 
 def _arg_steps(shaft, spin, path: np.ndarray) -> float:
@@ -320,12 +367,17 @@ class Campbell:
         return {"frequency_range": [speed_point(0.0), speed_point(self.omega_max)],
                 "speeds": [m.to_dict() for m in self.modes]}
 
-    def plot(self, axes=None):
+    def plot(self, axes=None, critical=(), threshold=None):
         """Campbell diagram (damped frequencies and the 1x line against speed, rpm and cpm) and log decrements.
 
         Parameters
         ----------
         axes : pair of matplotlib Axes, optional
+        critical : sequence of DampedCriticalSpeed
+            Damped critical speeds to mark on the 1x line
+            (:func:`coleman.shaft.damped_critical.damped_critical_speeds`).
+        threshold : ThresholdSpeed, optional
+            The threshold speed to mark (:func:`coleman.shaft.threshold.threshold_speed`).
 
         Returns
         -------
@@ -333,7 +385,7 @@ class Campbell:
         """
         from ..plotting.shaft import plot_campbell
 
-        return plot_campbell(self, axes)
+        return plot_campbell(self, axes, critical, threshold)
 
 
 def campbell(shaft: Shaft, spins, omega_max: float, *, progress: bool = False) -> Campbell:

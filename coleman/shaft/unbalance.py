@@ -158,6 +158,25 @@ class UnbalanceResponse:
         lag = -np.degrees(np.angle(z))
         return np.mod(lag, 360.0)
 
+    def plot(self, station: int, axes=None, peaks=()):
+        """Bode plot (amplitude and phase lag against speed) and polar plot of the response at ``station``.
+
+        Parameters
+        ----------
+        station : int
+        axes : three matplotlib Axes, optional
+            Amplitude, phase and a polar Axes (:func:`coleman.plotting.shaft.plot_unbalance`).
+        peaks : sequence of ResponsePeak
+            Marked on every panel.
+
+        Returns
+        -------
+        tuple of Axes
+        """
+        from ..plotting.shaft import plot_unbalance
+
+        return plot_unbalance(self, station, axes, peaks)
+
     def to_dict(self, station: int) -> dict:
         """JSON form at ``station``: speed points, amplitude [m], phase [deg]."""
         return {"station": station, "speeds": [speed_point(float(w)) for w in self.speeds],
