@@ -72,7 +72,7 @@ def plot_campbell(result, axes=None, critical=(), threshold=None):
                  label=(f"damped critical speeds ({'filled: forward' if fwd else 'open: backward'})"
                         if k == 0 else None))
         top.annotate(f"{to_rpm(c.speed):.0f}", (to_rpm(c.speed), to_rpm(c.speed)), textcoords="offset points",
-                     xytext=(6, -10), fontsize=7, color="tab:red")
+                     xytext=(8, -12) if fwd else (-30, 6), fontsize=7, color="tab:red")
     if threshold is not None and threshold.speed is not None:
         for ax in axes:
             ax.axvline(to_rpm(threshold.speed), color="tab:purple", ls="--", lw=1.1)
@@ -166,7 +166,10 @@ def plot_unbalance(result, station: int, axes=None, peaks=(), labels: int = 6):
     pol.set_theta_zero_location("N")
     pol.set_theta_direction(-1)        # phase lag grows against the rotation (rotation counter-clockwise)
     pol.set_title(f"Polar plot at station {station}: amplitude [um] at phase lag [deg]", fontsize=9)
-    for j in np.unique(np.linspace(0, rpm.size - 1, labels).round().astype(int)):
+    z = amp * np.exp(1j * np.radians(lag))            # label speeds spread evenly along the curve
+    arc = np.concatenate([[0.0], np.cumsum(np.abs(np.diff(z)))])
+    marks = np.searchsorted(arc, np.linspace(0.0, arc[-1], labels)) if arc[-1] > 0 else np.array([0])
+    for j in np.unique(np.clip(marks, 0, rpm.size - 1)):
         pol.plot(np.radians(lag[j]), amp[j], ".", color="0.3", ms=4)
         pol.annotate(f"{rpm[j]:.0f} rpm", (np.radians(lag[j]), amp[j]), fontsize=6, color="0.3")
     for p in peaks:

@@ -90,8 +90,8 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
         A[2] += (Id * s * s * tx + gyro * s * ty) * fm
         A[6] += (Id * s * s * ty - gyro * s * tx) * fm
         # the unbalance force in balanced units (V l^2 / EI), on the particular column
-        A[:, -1][3] += force[i] * ell**2 / ei0
-        A[:, -1][7] += -1j * force[i] * ell**2 / ei0
+        A[3, -1] += force[i] * ell**2 / ei0
+        A[7, -1] += -1j * force[i] * ell**2 / ei0
         if pinned:
             A = _pin(A, pins)
             A = A[:, [*range(A.shape[1] - 3), -2, -1, -3]]   # the particular column stays last

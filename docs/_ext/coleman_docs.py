@@ -3,7 +3,8 @@
 * ``builder-inited`` writes ``docs/commands/<command>.rst`` (one page per entry of
   :data:`coleman.cli.commands.COMMANDS`, each an ``argparse`` directive on
   :func:`coleman.cli.app.build_parser`) and ``docs/commands/index.rst``.
-* ``.. coleman-keys:: rotor | blade | airframe-mode | analysis | uncertainty | uncertainty-parameter | dimensions``
+* ``.. coleman-keys:: rotor | blade | airframe-mode | analysis | uncertainty | uncertainty-parameter | dimensions
+  | shaft-bearing``
   renders the keys of a file format with their units and defaults, read from
   :data:`coleman.io.rotor_file.KEY_DIMENSIONS`, :data:`coleman.io.units.DIMENSIONS`,
   the fields of :class:`~coleman.rotor.physical.PhysicalRotor` and
@@ -201,6 +202,41 @@ def _dimension_rows():
     return rows
 
 
+_SHAFT_BEARING_KEYS = {  # key: (what, default)
+    "station": ("integer ``0 .. N``, the station the bearing acts on (one bearing per station)", "**required**"),
+    "kxx": ("direct stiffness in x, >= 0; a list when tabulated against ``speeds``", "**required** (or ``rigid``)"),
+    "kyy": ("direct stiffness in y, >= 0 (a value or a list)", "``kxx``"),
+    "kxy": ("cross-coupled stiffness, force in x per deflection in y, any sign (a value or a list)", "0"),
+    "kyx": ("cross-coupled stiffness, force in y per deflection in x, any sign (a value or a list)", "0"),
+    "cxx": ("direct damping in x, >= 0 (a value or a list)", "0"),
+    "cyy": ("direct damping in y, >= 0 (a value or a list)", "``cxx``"),
+    "cxy": ("cross-coupled damping, any sign (a value or a list)", "0"),
+    "cyx": ("cross-coupled damping, any sign (a value or a list)", "0"),
+    "rigid": ("``true``: a pinned support, zero deflection in x and y, free slope (no other key but ``station``)",
+              "``false``"),
+    "speeds": ("increasing spin speeds at which the coefficients given as lists are tabulated (eq. S11: linear "
+               "in between, held at the ends with a warning); every list as long as ``speeds``", "none"),
+    "pedestal_mass": ("support mass > 0 between the bearing and the ground (eq. S12)", "none (bearing to ground)"),
+    "pedestal_kxx": ("the pedestal's stiffness to the ground in x, >= 0 (one value)", "0"),
+    "pedestal_kyy": ("the pedestal's stiffness to the ground in y, >= 0", "``pedestal_kxx``"),
+    "pedestal_cxx": ("the pedestal's damping to the ground in x, >= 0", "0"),
+    "pedestal_cyy": ("the pedestal's damping to the ground in y, >= 0", "``pedestal_cxx``"),
+}
+
+
+def _shaft_bearing_rows():
+    from coleman.io.shaft_file import SHAFT_KEYS
+    from coleman.io.units import DIMENSIONS
+
+    rows = []
+    for key, dim in SHAFT_KEYS["bearing"].items():
+        if key not in _SHAFT_BEARING_KEYS:
+            raise ExtensionError(f"coleman-keys: no description of [[bearing]] key {key!r} (shaft files)")
+        what, default = _SHAFT_BEARING_KEYS[key]
+        rows.append([f"``{key}``", f"``{DIMENSIONS[dim][0]}``" if dim else "--", what, default])
+    return rows
+
+
 _KINDS = {
     "rotor": (["key", "SI unit (plain numbers)", "what", "default"], _rotor_rows, [22, 14, 34, 30]),
     "analysis": (["key", "SI unit (plain numbers)", "meaning", "default"], _analysis_rows, [12, 14, 44, 30]),
@@ -209,6 +245,7 @@ _KINDS = {
     "uncertainty": (["key", "SI unit", "meaning", "default"], _uncertainty_rows, [12, 10, 48, 30]),
     "uncertainty-parameter": (["key", "meaning", "default"], _parameter_rows, [14, 50, 36]),
     "dimensions": (["dimension", "SI unit", "meaning", "rotor-file keys"], _dimension_rows, [16, 12, 36, 36]),
+    "shaft-bearing": (["key", "SI unit (plain numbers)", "what", "default"], _shaft_bearing_rows, [16, 12, 48, 24]),
 }
 
 
