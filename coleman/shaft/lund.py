@@ -54,6 +54,15 @@ def _setup(shaft: Shaft, spin: float):
     return ell, ei0, st, fields
 
 
+def _orthonormal(A: np.ndarray):
+    """``A = Q R`` with ``R``'s diagonal real and positive (stacked): ``Q`` and ``log det R``."""
+    Q, R = np.linalg.qr(A)
+    d = np.diagonal(R, axis1=-2, axis2=-1)
+    mag = np.abs(d)
+    safe = np.where(mag > 0, mag, 1.0)
+    return Q * (d / safe)[..., None, :], np.sum(np.log(safe), axis=-1)
+
+
 def _impedance(bearing, s):
     """``zxx, zxy, zyx, zyy`` of a station's bearing at ``s`` (eq. S12; zeros without one)."""
     if bearing is None:
@@ -126,14 +135,18 @@ def determinant(shaft: Shaft, s, spin: float = 0.0, *, record: list | None = Non
             A = _pin(A, pins)
             pins += 1
         before = None if record is None else A.copy()
-        # modified Gram-Schmidt: positive real diagonal, so D keeps its argument
-        for j in range(A.shape[-1]):
-            for k in range(j):
-                A[..., :, j] -= np.sum(np.conj(A[..., :, k]) * A[..., :, j], axis=-1)[..., None] * A[..., :, k]
-            r = np.sqrt(np.sum(np.abs(A[..., :, j]) ** 2, axis=-1))
-            r = np.where(r > 0, r, 1.0)
-            A[..., :, j] /= r[..., None]
-            log_scale += np.log(r)
+        if A.shape[-1] == 4:
+            # modified Gram-Schmidt: positive real diagonal, so D keeps its argument
+            for j in range(4):
+                for k in range(j):
+                    A[..., :, j] -= np.sum(np.conj(A[..., :, k]) * A[..., :, j], axis=-1)[..., None] * A[..., :, k]
+                r = np.sqrt(np.sum(np.abs(A[..., :, j]) ** 2, axis=-1))
+                r = np.where(r > 0, r, 1.0)
+                A[..., :, j] /= r[..., None]
+                log_scale += np.log(r)
+        else:   # more columns (pinned stations): the same factorisation by LAPACK, diagonal made positive
+            A, r = _orthonormal(A)
+            log_scale += r
         if record is not None:
             record.append((before, A.copy(), pinned))
         if i < len(fields):
@@ -321,7 +334,7 @@ def damped_modes(shaft: Shaft, omega_max: float, spin: float = 0.0) -> DampedMod
         if n == 1 or depth >= _MAX_SPLIT:
             z = _muller(shaft, spin, 0.5 * (a + b), max(w, h))
             if z is not None and a.real <= z.real <= b.real and a.imag <= z.imag <= b.imag:
-                roots.append(z)
+                roots.extend([z] * (n if depth >= _MAX_SPLIT else 1))   # coincident roots: their multiplicity
                 return
             if depth >= _MAX_SPLIT:
                 roots.extend([0.5 * (a + b)] * n)

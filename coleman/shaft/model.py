@@ -230,9 +230,9 @@ class Bearing:
             return self
         sp = self.speeds
         if spin < sp[0] or spin > sp[-1]:
-            warnings.warn(f"bearing at station {self.station}: spin {spin:g} rad/s is outside its table "
-                          f"{sp[0]:g} .. {sp[-1]:g} rad/s; its coefficients are held at the table's end",
-                          SuspiciousInput, stacklevel=2)
+            # one text per bearing (not per speed), so that a sweep warns once
+            warnings.warn(f"bearing at station {self.station}: a spin outside its table {sp[0]:g} .. {sp[-1]:g} "
+                          "rad/s; its coefficients are held at the table's ends there", SuspiciousInput, stacklevel=2)
         kw = {f: (float(np.interp(spin, sp, getattr(self, f))) if isinstance(getattr(self, f), tuple)
                   else getattr(self, f)) for f in COEFFICIENTS}
         return replace(self, speeds=None, **kw)

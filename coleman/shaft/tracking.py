@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import brentq
 
+from ..errors import ColemanError
 from .lund import _muller, damped_modes
 from .model import Shaft
 
@@ -26,8 +27,9 @@ _MIN_STEP = 1e-7      # of the first step: below it the continuation gives up
 _MAX_STEPS = 2000
 
 
-class LostMode(RuntimeError):
-    """A mode could not be followed (it meets another at a branch point, or leaves the searched region)."""
+class LostMode(ColemanError, RuntimeError):
+    """A mode could not be followed (it meets another at a branch point, or leaves the searched region);
+    on the command line one line, exit 2."""
 
 
 def root_near(shaft: Shaft, spin: float, guess: complex, omega_max: float, radius: float | None = None) -> complex:
@@ -56,7 +58,7 @@ def root_near(shaft: Shaft, spin: float, guess: complex, omega_max: float, radiu
         return z
     ev = damped_modes(shaft, omega_max, spin).eigenvalues
     if ev.size == 0:
-        raise RuntimeError(f"no damped mode at {spin:g} rad/s below {omega_max:g} rad/s to follow")
+        raise LostMode(f"no damped mode at {spin:g} rad/s below {omega_max:g} rad/s to follow")
     return complex(ev[np.argmin(np.abs(ev - guess))])
 
 

@@ -40,6 +40,10 @@ def test_lund_on_pinned_supports_equals_prohl(whirl):
     planes = np.sort(np.concatenate([critical_speeds(still, 6000.0, plane=p).speeds for p in ("x", "y")]))
     assert planes.size >= 8
     assert damped_modes(still, 6000.0).frequencies == pytest.approx(planes, rel=1e-10)
+    # isotropic at zero spin: every Prohl frequency twice (coincident x and y modes, counted with multiplicity)
+    iso = Shaft(secs, discs=(Disc(5, 15.0, 0.0, 0.3),), bearings=shaft.bearings)
+    assert damped_modes(iso, 3000.0).frequencies == pytest.approx(np.repeat(critical_speeds(iso, 3000.0).speeds, 2),
+                                                                   rel=1e-10)
 
 
 def test_lund_with_pinned_supports_against_the_dense_models():
