@@ -13,8 +13,9 @@ principle: the winding number of ``D`` around the rectangle.  The columns are ca
 positive triangular factors, which changes the modulus of ``D`` but not its argument, so the count is exact
 when the contour is sampled finely enough (each step is refined until ``D`` turns by less than ``pi / 4``).
 The rectangle is split until each piece holds one root, which Muller's method then finds on ``D`` itself.
-A pinned support (zero deflection, eq. S10) adds its two reactions to the unknowns and its two conditions
-``x = y = 0`` to the far end's equations, so ``D`` stays the exact (entire) determinant.
+A pinned support (zero deflection, eq. S10) is met exactly by a change of the unknowns (:func:`_pin`):
+two combinations satisfy ``x = y = 0`` there and are carried on, the station's two reactions join them,
+and ``D`` stays an entire function with the same zeros.
 """
 
 from __future__ import annotations
@@ -54,15 +55,6 @@ def _setup(shaft: Shaft, spin: float):
     return ell, ei0, st, fields
 
 
-def _orthonormal(A: np.ndarray):
-    """``A = Q R`` with ``R``'s diagonal real and positive (stacked): ``Q`` and ``log det R``."""
-    Q, R = np.linalg.qr(A)
-    d = np.diagonal(R, axis1=-2, axis2=-1)
-    mag = np.abs(d)
-    safe = np.where(mag > 0, mag, 1.0)
-    return Q * (d / safe)[..., None, :], np.sum(np.log(safe), axis=-1)
-
-
 def _impedance(bearing, s):
     """``zxx, zxy, zyx, zyy`` of a station's bearing at ``s`` (eq. S12; zeros without one)."""
     if bearing is None:
@@ -71,17 +63,33 @@ def _impedance(bearing, s):
     return bearing.dynamic_stiffness(s)
 
 
-def _pin(A: np.ndarray, p: int) -> np.ndarray:
-    """A pinned station (``x = y = 0``, eq. S10): its two reactions join the unknowns as two new columns
-    (unit jumps of ``V_x``, ``V_y``) and its two conditions are kept as rows ``8 + 2p``, ``9 + 2p`` (the
-    deflections ``x``, ``y`` there), which the far end's determinant takes with ``M = V = 0``."""
-    A = A.copy()
-    A[..., 8 + 2 * p, :] = A[..., 0, :]
-    A[..., 9 + 2 * p, :] = A[..., 4, :]
-    R = np.zeros(A.shape[:-1] + (2,), dtype=A.dtype)
-    R[..., 3, 0] = 1.0
-    R[..., 7, 1] = 1.0
-    return np.concatenate([A, R], axis=-1)
+def _pin(A: np.ndarray):
+    """A pinned station (``x = y = 0``, eq. S10) on the carried columns ``A`` (``(..., 8, 4)``).
+
+    A unitary change of the four unknowns, ``U`` with ``det U = 1`` (from the QR factorisation of the
+    conjugate transpose of the condition rows ``C = [x; y]``), makes ``C U = [L, 0]`` with ``L`` lower
+    triangular: the last two new columns meet both conditions whatever their coefficients, the first two
+    are fixed by them (zero in a free vibration) and drop out of the far end's determinant, which keeps the
+    factor ``det L``.  The station's two reactions (unit jumps of ``V_x``, ``V_y``) take their place, so four
+    columns are carried on.
+
+    Returns
+    -------
+    A_new : ndarray (..., 8, 4)
+        ``[A U[:, 2:], e_Vx, e_Vy]``.
+    det_L : ndarray of complex
+    U : ndarray (..., 4, 4)
+    L : ndarray (..., 2, 2)
+    """
+    C = A[..., [0, 4], :]
+    Q, R = np.linalg.qr(np.conj(np.swapaxes(C, -1, -2)), mode="complete")   # C^H = Q R, so C Q = [R^H, 0]
+    Q[..., :, 3] *= np.conj(np.linalg.det(Q))[..., None]                   # det Q = 1 (|det Q| = 1)
+    L = np.conj(np.swapaxes(R[..., :2, :2], -1, -2))
+    AU = A @ Q
+    react = np.zeros(A.shape[:-1] + (2,), dtype=A.dtype)
+    react[..., 3, 0] = 1.0
+    react[..., 7, 1] = 1.0
+    return np.concatenate([AU[..., 2:], react], axis=-1), L[..., 0, 0] * L[..., 1, 1], Q, L
 
 
 def determinant(shaft: Shaft, s, spin: float = 0.0, *, record: list | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -96,27 +104,26 @@ def determinant(shaft: Shaft, s, spin: float = 0.0, *, record: list | None = Non
         Spin speed ``Omega`` [rad/s] (gyroscopic couples; bearing coefficients at ``Omega``, eq. S11).
     record : list, optional
         If given, each station appends ``(before, after, pinned)``: the carried columns after its point matrix
-        (with a pinned station's reaction columns) and after their orthonormalisation (for
-        :func:`damped_mode_shape`).
+        (with a pinned station's two reaction columns appended) and after the station's change of unknowns
+        and orthonormalisation (for :func:`damped_mode_shape`).
 
     Returns
     -------
     D_scaled : ndarray of complex
         ``D`` divided by the positive product of the discarded triangular factors (same argument as ``D``);
-        times the pedestals' ``det P(s)`` (eq. S12), so that it has no poles.
+        times the pedestals' ``det P(s)`` (eq. S12), so that it has no poles, and the pinned stations'
+        ``det L`` (eq. S10).
     log_scale : ndarray of float
         The logarithm of that product (up to a constant of the shaft).
     """
     s = np.atleast_1d(np.asarray(s, dtype=complex))
     ell, ei0, stations, fields = _setup(shaft, spin)
-    npin = sum(st[-1] for st in stations)
-    A = np.zeros(s.shape + (8 + 2 * npin, 4), dtype=complex)
+    A = np.zeros(s.shape + (8, 4), dtype=complex)
     for j, row in enumerate((0, 1, 4, 5)):
         A[..., row, j] = 1.0
     log_scale = np.zeros(s.shape)
     s2 = s * s
     fv, fm = ell**3 / ei0, ell / ei0
-    pins = 0
     poles = np.ones(s.shape, dtype=complex)
     for i, (m, Id, gyro, brg, pinned) in enumerate(stations):
         x, tx, y, ty = A[..., 0, :], A[..., 1, :], A[..., 4, :], A[..., 5, :]
@@ -131,22 +138,23 @@ def determinant(shaft: Shaft, s, spin: float = 0.0, *, record: list | None = Non
         A[..., 7, :] += dvy
         A[..., 2, :] += dmx
         A[..., 6, :] += dmy
+        before = None
         if pinned:
-            A = _pin(A, pins)
-            pins += 1
-        before = None if record is None else A.copy()
-        if A.shape[-1] == 4:
-            # modified Gram-Schmidt: positive real diagonal, so D keeps its argument
-            for j in range(4):
-                for k in range(j):
-                    A[..., :, j] -= np.sum(np.conj(A[..., :, k]) * A[..., :, j], axis=-1)[..., None] * A[..., :, k]
-                r = np.sqrt(np.sum(np.abs(A[..., :, j]) ** 2, axis=-1))
-                r = np.where(r > 0, r, 1.0)
-                A[..., :, j] /= r[..., None]
-                log_scale += np.log(r)
-        else:   # more columns (pinned stations): the same factorisation by LAPACK, diagonal made positive
-            A, r = _orthonormal(A)
-            log_scale += r
+            changed, det_l, _, _ = _pin(A)
+            if record is not None:   # the columns before the change of unknowns, and the reactions
+                before = np.concatenate([A, changed[..., 2:]], axis=-1)
+            A = changed
+            poles = poles * det_l
+        elif record is not None:
+            before = A.copy()
+        # modified Gram-Schmidt: positive real diagonal, so D keeps its argument
+        for j in range(4):
+            for k in range(j):
+                A[..., :, j] -= np.sum(np.conj(A[..., :, k]) * A[..., :, j], axis=-1)[..., None] * A[..., :, k]
+            r = np.sqrt(np.sum(np.abs(A[..., :, j]) ** 2, axis=-1))
+            r = np.where(r > 0, r, 1.0)
+            A[..., :, j] /= r[..., None]
+            log_scale += np.log(r)
         if record is not None:
             record.append((before, A.copy(), pinned))
         if i < len(fields):
@@ -156,7 +164,7 @@ def determinant(shaft: Shaft, s, spin: float = 0.0, *, record: list | None = Non
                 A[..., o, :] = yv + L * t + f * (L * L / 2 * M + L**3 / 6 * V)
                 A[..., o + 1, :] = t + f * (L * M + L * L / 2 * V)
                 A[..., o + 2, :] = M + L * V
-    D = np.linalg.det(A[..., [2, 3, 6, 7] + list(range(8, 8 + 2 * npin)), :]) * poles
+    D = np.linalg.det(A[..., [2, 3, 6, 7], :]) * poles
     if record is not None:
         record.append((None, A, False))
     return D, log_scale
@@ -185,8 +193,7 @@ def damped_mode_shape(shaft: Shaft, s: complex, spin: float = 0.0) -> tuple[np.n
     record: list = []
     determinant(shaft, np.array([s], dtype=complex), spin, record=record)
     A = record.pop()[1][0]
-    npin = A.shape[-1] - 4
-    ends = A[[2, 3, 6, 7] + list(range(8, 8 + npin)), :]
+    ends = A[[2, 3, 6, 7], :]
     u = np.linalg.svd(ends)[2][-1].conj()
     X = np.zeros(shaft.stations, dtype=complex)
     Y = np.zeros(shaft.stations, dtype=complex)

@@ -74,14 +74,12 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
             raise ParameterError("unbalance.station", u.station, f"must be a station 0 .. {shaft.stations - 1}")
         force[u.station] += u.magnitude * W * W * np.exp(1j * u.angle)
     fv, fm = ell**3 / ei0, ell / ei0
-    npin = sum(st[-1] for st in stations)
-    # four homogeneous columns (unknowns x0, theta_x0, y0, theta_y0; a pinned station adds its two reactions)
-    # and the particular one (last); rows 8 + 2p, 9 + 2p hold pinned station p's deflections (eq. S10)
-    A = np.zeros((8 + 2 * npin, 5), dtype=complex)
+    # four homogeneous columns (unknowns x0, theta_x0, y0, theta_y0; at a pinned station two combinations
+    # that meet x = y = 0 there and its two reactions, eq. S10) and the particular one (last)
+    A = np.zeros((8, 5), dtype=complex)
     for j, row in enumerate((0, 1, 4, 5)):
         A[row, j] = 1.0
     record = []
-    pins = 0
     for i, (m, Id, gyro, brg, pinned) in enumerate(stations):
         x, tx, y, ty = A[0].copy(), A[1].copy(), A[4].copy(), A[5].copy()
         zxx, zxy, zyx, zyy = (complex(z) for z in _impedance(brg, s))   # eqs. S11, S12 at the spin
@@ -92,15 +90,17 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
         # the unbalance force in balanced units (V l^2 / EI), on the particular column
         A[3, -1] += force[i] * ell**2 / ei0
         A[7, -1] += -1j * force[i] * ell**2 / ei0
-        if pinned:
-            A = _pin(A, pins)
-            A = A[:, [*range(A.shape[1] - 3), -2, -1, -3]]   # the particular column stays last
-            pins += 1
+        change = None
+        if pinned:   # the fixed combinations' coefficients u_f make the particular column meet x = y = 0
+            H, _, U, L = _pin(A[:, :4])
+            uf = -np.linalg.solve(L, A[[0, 4], 4])
+            A = np.column_stack([H, A[:, 4] + (A[:, :4] @ U[:, :2]) @ uf])
+            change = (U, uf)
         # orthonormalise the homogeneous columns; remove their part from the particular one
         Q, R = np.linalg.qr(A[:, :-1])
         c = Q.conj().T @ A[:, -1]
         A = np.column_stack([Q, A[:, -1] - Q @ c])
-        record.append((A.copy(), R, c, pinned))
+        record.append((A.copy(), R, c, change))
         if i < len(fields):
             L, f = fields[i]
             for o in (0, 4):
@@ -108,19 +108,20 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
                 A[o] = yv + L * t + f * (L * L / 2 * M + L**3 / 6 * V)
                 A[o + 1] = t + f * (L * M + L * L / 2 * V)
                 A[o + 2] = M + L * V
-    ends = [2, 3, 6, 7] + list(range(8, 8 + 2 * npin))
-    u = np.linalg.solve(A[ends, :-1], -A[ends, -1])   # far end: M = V = 0, and x = y = 0 at each pinned station
+    ends = [2, 3, 6, 7]
+    u = np.linalg.solve(A[ends, :-1], -A[ends, -1])   # far end: M = V = 0
     X, Y = np.zeros(shaft.stations, dtype=complex), np.zeros(shaft.stations, dtype=complex)
     for i in range(shaft.stations - 1, -1, -1):
-        Ai, R, c, pinned = record[i]
+        Ai, R, c, change = record[i]
         state = Ai[:, :-1] @ u + Ai[:, -1]
         X[i], Y[i] = state[0] * ell, state[4] * ell
         # back to the unknowns before this station's orthonormalisation: A_old u_old + p_old = Q u + p_new
-        # with A_old = Q R and p_new = p_old - Q c, so u = R u_old + c; a pinned station's two reactions
-        # (the last two unknowns there) are dropped
+        # with A_old = Q R and p_new = p_old - Q c, so u = R u_old + c; at a pinned station the unknowns before
+        # the change are U [u_f, first two], its two reactions (the last two) dropped
         u = np.linalg.solve(R, u - c)
-        if pinned:
-            u = u[:-2]
+        if change is not None:
+            U, uf = change
+            u = U @ np.concatenate([uf, u[:2]])
     return X, Y
 
 
