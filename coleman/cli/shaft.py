@@ -123,7 +123,8 @@ def _campbell(args) -> int:
         print("Damped critical speeds (damped frequency = spin, by Brent's method):"
               + ("" if critical else " none in the range"))
         for c, row in zip(critical, d["damped_critical_speeds"]):
-            print(f"  {speed_point_text(row['speed'])}, {c.whirl} whirl, log dec {c.log_decrement:.4g}")
+            ld = c.log_decrement if abs(c.log_decrement) > 2e-8 else 0.0   # rounding of an undamped mode
+            print(f"  {speed_point_text(row['speed'])}, {c.whirl} whirl, log dec {ld:.4g}")
         _threshold_text(onset)
     if plot is not None:
         print(f"Plot written to {plot}")

@@ -101,7 +101,9 @@ def follow(shaft: Shaft, start: float, z: complex, end: float, omega_max: float)
         w1 = end if abs(end - w0) <= abs(h) * (1 + 1e-9) else w0 + h
         slope = (path[-1][1] - path[-2][1]) / (path[-1][0] - path[-2][0]) if len(path) > 1 else 0.0
         guess = z0 + slope * (w1 - w0)
-        zn = _muller(shaft, w1, guess, 1e-2 * abs(guess))
+        # Muller's first points as far from the guess as the root moved in the step (not a fixed fraction
+        # of the root's size), so that it converges to this mode and not to a close neighbour
+        zn = _muller(shaft, w1, guess, 100.0 * max(abs(guess - z0), 1e-8 * abs(z0)))
         # the extrapolation's error is second order in the step: a root farther off is another mode
         limit = _JUMP * max(abs(guess - z0), 1e-2 * abs(z0) if len(path) == 1 else 1e-6 * abs(z0))
         if zn is None or abs(zn - guess) > limit:

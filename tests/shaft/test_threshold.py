@@ -13,10 +13,12 @@ from scipy.optimize import brentq
 
 from coleman.errors import ParameterError
 from coleman.io.shaft_file import load_shaft
-from coleman.shaft import (Bearing, Disc, Section, Shaft, damped_critical_speeds, damped_modes, threshold_speed)
+from coleman.shaft import (Bearing, Disc, Section, Shaft, critical_speeds, damped_critical_speeds, damped_modes,
+                           threshold_speed)
 from coleman.shaft.lumped import dense_eigenvalues
 
 E = 2.1e11
+pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")   # a mode lost while followed fails
 EXAMPLES = Path(__file__).resolve().parents[2] / "coleman" / "examples"
 
 
@@ -93,6 +95,20 @@ def test_damped_critical_speeds_of_the_jeffcott_rotor_in_closed_form():
         assert f.eigenvalue == pytest.approx(exact, rel=1e-12)
         assert f.forward_fraction == pytest.approx(1.0 if f.whirl == "forward" else 0.0, abs=1e-12)
     assert damped_critical_speeds(shaft, (0.0, 600.0), points=7, whirl="forward")[0].whirl == "forward"
+
+
+def test_damped_critical_speeds_of_an_undamped_shaft_are_prohls():
+    """Undamped, gyroscopic disc, two pinned supports and an elastic bearing: the forward and backward damped
+    critical speeds are Prohl's forward and backward critical speeds (synchronous whirl, eq. S4)."""
+    secs = [Section(0.1, 0.05, 0.0, E, 7850.0)] * 14
+    shaft = Shaft(secs, discs=(Disc(5, 15.0, 0.5, 0.3),),
+                  bearings=(Bearing(1, rigid=True), Bearing(13, rigid=True), Bearing(9, 2e7)))
+    top = 3000.0
+    found = damped_critical_speeds(shaft, (0.0, top), points=7)
+    for whirl in ("forward", "backward"):
+        prohl = critical_speeds(shaft, top, whirl=whirl).speeds
+        mine = [f.speed for f in found if f.whirl == whirl]
+        assert len(prohl) >= 2 and mine == pytest.approx(list(prohl), rel=1e-10), whirl
 
 
 def test_damped_critical_speeds_of_the_compressor_against_the_dense_model():
