@@ -276,8 +276,9 @@ def critical_speeds(shaft: Shaft, omega_max: float, *, omega_min: float = 0.0, p
         raise ParameterError("omega_max", omega_max, f"must be > omega_min = {omega_min:g} rad/s")
     # K is positive definite when two stations are held (the sections join them elastically)
     frozen = shaft.at(omega_max)
+    K, M = _banded(frozen, plane, whirl)
     held = {b.station for b in frozen.bearings if b.rigid or (b.kxx if plane == "x" else b.kyy) > 0}
-    if len(held) < 2 and np.any(np.diag(plane_matrices(frozen, plane, whirl)[1]) < 0):
+    if len(held) < 2 and np.any(np.diag(M) < 0):
         raise ParameterError("bearings", shaft.bearings, "a shaft without support needs every disc's effective "
                              "diametral inertia >= 0 (I_d >= I_p in forward whirl) for its roots to be counted")
     if shaft.speed_dependent:
@@ -287,7 +288,6 @@ def critical_speeds(shaft: Shaft, omega_max: float, *, omega_min: float = 0.0, p
         count = lambda w: _count(shaft.at(w), plane, whirl, w)  # noqa: E731
     else:
         f = lambda w: residual(shaft, w, plane, whirl)  # noqa: E731
-        K, M = _banded(shaft, plane, whirl)
         count = lambda w: count_below(K, M, w)  # noqa: E731
     roots: list[float] = []
 
