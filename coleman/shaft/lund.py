@@ -13,7 +13,9 @@ principle: the winding number of ``D`` around the rectangle.  The columns are ca
 positive triangular factors, which changes the modulus of ``D`` but not its argument, so the count is exact
 when the contour is sampled finely enough (each step is refined until ``D`` turns by less than ``pi / 4``).
 The rectangle is split until each piece holds one root, which Muller's method then finds on ``D`` itself.
-Pinned supports are not modelled here (give the bearing's stiffness); Prohl's method takes them.
+A pinned support (zero deflection, eq. S10) is met exactly by a change of the unknowns (:func:`_pin`):
+two combinations satisfy ``x = y = 0`` there and are carried on, the station's two reactions join them,
+and ``D`` stays an entire function with the same zeros.
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ from ..rotor.speed import speed_point
 from .field import balanced_fields, carry
 from .model import Shaft
 
-__all__ = ["DampedModes", "damped_modes", "determinant", "Campbell", "campbell", "ROUNDING"]
+__all__ = ["DampedModes", "damped_modes", "determinant", "damped_mode_shape", "Campbell", "campbell", "ROUNDING"]
 
 _ARG_STEP = math.pi / 4
 #: Relative size of a growth rate that is rounding, not growth (the roots are found to ~1e-13 relative).
@@ -39,11 +41,8 @@ _SPLIT = 0.4871  # where a rectangle is cut (off-centre: no cut through a root o
 
 
 def _setup(shaft: Shaft, spin: float):
-    for b in shaft.bearings:
-        if b.rigid:
-            raise ParameterError(f"bearing at station {b.station}", "rigid",
-                                 "Lund's damped method takes elastic bearings (give kxx, kyy); a pinned support "
-                                 "is for Prohl's undamped method")
+    """Balancing scales, per station (mass, ``I_d``, ``I_p Omega``, the bearing at ``spin`` or ``None``, pinned)
+    and the sections' field data."""
     ell = sum(s.length for s in shaft.sections) / len(shaft.sections)
     ei0 = max(s.bending_stiffness for s in shaft.sections)
     m = shaft.station_masses()
@@ -51,14 +50,50 @@ def _setup(shaft: Shaft, spin: float):
     st = []
     for i in range(shaft.stations):
         b = shaft.bearing_at(i)
-        k = (b.kxx, b.kxy, b.kyx, b.kyy) if b else (0.0,) * 4
-        c = (b.cxx, b.cxy, b.cyx, b.cyy) if b else (0.0,) * 4
-        st.append((m[i], idm[i], ip[i] * spin, k, c))
+        pinned = b is not None and b.rigid
+        st.append((m[i], idm[i], ip[i] * spin, None if b is None or pinned else b.at(spin), pinned))
     fields = balanced_fields(shaft.sections, ell, ei0)
     return ell, ei0, st, fields
 
 
-def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+def _impedance(bearing, s):
+    """``zxx, zxy, zyx, zyy`` of a station's bearing at ``s`` (eq. S12; zeros without one)."""
+    if bearing is None:
+        z = np.zeros(np.shape(s), dtype=complex)
+        return z, z, z, z
+    return bearing.dynamic_stiffness(s)
+
+
+def _pin(A: np.ndarray):
+    """A pinned station (``x = y = 0``, eq. S10) on the carried columns ``A`` (``(..., 8, 4)``).
+
+    A unitary change of the four unknowns, ``U`` with ``det U = 1`` (from the QR factorisation of the
+    conjugate transpose of the condition rows ``C = [x; y]``), makes ``C U = [L, 0]`` with ``L`` lower
+    triangular: the last two new columns meet both conditions whatever their coefficients, the first two
+    are fixed by them (zero in a free vibration) and drop out of the far end's determinant, which keeps the
+    factor ``det L``.  The station's two reactions (unit jumps of ``V_x``, ``V_y``) take their place, so four
+    columns are carried on.
+
+    Returns
+    -------
+    A_new : ndarray (..., 8, 4)
+        ``[A U[:, 2:], e_Vx, e_Vy]``.
+    det_L : ndarray of complex
+    U : ndarray (..., 4, 4)
+    L : ndarray (..., 2, 2)
+    """
+    C = A[..., [0, 4], :]
+    Q, R = np.linalg.qr(np.conj(np.swapaxes(C, -1, -2)), mode="complete")   # C^H = Q R, so C Q = [R^H, 0]
+    Q[..., :, 3] *= np.conj(np.linalg.det(Q))[..., None]                   # det Q = 1 (|det Q| = 1)
+    L = np.conj(np.swapaxes(R[..., :2, :2], -1, -2))
+    AU = A @ Q
+    react = np.zeros(A.shape[:-1] + (2,), dtype=A.dtype)
+    react[..., 3, 0] = 1.0
+    react[..., 7, 1] = 1.0
+    return np.concatenate([AU[..., 2:], react], axis=-1), L[..., 0, 0] * L[..., 1, 1], Q, L
+
+
+def determinant(shaft: Shaft, s, spin: float = 0.0, *, record: list | None = None) -> tuple[np.ndarray, np.ndarray]:
     """``D(s)`` for an array of complex ``s``, as ``(D_scaled, log_scale)``: ``D = D_scaled e^{log_scale}``.
 
     Parameters
@@ -67,12 +102,18 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
     s : complex or array_like
         Complex frequencies [1/s].
     spin : float
-        Spin speed ``Omega`` [rad/s] (gyroscopic couples).
+        Spin speed ``Omega`` [rad/s] (gyroscopic couples; bearing coefficients at ``Omega``, eq. S11).
+    record : list, optional
+        If given, each station appends ``(before, after, pinned)``: the carried columns after its point matrix
+        (with a pinned station's two reaction columns appended) and after the station's change of unknowns
+        and orthonormalisation (for :func:`damped_mode_shape`).
 
     Returns
     -------
     D_scaled : ndarray of complex
-        ``D`` divided by the positive product of the discarded triangular factors (same argument as ``D``).
+        ``D`` divided by the positive product of the discarded triangular factors (same argument as ``D``);
+        times the pedestals' ``det P(s)`` (eq. S12), so that it has no poles, and the pinned stations'
+        ``det L`` (eq. S10).
     log_scale : ndarray of float
         The logarithm of that product (up to a constant of the shaft).
     """
@@ -84,16 +125,29 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
     log_scale = np.zeros(s.shape)
     s2 = s * s
     fv, fm = ell**3 / ei0, ell / ei0
-    for i, (m, Id, gyro, (kxx, kxy, kyx, kyy), (cxx, cxy, cyx, cyy)) in enumerate(stations):
+    poles = np.ones(s.shape, dtype=complex)
+    for i, (m, Id, gyro, brg, pinned) in enumerate(stations):
         x, tx, y, ty = A[..., 0, :], A[..., 1, :], A[..., 4, :], A[..., 5, :]
-        dvx = -((m * s2 + kxx + s * cxx)[..., None] * x + (kxy + s * cxy)[..., None] * y) * fv
-        dvy = -((kyx + s * cyx)[..., None] * x + (m * s2 + kyy + s * cyy)[..., None] * y) * fv
+        zxx, zxy, zyx, zyy = _impedance(brg, s)
+        if brg is not None and brg.has_pedestal:
+            poles = poles * brg.pedestal_determinant(s)
+        dvx = -((m * s2 + zxx)[..., None] * x + zxy[..., None] * y) * fv
+        dvy = -(zyx[..., None] * x + (m * s2 + zyy)[..., None] * y) * fv
         dmx = ((Id * s2)[..., None] * tx + (gyro * s)[..., None] * ty) * fm
         dmy = ((Id * s2)[..., None] * ty - (gyro * s)[..., None] * tx) * fm
         A[..., 3, :] += dvx
         A[..., 7, :] += dvy
         A[..., 2, :] += dmx
         A[..., 6, :] += dmy
+        before = None
+        if pinned:
+            changed, det_l, _, _ = _pin(A)
+            if record is not None:   # the columns before the change of unknowns, and the reactions
+                before = np.concatenate([A, changed[..., 2:]], axis=-1)
+            A = changed
+            poles = poles * det_l
+        elif record is not None:
+            before = A.copy()
         # modified Gram-Schmidt: positive real diagonal, so D keeps its argument
         for j in range(4):
             for k in range(j):
@@ -102,11 +156,52 @@ def determinant(shaft: Shaft, s, spin: float = 0.0) -> tuple[np.ndarray, np.ndar
             r = np.where(r > 0, r, 1.0)
             A[..., :, j] /= r[..., None]
             log_scale += np.log(r)
+        if record is not None:
+            record.append((before, A.copy(), pinned))
         if i < len(fields):
             for o in (0, 4):
                 A[..., o:o + 3, :] = np.stack(carry(*(A[..., o + q, :] for q in range(4)), *fields[i]), axis=-2)
-    D = np.linalg.det(A[..., [2, 3, 6, 7], :])
+    D = np.linalg.det(A[..., [2, 3, 6, 7], :]) * poles
+    if record is not None:
+        record.append((None, A, False))
     return D, log_scale
+
+
+def damped_mode_shape(shaft: Shaft, s: complex, spin: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """The complex deflections ``X, Y`` at every station of the mode at the eigenvalue ``s`` (a root of
+    :func:`determinant`), largest ``|X|, |Y|`` of modulus 1.
+
+    The null vector of the far end's equations (the smallest singular vector) is carried back through the
+    stations' recorded columns.  The mode's motion is ``x = Re(X e^{s t})``, ``y = Re(Y e^{s t})``; its
+    forward-whirling part at a station is ``|X + i Y| / 2``, its backward part ``|X - i Y| / 2``.
+
+    Parameters
+    ----------
+    shaft : Shaft
+    s : complex
+        An eigenvalue at ``spin`` [1/s].
+    spin : float
+        Spin speed [rad/s].
+
+    Returns
+    -------
+    X, Y : ndarray of complex (N + 1,)
+    """
+    record: list = []
+    determinant(shaft, np.array([s], dtype=complex), spin, record=record)
+    A = record.pop()[1][0]
+    ends = A[[2, 3, 6, 7], :]
+    u = np.linalg.svd(ends)[2][-1].conj()
+    X = np.zeros(shaft.stations, dtype=complex)
+    Y = np.zeros(shaft.stations, dtype=complex)
+    for i in range(shaft.stations - 1, -1, -1):
+        before, after, pinned = record[i]
+        u = np.linalg.lstsq(before[0], after[0] @ u, rcond=None)[0]   # the same vector on the columns before
+        X[i], Y[i] = before[0][0] @ u, before[0][4] @ u
+        if pinned:
+            u = u[:-2]
+    big = max(np.abs(X).max(), np.abs(Y).max())
+    return X / big, Y / big
 
 
 def _arg_steps(shaft, spin, path: np.ndarray) -> float:
@@ -217,7 +312,7 @@ def damped_modes(shaft: Shaft, omega_max: float, spin: float = 0.0) -> DampedMod
     Parameters
     ----------
     shaft : Shaft
-        Elastic bearings only (no pinned support).
+        Elastic bearings and pinned supports.
     omega_max : float
         Highest damped frequency sought [rad/s], > 0.
     spin : float
@@ -243,7 +338,7 @@ def damped_modes(shaft: Shaft, omega_max: float, spin: float = 0.0) -> DampedMod
         if n == 1 or depth >= _MAX_SPLIT:
             z = _muller(shaft, spin, 0.5 * (a + b), max(w, h))
             if z is not None and a.real <= z.real <= b.real and a.imag <= z.imag <= b.imag:
-                roots.append(z)
+                roots.extend([z] * (n if depth >= _MAX_SPLIT else 1))   # coincident roots: their multiplicity
                 return
             if depth >= _MAX_SPLIT:
                 roots.extend([0.5 * (a + b)] * n)
@@ -289,12 +384,17 @@ class Campbell:
         return {"frequency_range": [speed_point(0.0), speed_point(self.omega_max)],
                 "speeds": [m.to_dict() for m in self.modes]}
 
-    def plot(self, axes=None):
+    def plot(self, axes=None, critical=(), threshold=None):
         """Campbell diagram (damped frequencies and the 1x line against speed, rpm and cpm) and log decrements.
 
         Parameters
         ----------
         axes : pair of matplotlib Axes, optional
+        critical : sequence of DampedCriticalSpeed
+            Damped critical speeds to mark on the 1x line
+            (:func:`coleman.shaft.damped_critical.damped_critical_speeds`).
+        threshold : ThresholdSpeed, optional
+            The threshold speed to mark (:func:`coleman.shaft.threshold.threshold_speed`).
 
         Returns
         -------
@@ -302,7 +402,7 @@ class Campbell:
         """
         from ..plotting.shaft import plot_campbell
 
-        return plot_campbell(self, axes)
+        return plot_campbell(self, axes, critical, threshold)
 
 
 def campbell(shaft: Shaft, spins, omega_max: float, *, progress: bool = False) -> Campbell:

@@ -23,7 +23,7 @@ import numpy as np
 from ..errors import ParameterError, check_real
 from ..rotor.speed import speed_point
 from .field import carry
-from .lund import _setup
+from .lund import _impedance, _pin, _setup
 from .model import Shaft
 
 __all__ = ["Unbalance", "UnbalanceResponse", "unbalance_response", "response_at", "ResponsePeak", "response_peaks"]
@@ -57,7 +57,7 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
     Parameters
     ----------
     shaft : Shaft
-        Elastic bearings (as Lund's method).
+        Elastic bearings and pinned supports (as Lund's method).
     unbalances : sequence of Unbalance
     speed : float
         [rad/s], > 0.
@@ -75,38 +75,50 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
             raise ParameterError("unbalance.station", u.station, f"must be a station 0 .. {shaft.stations - 1}")
         force[u.station] += u.magnitude * W * W * np.exp(1j * u.angle)
     fv, fm = ell**3 / ei0, ell / ei0
-    # five columns: four homogeneous (unknowns x0, theta_x0, y0, theta_y0) and the particular one (last)
+    # four homogeneous columns (unknowns x0, theta_x0, y0, theta_y0; at a pinned station two combinations
+    # that meet x = y = 0 there and its two reactions, eq. S10) and the particular one (last)
     A = np.zeros((8, 5), dtype=complex)
     for j, row in enumerate((0, 1, 4, 5)):
         A[row, j] = 1.0
     record = []
-    for i, (m, Id, gyro, (kxx, kxy, kyx, kyy), (cxx, cxy, cyx, cyy)) in enumerate(stations):
+    for i, (m, Id, gyro, brg, pinned) in enumerate(stations):
         x, tx, y, ty = A[0].copy(), A[1].copy(), A[4].copy(), A[5].copy()
-        A[3] -= ((m * s * s + kxx + s * cxx) * x + (kxy + s * cxy) * y) * fv
-        A[7] -= ((kyx + s * cyx) * x + (m * s * s + kyy + s * cyy) * y) * fv
+        zxx, zxy, zyx, zyy = (complex(z) for z in _impedance(brg, s))   # eqs. S11, S12 at the spin
+        A[3] -= ((m * s * s + zxx) * x + zxy * y) * fv
+        A[7] -= (zyx * x + (m * s * s + zyy) * y) * fv
         A[2] += (Id * s * s * tx + gyro * s * ty) * fm
         A[6] += (Id * s * s * ty - gyro * s * tx) * fm
         # the unbalance force in balanced units (V l^2 / EI), on the particular column
-        A[3, 4] += force[i] * ell**2 / ei0
-        A[7, 4] += -1j * force[i] * ell**2 / ei0
+        A[3, -1] += force[i] * ell**2 / ei0
+        A[7, -1] += -1j * force[i] * ell**2 / ei0
+        change = None
+        if pinned:   # the fixed combinations' coefficients u_f make the particular column meet x = y = 0
+            H, _, U, L = _pin(A[:, :4])
+            uf = -np.linalg.solve(L, A[[0, 4], 4])
+            A = np.column_stack([H, A[:, 4] + (A[:, :4] @ U[:, :2]) @ uf])
+            change = (U, uf)
         # orthonormalise the homogeneous columns; remove their part from the particular one
-        Q, R = np.linalg.qr(A[:, :4])
-        c = Q.conj().T @ A[:, 4]
-        A = np.column_stack([Q, A[:, 4] - Q @ c])
-        record.append((A.copy(), R, c))
+        Q, R = np.linalg.qr(A[:, :-1])
+        c = Q.conj().T @ A[:, -1]
+        A = np.column_stack([Q, A[:, -1] - Q @ c])
+        record.append((A.copy(), R, c, change))
         if i < len(fields):
             for o in (0, 4):
                 A[o:o + 3] = carry(*A[o:o + 4], *fields[i])
     ends = [2, 3, 6, 7]
-    u = np.linalg.solve(A[ends, :4], -A[ends, 4])   # far end: M = V = 0
+    u = np.linalg.solve(A[ends, :-1], -A[ends, -1])   # far end: M = V = 0
     X, Y = np.zeros(shaft.stations, dtype=complex), np.zeros(shaft.stations, dtype=complex)
     for i in range(shaft.stations - 1, -1, -1):
-        Ai, R, c = record[i]
-        state = Ai[:, :4] @ u + Ai[:, 4]
+        Ai, R, c, change = record[i]
+        state = Ai[:, :-1] @ u + Ai[:, -1]
         X[i], Y[i] = state[0] * ell, state[4] * ell
         # back to the unknowns before this station's orthonormalisation: A_old u_old + p_old = Q u + p_new
-        # with A_old = Q R and p_new = p_old - Q c, so u = R u_old + c
+        # with A_old = Q R and p_new = p_old - Q c, so u = R u_old + c; at a pinned station the unknowns before
+        # the change are U [u_f, first two], its two reactions (the last two) dropped
         u = np.linalg.solve(R, u - c)
+        if change is not None:
+            U, uf = change
+            u = U @ np.concatenate([uf, u[:2]])
     return X, Y
 
 
@@ -143,6 +155,25 @@ class UnbalanceResponse:
         z = self.x[:, station] if direction == "x" else self.y[:, station] * 1j
         lag = -np.degrees(np.angle(z))
         return np.mod(lag, 360.0)
+
+    def plot(self, station: int, axes=None, peaks=()):
+        """Bode plot (amplitude and phase lag against speed) and polar plot of the response at ``station``.
+
+        Parameters
+        ----------
+        station : int
+        axes : three matplotlib Axes, optional
+            Amplitude, phase and a polar Axes (:func:`coleman.plotting.shaft.plot_unbalance`).
+        peaks : sequence of ResponsePeak
+            Marked on every panel.
+
+        Returns
+        -------
+        tuple of Axes
+        """
+        from ..plotting.shaft import plot_unbalance
+
+        return plot_unbalance(self, station, axes, peaks)
 
     def to_dict(self, station: int) -> dict:
         """JSON form at ``station``: speed points, amplitude [m], phase [deg]."""

@@ -217,15 +217,23 @@ _SHAFT_KEY_NOTES = {  # key: (what, default); the unit comes from SHAFT_KEYS
     "diametral_inertia": ("``I_d >= 0``", "0"),
     "magnitude": ("``m e > 0``, mass times eccentricity", "**required**"),
     "angle": ("from ``x``, in the sense of rotation", "0"),
-    "kxx": ("direct stiffness ``>= 0``", "**required** unless ``rigid``"),
-    "kyy": ("direct stiffness ``>= 0``", "``kxx``"),
-    "kxy": ("cross-coupled stiffness, any sign", "0"),
-    "kyx": ("cross-coupled stiffness, any sign", "0"),
-    "cxx": ("direct damping ``>= 0``", "0"),
-    "cyy": ("direct damping ``>= 0``", "``cxx``"),
-    "cxy": ("cross-coupled damping, any sign", "0"),
-    "cyx": ("cross-coupled damping, any sign", "0"),
-    "rigid": ("``true``: a pinned support (no stiffness keys)", "``false``"),
+    "kxx": ("direct stiffness in x, >= 0; a list when tabulated against ``speeds``", "**required** (or ``rigid``)"),
+    "kyy": ("direct stiffness in y, >= 0 (a value or a list)", "``kxx``"),
+    "kxy": ("cross-coupled stiffness, force in x per deflection in y, any sign (a value or a list)", "0"),
+    "kyx": ("cross-coupled stiffness, force in y per deflection in x, any sign (a value or a list)", "0"),
+    "cxx": ("direct damping in x, >= 0 (a value or a list)", "0"),
+    "cyy": ("direct damping in y, >= 0 (a value or a list)", "``cxx``"),
+    "cxy": ("cross-coupled damping, any sign (a value or a list)", "0"),
+    "cyx": ("cross-coupled damping, any sign (a value or a list)", "0"),
+    "rigid": ("``true``: a pinned support, zero deflection in x and y, free slope (no other key but ``station``)",
+              "``false``"),
+    "speeds": ("increasing spin speeds at which the coefficients given as lists are tabulated (eq. S11: linear "
+               "in between, held at the ends with a warning); every list as long as ``speeds``", "none"),
+    "pedestal_mass": ("support mass > 0 between the bearing and the ground (eq. S12)", "none (bearing to ground)"),
+    "pedestal_kxx": ("the pedestal's stiffness to the ground in x, >= 0 (one value)", "0"),
+    "pedestal_kyy": ("the pedestal's stiffness to the ground in y, >= 0", "``pedestal_kxx``"),
+    "pedestal_cxx": ("the pedestal's damping to the ground in x, >= 0", "0"),
+    "pedestal_cyy": ("the pedestal's damping to the ground in y, >= 0", "``pedestal_cxx``"),
 }
 
 
@@ -254,6 +262,8 @@ def _dimension_rows():
         keys = [k for k, d in KEY_DIMENSIONS.items() if d == dim] or (["range"] if dim == "angular_speed" else [])
         rows.append([f"``{dim}``", f"``{unit}``", what, ", ".join(f"``{k}``" for k in keys) or "--"])
     return rows
+
+
 
 
 def _drillstring_rows():
