@@ -46,7 +46,8 @@ EXPECTED = {
                                            "unstable ranges [rpm]: [(122.1, 161.1), (334.2, 'beyond')]",
                                            "smallest threshold 1.792 deg at 180 rpm"],
     "06_shafts.ipynb": ["| 1 | 5866.74 | +30.4% |", "the shaft's band: 5866.7, 6829.4, 9139.9, 11791.0 rpm",
-                        "| 8685.7 | 319.47 | 209.38 | 209.50 |"],
+                        "| 8685.7 | 319.47 | 209.38 | 209.50 |",
+                        "threshold speed 9395.02 rpm; whirl at onset 3757.86 rpm, whirl ratio 0.400"],
     "07_drillstring_backreaming.ipynb": ["first bending frequency 40.6 Hz = 2437 rpm",
                                          "whirl: no contact", "(critical 2438 rpm)"],
 }
