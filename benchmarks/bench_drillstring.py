@@ -4,16 +4,18 @@ Both integrate the same BHA model (docs/drillstring.md, eqs. B3-B8, rigid drill 
 the pull-out speed prescribed) at every point of a ``--speeds`` x ``--pulls`` grid (default 20 x 10 = 200
 points) of the example rig with ten times its unbalance (contact with the wall at the upper speeds):
 
-* coleman: :func:`coleman.drillstring.simulate_batch`, all points together (Dormand-Prince 5(4) with a step
-  size per run, vectorised over the runs in numpy);
+* coleman: :func:`coleman.drillstring.simulate_batch` (Dormand-Prince 5(4) with a step size per run), both
+  engines: the numba-compiled kernel (the ``fast`` extra; its compile time, or the load from numba's cache,
+  is measured on a one-point warm-up and printed apart, not in the map's time) and the numpy path (all points
+  together, vectorised over the runs);
 * the peer a capable user would write: a loop over the points, each ``scipy.integrate.solve_ivp`` (``RK45``,
   the same Dormand-Prince pair, the same ``rtol``/``atol``) with a right-hand side in plain Python
   (``math``), written here from the equations with no coleman code, the squared acceleration integrated as an
   extra state over the window (two legs, so that the window starts exactly).
 
-Same process, one after the other; printed: both times, the ratio (goal >= 20), and the largest relative
-difference of the RMS accelerations (both at ``rtol``; a reference at ``rtol / 1000`` on a few points shows
-each one's own error).  ``python benchmarks/bench_drillstring.py [--speeds 20 --pulls 10]``.
+Same process, one after the other; printed: the times, the ratios against the loop (goal >= 20), and the
+largest relative differences of the RMS accelerations (all at ``rtol``; a reference at ``rtol / 1000`` on a
+few points shows each one's own error).  ``python benchmarks/bench_drillstring.py [--speeds 20 --pulls 10]``.
 """
 
 from __future__ import annotations
@@ -100,6 +102,7 @@ def main() -> int:
     ap.add_argument("--atol", type=float, default=1e-9)
     a = ap.parse_args()
     from coleman.drillstring import Drillstring, Settings, simulate_batch
+    from coleman.drillstring.simulation import resolve_engine
 
     model = Drillstring(**RIG)
     rpm = np.linspace(600.0, 3200.0, a.speeds)
@@ -107,8 +110,16 @@ def main() -> int:
     R, V = np.meshgrid(rpm * math.pi / 30, pull, indexing="ij")
     points = list(zip(R.ravel(), V.ravel()))
     s = Settings(transient=TRANSIENT, window=WINDOW, rtol=a.rtol, atol=a.atol)
+    fast = resolve_engine("auto") == "numba"
+    if fast:
+        t0 = time.perf_counter()
+        simulate_batch(model, R.ravel()[:1], V.ravel()[:1], settings=s, engine="numba")
+        t_compile = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        ours_nb = simulate_batch(model, R.ravel(), V.ravel(), settings=s, engine="numba")
+        t_nb = time.perf_counter() - t0
     t0 = time.perf_counter()
-    ours = simulate_batch(model, R.ravel(), V.ravel(), settings=s)
+    ours = simulate_batch(model, R.ravel(), V.ravel(), settings=s, engine="numpy")
     t_ours = time.perf_counter() - t0
     t0 = time.perf_counter()
     theirs = peer_map(points, a.rtol, a.atol)
@@ -123,11 +134,24 @@ def main() -> int:
     print(f"drillstring map: {len(points)} points ({a.speeds} speeds {rpm[0]:g}..{rpm[-1]:g} rpm x {a.pulls} pull-out "
           f"speeds {pull[0]:g}..{pull[-1]:g} m/s), tau {TRANSIENT:g} + {WINDOW:g}, rtol {a.rtol:g}, atol {a.atol:g}")
     print(f"  whirl classes: {classes}")
-    print(f"  coleman simulate_batch (vectorised):   {t_ours:8.2f} s  ({int(ours.steps.sum())} steps)")
+    if fast:
+        print(f"  coleman simulate_batch, numba kernel:  {t_nb:8.2f} s  ({int(ours_nb.steps.sum())} steps; "
+              f"compile or cache load {t_compile:.2f} s, not counted)")
+    else:
+        print("  coleman simulate_batch, numba kernel:  not run (numba is not installed: pip install 'coleman[fast]')")
+    print(f"  coleman simulate_batch, numpy:         {t_ours:8.2f} s  ({int(ours.steps.sum())} steps)")
     print(f"  solve_ivp loop, plain Python RHS:       {t_peer:8.2f} s")
-    print(f"  ratio: {t_peer / t_ours:.1f}x (goal >= 20x)")
-    print(f"  RMS acceleration, largest relative difference coleman vs loop: {rel.max():.2e} "
+    if fast:
+        print(f"  ratio numba kernel: {t_peer / t_nb:.1f}x (goal >= 20x)")
+    print(f"  ratio numpy path:   {t_peer / t_ours:.1f}x")
+    print(f"  RMS acceleration, largest relative difference numpy vs loop: {rel.max():.2e} "
           f"(median {np.median(rel):.1e})")
+    if fast:
+        rel_nb = np.abs(ours_nb.acceleration_rms - theirs) / np.abs(theirs)
+        rel_nn = np.abs(ours_nb.acceleration_rms - ours.acceleration_rms) / np.abs(ours.acceleration_rms)
+        same = ours_nb.steps == ours.steps
+        print(f"  RMS acceleration, numba vs loop: {rel_nb.max():.2e}; numba vs numpy: {rel_nn.max():.2e} "
+              f"({int(same.sum())} of {same.size} runs with the same steps: {rel_nn[same].max():.1e})")
     print(f"  against rtol/1000 on {ref.speed.size} points: coleman {err_ours:.1e}, loop {err_peer:.1e}")
     return 0
 

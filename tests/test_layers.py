@@ -25,7 +25,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 PKG = ROOT / "coleman"
-HEAVY = ("sympy", "matplotlib", "pint", "tqdm")
+HEAVY = ("sympy", "matplotlib", "pint", "tqdm", "numba")
 #: Numeric packages and modules: no sympy, matplotlib or pint at import, directly or transitively.
 NUMERIC = ("core", "rotor", "theory", "floquet", "uncertainty", "drillstring", "_generated", "errors", "models")
 

@@ -10,19 +10,22 @@ integrator stops after :data:`~coleman.drillstring.integrate.MAX_STEPS` step att
 
 from __future__ import annotations
 
+import importlib.util
 import math
+import os
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import ParameterError, check_real
+from ..errors import ColemanError, ParameterError, check_real
 from ..rotor.speed import speed_point
-from .integrate import integrate_runs
+from .integrate import MAX_STEPS, Integration, integrate_runs
 from .model import PARAMETERS, Drillstring, parameter_matrix
 from .rhs import CONTROLLED, STATE, diagnostics, energy, rhs
 from .whirl import classify
 
-__all__ = ["Settings", "Measures", "Simulation", "simulate_batch", "simulate", "initial_state", "MAX_DURATION"]
+__all__ = ["Settings", "Measures", "Simulation", "simulate_batch", "simulate", "initial_state", "MAX_DURATION",
+           "ENGINES", "resolve_engine"]
 
 MAX_DURATION = 20_000.0
 """Longest run, transient plus window, in nondimensional time ``tau = omega t``."""
@@ -296,9 +299,44 @@ def _measures(speeds, pull, fr, P, y0, res, settings: Settings) -> Measures:
                     classify(wall, lam, spread, slip), res.steps)
 
 
+ENGINES = ("auto", "numba", "numpy")
+"""Values of ``engine`` (:func:`simulate_batch`) and of the environment variable ``COLEMAN_DRILLSTRING_ENGINE``."""
+
+
+def resolve_engine(engine: str | None = None) -> str:
+    """The integrator that :func:`simulate_batch` uses: ``"numba"`` or ``"numpy"``.
+
+    Parameters
+    ----------
+    engine : {"auto", "numba", "numpy"}, optional
+        ``None`` reads ``COLEMAN_DRILLSTRING_ENGINE`` (unset: ``"auto"``).  ``"auto"`` is numba when
+        ``numba`` can be found (the ``fast`` extra), numpy otherwise; ``"numba"`` without numba installed
+        is an error.  Finding numba does not import it: that happens on the first compiled run.
+
+    Returns
+    -------
+    str
+    """
+    name = "engine"
+    if engine is None:
+        name, engine = "COLEMAN_DRILLSTRING_ENGINE", os.environ.get("COLEMAN_DRILLSTRING_ENGINE", "auto") or "auto"
+    if engine not in ENGINES:
+        raise ParameterError(name, engine, f"must be one of {', '.join(ENGINES)}")
+    found = importlib.util.find_spec("numba") is not None
+    if engine == "numba" and not found:
+        raise ParameterError(name, engine, "numba is not installed (pip install 'coleman[fast]')")
+    if engine == "auto":
+        return "numba" if found else "numpy"
+    return engine
+
+
 def simulate_batch(model: Drillstring, speeds, pull_speeds=0.0, frictions=None, *, settings: Settings | None = None,
-                   initial=None) -> Measures:
+                   initial=None, engine: str | None = None) -> Measures:
     """Integrate every operating point together and measure each run (module docstring).
+
+    With numba installed (the ``fast`` extra) the runs go through the compiled kernel
+    (:mod:`coleman.drillstring._kernel`: the same equations, method and tolerances, run by run), otherwise
+    through the vectorised numpy integrator, which is the reference (docs/drillstring.md, "Integration").
 
     Parameters
     ----------
@@ -312,16 +350,34 @@ def simulate_batch(model: Drillstring, speeds, pull_speeds=0.0, frictions=None, 
     settings : Settings, optional
     initial : ndarray (4, runs) or (4,), optional
         ``y1, y2, y1', y2'`` at ``tau = 0`` instead of ``settings.initial``.
+    engine : {"auto", "numba", "numpy"}, optional
+        The integrator (default: the environment variable ``COLEMAN_DRILLSTRING_ENGINE``, else ``"auto"``:
+        numba when it can be imported, numpy otherwise); see :func:`resolve_engine`.
 
     Returns
     -------
     Measures
     """
     settings = Settings() if settings is None else settings
+    engine = resolve_engine(engine)
     speeds, pull, fr, P = _operating(model, speeds, pull_speeds, frictions, settings)
     y0 = _start(P, settings, initial)
-    res = integrate_runs(rhs, y0, P, settings.transient, settings.transient + settings.window, rtol=settings.rtol,
-                         atol=settings.atol, controlled=CONTROLLED, h0=_h0(P))
+    t_end = settings.transient + settings.window
+    if engine == "numba":
+        from ._kernel import integrate_kernel
+
+        y, steps, rejected, rmax, status = integrate_kernel(y0, P, settings.transient, t_end, rtol=settings.rtol,
+                                                            atol=settings.atol, controlled=CONTROLLED, h0=_h0(P),
+                                                            max_steps=MAX_STEPS)
+        if status == 1:
+            raise ColemanError(f"the integration needed more than {MAX_STEPS} steps (all runs together): "
+                               "loosen rtol/atol or shorten the run")
+        if status == 2:
+            raise ColemanError("the integration produced a non-finite state (check the parameters)")
+        res = Integration(y, steps, rejected, rmax)
+    else:
+        res = integrate_runs(rhs, y0, P, settings.transient, t_end, rtol=settings.rtol, atol=settings.atol,
+                             controlled=CONTROLLED, h0=_h0(P))
     return _measures(speeds, pull, fr, P, y0, res, settings)
 
 
