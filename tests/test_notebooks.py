@@ -47,7 +47,7 @@ EXPECTED = {
                                            "smallest threshold 1.792 deg at 180 rpm"],
     "06_shafts.ipynb": ["| 1 | 5866.74 | +30.4% |", "the shaft's band: 5866.7, 6829.4, 9139.9, 11791.0 rpm",
                         "| 8685.7 | 319.47 | 209.38 | 209.50 |"],
-    "07_drillstring_backreaming.ipynb": ["first bending frequency 40.6 Hz = 2437 rpm",
+    "07_drillstring_backreaming.ipynb": ["first bending frequency 40.6 Hz = 2437 rpm", "chaotic/intermittent",
                                          "whirl: no contact", "(critical 2438 rpm)"],
 }
 

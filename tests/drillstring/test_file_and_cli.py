@@ -135,3 +135,16 @@ def test_file_error_on_the_command_line_is_one_line(tmp_path):
                           str(tmp_path / "o")], capture_output=True, text=True)
     assert out.returncode == 2 and len(out.stderr.strip().splitlines()) == 1
     assert "stabilizer.diameter" in out.stderr and "larger than the borehole" in out.stderr
+
+
+def test_high_unbalance_example_meets_the_wall_past_the_critical():
+    """coleman/examples/drillstring_high_unbalance.toml (the README's map): off the wall below the critical,
+    stabilizers bearing and the collar hitting the tube above it."""
+    from coleman.drillstring import Settings, simulate_batch
+
+    big = load_drillstring(EXAMPLE.with_name("drillstring_high_unbalance.toml")).model
+    m = simulate_batch(big, np.array([1500.0, 3500.0]) * np.pi / 30, 0.1,
+                       settings=Settings(transient=100.0, window=100.0))
+    assert m.wall_contact[0] == 0 and m.impulse[0] == 0 and m.whirl[0] == "no contact"
+    assert m.wall_contact[1] > 0.5 and m.stabilizer_contact[1] > 0.999 and m.whirl[1] != "no contact"
+    assert m.energy_closure.max() < 1e-5
