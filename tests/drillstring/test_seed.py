@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from coleman.drillstring import Settings
+from coleman.drillstring import Settings, simulate_batch
 from coleman.drillstring.map import drillstring_map
 from coleman.io.drillstring_file import load_drillstring
 import coleman
@@ -64,3 +64,24 @@ def test_stabilizer_friction_effect(rig):
     assert a[0, 0] == pytest.approx(a[0, 1], rel=1e-9)      # 2000 rpm: no stabilizer contact
     assert m.grid("stabilizer_contact")[1, 0, 0] > 0
     assert abs(a[1, 1] / a[1, 0] - 1) < 0.1
+
+
+def test_friction_cannot_act_at_the_seed_unbalance_even_with_the_bare_dead_band(rig):
+    """Why seed fig. 7 (+30 % with the stabilizer friction, low unbalance) is not reproduced
+    (docs/drillstring.md, "Checks and the seed's findings"): at e = 0.02 mm nothing touches, with the support
+    stiffness or with the seed's bare dead band (k_0 = 0), even starting against the stabilizers, so the
+    friction coefficient (0.13 or 0.22) cannot change the motion."""
+    rpm = np.array([1800.0, 2450.0, 3200.0])
+    for k0, initial in ((rig.support_stiffness, None), (0.0, "leaning")):
+        model = replace(rig, support_stiffness=k0)
+        R = np.repeat(rpm * np.pi / 30, 2)
+        init = None
+        if initial:
+            init = np.zeros((4, R.size))
+            init[0] = 1.01 * model.groups(R[0])["zeta_s"]      # at rest against the stabilizers
+        m = simulate_batch(model, R, 0.1, np.tile([0.13, 0.22], rpm.size), settings=SETTINGS, initial=init)
+        assert np.all(m.stabilizer_contact[1::2] == 0) and np.all(m.wall_contact == 0), k0
+        # leaning: the friction acts only while the BHA is pushed off the stabilizers, before the window
+        # (it shifts where the BHA comes to rest in the dead band: 7e-7 at most), not the 30 % of the seed
+        tol = 1e-5 if initial else 1e-12
+        assert np.allclose(m.acceleration_rms[1::2], m.acceleration_rms[::2], rtol=tol, atol=0), k0
