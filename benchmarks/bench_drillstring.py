@@ -2,7 +2,7 @@
 
 Both integrate the same BHA model (docs/drillstring.md, eqs. B3-B8, rigid drill pipe: the surface speed and
 the pull-out speed prescribed) at every point of a ``--speeds`` x ``--pulls`` grid (default 20 x 10 = 200
-points) of the example rig with ten times its unbalance (contact with the wall at the upper speeds):
+points) of the example rig with ten times its unbalance (stabilizer impacts near the critical):
 
 * coleman: :func:`coleman.drillstring.simulate_batch` (Dormand-Prince 5(4) with a step size per run), both
   engines: the numba-compiled kernel (the ``fast`` extra; its compile time, or the load from numba's cache,
@@ -31,7 +31,8 @@ from scipy.integrate import solve_ivp
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-# The rig (coleman/examples/drillstring_backreaming.toml, rigid pipe) with ten times its unbalance, SI units.
+# The rig (coleman/examples/drillstring_backreaming.toml, rigid pipe) with ten times its unbalance (stabilizer
+# impacts near the critical, no wall contact), SI units.
 RIG = dict(length=0.73, outer_diameter=0.012, stabilizer_diameter=0.019, borehole_diameter=0.021,
            eccentricity=0.2e-3, youngs_modulus=2.1e11, density=7850.0, wall_stiffness=2.7e5, wall_damping=5.0,
            wall_friction=0.2, stabilizer_friction=0.13, fluid_density=1070.0, drag=3.0, linear_damping=4.0,
