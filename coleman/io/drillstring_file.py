@@ -31,13 +31,12 @@ from __future__ import annotations
 
 import math
 import os
-import tomllib
 from pathlib import Path
 
 from ..drillstring.model import Drillstring
 from ..drillstring.simulation import Settings
 from ..errors import ConfigError, ParameterError
-from .files import read_text_file
+from .files import parse_toml, read_text_file
 from .rotor_file import check_keys
 from .units import parse_quantity
 
@@ -181,12 +180,7 @@ def loads_drillstring(text: str, *, source: str = "<string>") -> DrillstringConf
     -------
     DrillstringConfig
     """
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        raise ConfigError(f"{source}: invalid TOML: {err}") from None
-    except RecursionError:
-        raise ConfigError(f"{source}: invalid TOML: nested too deeply") from None
+    doc = parse_toml(text, source)
     return _from_document(doc, source)
 
 

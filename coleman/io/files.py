@@ -4,6 +4,7 @@
   uncertainty file): regular files only (a FIFO, device, socket or directory is
   refused without blocking), at most :data:`MAX_INPUT_BYTES`, errors as one
   :class:`~coleman.errors.ConfigError` line naming the file;
+* :func:`parse_toml` parses an input file's text, a syntax error as one such line with its line number;
 * :func:`atomic_write` (from :mod:`coleman.atomic`, re-exported) writes a
   temporary file in the target folder, then renames it.
 """
@@ -11,13 +12,15 @@
 from __future__ import annotations
 
 import os
+import re
 import stat
+import tomllib
 from pathlib import Path
 
 from ..atomic import atomic_write
 from ..errors import ColemanError, ConfigError
 
-__all__ = ["atomic_write", "ensure_dir", "plot_path", "write_figure", "read_text_file", "PLOT_FORMATS",
+__all__ = ["atomic_write", "ensure_dir", "plot_path", "write_figure", "read_text_file", "parse_toml", "PLOT_FORMATS",
            "MAX_INPUT_BYTES"]
 
 #: Largest input file :func:`read_text_file` reads (bytes).  Rotor and uncertainty files are a few kB;
@@ -96,6 +99,37 @@ def read_text_file(path: str | os.PathLike, what: str, *, max_bytes: int = MAX_I
         return data.decode("utf-8")
     except UnicodeDecodeError as err:
         raise ConfigError(f"{p}: {what} is not UTF-8 text ({err.reason} at byte {err.start})") from None
+
+
+def parse_toml(text: str, source: str) -> dict:
+    """Parse the TOML text of an input file (rotor, shaft, drillstring, uncertainty file).
+
+    Parameters
+    ----------
+    text : str
+        The file's text.
+    source : str
+        Names the file in messages.
+
+    Returns
+    -------
+    dict
+        The document.
+
+    Raises
+    ------
+    ConfigError
+        ``"<source>: line N: invalid TOML: ..."`` for a syntax error; arrays or inline tables nested so deeply
+        that the parser recurses too far (no input file needs more than one level) are refused as such.
+    """
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        m = re.search(r"line (\d+)", str(err))
+        where = f" line {m.group(1)}:" if m else ""
+        raise ConfigError(f"{source}:{where} invalid TOML: {err}") from None
+    except RecursionError:
+        raise ConfigError(f"{source}: invalid TOML: arrays or inline tables nested too deeply") from None
 
 
 def plot_path(path: str) -> Path:

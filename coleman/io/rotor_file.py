@@ -111,7 +111,6 @@ import difflib
 import math
 import os
 import re
-import tomllib
 import warnings
 from dataclasses import dataclass, fields
 from pathlib import Path
@@ -121,7 +120,7 @@ from ..rotor.airframe import AirframeRotor
 from ..rotor.lag_dampers import INTERBLADE_STEPS, rotational_coefficient
 from ..rotor.physical import PhysicalRotor
 from ..rotor.speed import to_rpm
-from .files import read_text_file
+from .files import parse_toml, read_text_file
 from .rotor_example import dumps_example
 from .units import parse_quantity
 
@@ -532,16 +531,7 @@ def loads_rotor(text: str, *, source: str = "<string>", per_blade: bool = False,
     -------
     RotorConfig
     """
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        m = re.search(r"line (\d+)", str(err))
-        where = f" line {m.group(1)}:" if m else ""
-        raise ConfigError(f"{source}:{where} invalid TOML: {err}") from None
-    except RecursionError:
-        # tomllib parses nested arrays / inline tables recursively; no rotor
-        # file needs more than one level, so a deep nest is refused as such.
-        raise ConfigError(f"{source}: invalid TOML: arrays or inline tables nested too deeply") from None
+    doc = parse_toml(text, source)
     return _from_document(doc, source, per_blade, airframe)
 
 

@@ -52,13 +52,12 @@ negative value or a station that does not exist raises
 from __future__ import annotations
 
 import os
-import tomllib
 from pathlib import Path
 
 from ..errors import ConfigError, ParameterError
 from ..shaft.model import Bearing, Disc, Section, Shaft
 from ..shaft.unbalance import Unbalance
-from .files import read_text_file
+from .files import parse_toml, read_text_file
 from .rotor_file import check_keys, parse_range
 from .units import parse_quantity
 
@@ -255,12 +254,7 @@ def loads_shaft(text: str, *, source: str = "<string>") -> ShaftConfig:
     -------
     ShaftConfig
     """
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        raise ConfigError(f"{source}: invalid TOML: {err}") from None
-    except RecursionError:
-        raise ConfigError(f"{source}: invalid TOML: nested too deeply") from None
+    doc = parse_toml(text, source)
     return _from_document(doc, source)
 
 

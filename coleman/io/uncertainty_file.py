@@ -42,13 +42,12 @@ from __future__ import annotations
 import math
 import os
 import re
-import tomllib
 from pathlib import Path
 
 from ..errors import ConfigError, ParameterError
 from ..rotor.physical import PhysicalRotor
 from ..uncertainty.spec import DISTRIBUTIONS, Uncertain, UncertaintySpec
-from .files import read_text_file
+from .files import parse_toml, read_text_file
 from .rotor_file import KEY_DIMENSIONS, RotorConfig, parse_range
 from .units import parse_quantity
 
@@ -196,10 +195,7 @@ def loads_uncertainty(text: str, rotor: RotorConfig | PhysicalRotor, *, source: 
         A bad value, naming the key (tagged with ``source``).
     """
     phys = rotor.rotor if isinstance(rotor, RotorConfig) else rotor
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        raise ConfigError(f"{source}: invalid TOML: {err}") from None
+    doc = parse_toml(text, source)
     unknown = [k for k in doc if k not in TOP_KEYS]
     if unknown:
         hint = " (put parameters in the [parameters] table)" if unknown[0] in KEY_DIMENSIONS else ""
