@@ -92,6 +92,30 @@ def batched_roots(c: np.ndarray) -> np.ndarray:
     return r if turn == 1 else 1j * r
 
 
+_SUBDIAGONAL: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _roots_one(c: np.ndarray) -> np.ndarray:
+    """:func:`batched_roots` of one polynomial ``c`` (shape ``(d + 1,)``, complex, ``c[0] == 1``), shape
+    ``(1, d)``: the same real form, companion matrix and eigenvalues, without the batch overhead."""
+    if not c.imag.any():
+        a, turn = c.real.copy(), 1
+    else:
+        r = c * _TURN[np.arange(c.size) % 4]
+        a, turn = (r.real, 1j) if not r.imag.any() else (c, 1)
+    d = a.size - 1
+    if d <= 0:
+        return np.zeros((1, 0), dtype=complex)
+    sub = _SUBDIAGONAL.get(d)
+    if sub is None:
+        sub = _SUBDIAGONAL[d] = (np.arange(1, d), np.arange(d - 1))
+    comp = np.zeros((1, d, d), dtype=a.dtype)
+    comp[0, 0, :] = -a[1:] / a[:1]
+    comp[0, sub[0], sub[1]] = 1.0
+    r = np.linalg.eigvals(comp).astype(complex)
+    return r if turn == 1 else 1j * r
+
+
 _SCALAR_POINTS = 16
 """Up to this many speeds, the generated coefficients are evaluated point by point on Python numbers
 (``*_scalar``, ~10 us a point) instead of on arrays (~150 us a call, whatever its size up to ~100)."""
@@ -272,16 +296,66 @@ class CharacteristicPolynomial(_DeflatedRoots):
             return "isotropic"
         return "fixed_frame" if self.frame == "fixed" else f"rotating_{self.rotor.blades}"
 
+    @cached_property
+    def _scalar_rest(self) -> tuple[float, ...]:
+        return tuple(float(a) for a in self._args(0.0)[1:])
+
+    @cached_property
+    def _memo(self) -> dict:
+        # the coefficients at the last large speed array of each kind (a grid is evaluated by the
+        # tracking, the verdict and the sub-grid search); read-only, so no caller can change them
+        return {}
+
     def _generated(self, omega, suffix: str) -> np.ndarray:
         omega = np.asarray(omega, dtype=float)
+        if omega.size > _SCALAR_POINTS:
+            key = omega.tobytes()
+            hit = self._memo.get(suffix)
+            if hit is not None and hit[0] == key and hit[1].shape[:-1] == omega.shape:
+                return hit[1]
+            out = self._generated_array(omega, suffix)
+            out.setflags(write=False)
+            self._memo[suffix] = (key, out)
+            return out
+        return self._generated_array(omega, suffix)
+
+    def _generated_array(self, omega: np.ndarray, suffix: str) -> np.ndarray:
         if 0 < omega.size <= _SCALAR_POINTS:  # root-finding steps: the generated code on Python numbers
             fn = getattr(gen, self._generated_name + suffix + "_scalar")
-            rest = [float(a) for a in self._args(0.0)[1:]]
+            rest = self._scalar_rest
             each = [fn(w, *rest) for w in omega.ravel().tolist()]
             parts = tuple(np.array(p, dtype=complex).reshape(omega.shape + (-1,)) for p in zip(*each))
         else:
             parts = getattr(gen, self._generated_name + suffix)(*self._args(omega))
         return self.combine_s(parts) if len(parts) == 2 else parts[0]
+
+    @cached_property
+    def _one_point(self):
+        return getattr(gen, self._generated_name + "_scalar"), self._s_kind, float(self.rotor.s)
+
+    def own_roots(self, omega) -> np.ndarray:
+        """Roots of :meth:`reduced_coefficients` at each speed, ``(len(omega), degree)`` (see
+        :meth:`_DeflatedRoots.own_roots`); one speed takes a short path with the same arithmetic."""
+        omega = np.atleast_1d(np.asarray(omega, dtype=float))
+        if omega.shape != (1,):
+            return batched_roots(self.reduced_coefficients(omega))
+        fn, kind, s = self._one_point
+        parts = fn(float(omega[0]), *self._scalar_rest)
+        if len(parts) == 1:
+            c = np.array(parts[0], dtype=complex)
+        elif kind == S_INF:
+            c = np.array(parts[1], dtype=complex)
+        elif kind == S_ZERO:
+            c = np.array(parts[0], dtype=complex)
+        else:
+            c0, c1 = np.array(parts[0], dtype=complex), np.array(parts[1], dtype=complex)
+            if c0.size != c1.size:
+                c0, c1 = pad_degree(c0, max(c0.size, c1.size) - 1), pad_degree(c1, max(c0.size, c1.size) - 1)
+            c = c1 + c0 / s if kind == S_ABOVE_1 else c0 + s * c1
+        k = self.deflation
+        if k:
+            c = c[: c.size - k]
+        return _roots_one(c / c[:1])
 
     def coefficients(self, omega) -> np.ndarray:
         """Coefficients at rotor speed(s) ``omega``, shape ``omega.shape + (d + 1,)``."""
@@ -355,6 +429,17 @@ class CharacteristicPolynomial(_DeflatedRoots):
         for _ in range(dw):
             c = polyder(c)
         return polyval(c, w)
+
+    def _derivatives(self, w, omega, second: bool = True) -> tuple:
+        """``P``, ``P_w``, ``P_ww``, ``P_omega``, ``P_w omega`` at one point (the Newton steps of the range
+        ends): :meth:`evaluate`'s arithmetic, the coefficients computed once (``P_ww``, ``P_w omega``
+        are ``None`` unless ``second``)."""
+        c = self.coefficients(omega)
+        dc = self.coefficients_domega(omega)
+        cw = polyder(c)
+        if not second:
+            return polyval(c, w), polyval(cw, w), None, polyval(dc, w), None
+        return polyval(c, w), polyval(cw, w), polyval(polyder(cw), w), polyval(dc, w), polyval(polyder(dc), w)
 
     # --- static polynomials in omega (undamped) ---------------------------------
 

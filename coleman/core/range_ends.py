@@ -72,14 +72,20 @@ def _newton2(F, x0: np.ndarray, tol: float = 1e-14, maxit: int = 60) -> np.ndarr
     return None
 
 
+def _derivatives(poly: CharacteristicPolynomial, w, om, second: bool = True) -> tuple:
+    """``P``, ``P_w``, ``P_ww``, ``P_omega``, ``P_w omega`` at ``(w, om)`` (the last two ``None`` unless
+    ``second``), from the coefficients once where the polynomial offers it."""
+    fn = getattr(poly, "_derivatives", None)
+    if fn is not None:
+        return fn(w, om, second)
+    return (poly.evaluate(w, om), poly.evaluate(w, om, dw=1), poly.evaluate(w, om, dw=2) if second else None,
+            poly.evaluate(w, om, domega=True), poly.evaluate(w, om, dw=1, domega=True) if second else None)
+
+
 def _double_root(poly: CharacteristicPolynomial, w0: float, om0: float) -> np.ndarray | None:
     def F(x):
         w, om = x
-        P = poly.evaluate(w, om).real
-        Pw = poly.evaluate(w, om, dw=1).real
-        Pww = poly.evaluate(w, om, dw=2).real
-        Po = poly.evaluate(w, om, domega=True).real
-        Pwo = poly.evaluate(w, om, dw=1, domega=True).real
+        P, Pw, Pww, Po, Pwo = (v.real for v in _derivatives(poly, w, om))
         scale = 1.0 + abs(P) + abs(Pw)
         return np.array([P, Pw]) / scale, np.array([[Pw, Po], [Pww, Pwo]]) / scale
 
@@ -89,9 +95,7 @@ def _double_root(poly: CharacteristicPolynomial, w0: float, om0: float) -> np.nd
 def _coleman(poly: CharacteristicPolynomial, w0: float, om0: float) -> np.ndarray | None:
     def F(x):
         w, om = x
-        P = poly.evaluate(w, om)
-        Pw = poly.evaluate(w, om, dw=1)
-        Po = poly.evaluate(w, om, domega=True)
+        P, Pw, _, Po, _ = _derivatives(poly, w, om, second=False)
         scale = 1.0 + abs(P)
         return (np.array([P.real, P.imag]) / scale,
                 np.array([[Pw.real, Po.real], [Pw.imag, Po.imag]]) / scale)
