@@ -116,6 +116,45 @@ def _roots_one(c: np.ndarray) -> np.ndarray:
     return r if turn == 1 else 1j * r
 
 
+_ANCHOR_STEP = 8
+"""On a speed array of at least :data:`_ANCHORED_POINTS` speeds, every ``_ANCHOR_STEP``-th speed is solved
+by companion eigenvalues and the others by the Aberth-Ehrlich method from the nearest such speed's roots."""
+
+_ANCHORED_POINTS = 64
+
+
+def _anchored_roots(c: np.ndarray) -> np.ndarray:
+    """:func:`batched_roots` of the rows of ``c`` (shape ``(N, d + 1)``, neighbouring speeds of one rotor).
+
+    Every :data:`_ANCHOR_STEP`-th row (and the last) is solved by companion
+    eigenvalues; each other row by :func:`coleman.core.polyroots.aberth`,
+    started at the roots of its nearest solved row, and accepted only when all
+    ``d`` roots converged and are distinct (so they are all the roots); the
+    rows not accepted are solved by eigenvalues.  The roots come in the same
+    exact pairs as :func:`batched_roots` gives them.
+    """
+    from .polyroots import aberth
+
+    a, turn = _real_form(np.asarray(c))
+    N = a.shape[0]
+    anchors = np.arange(0, N, _ANCHOR_STEP)
+    if anchors[-1] != N - 1:
+        anchors = np.append(anchors, N - 1)
+    out = np.empty((N, a.shape[1] - 1), dtype=complex)
+    out[anchors] = companion_roots(a[anchors])
+    rest = np.setdiff1d(np.arange(N), anchors, assume_unique=True)
+    pos = np.searchsorted(anchors, rest)  # anchors[pos - 1] < rest < anchors[pos]
+    lo, hi = out[anchors[:-1]], out[anchors[1:]]
+    # the next anchor's roots in the order of the previous one's (nearest neighbours: only a start)
+    hi = np.take_along_axis(hi, np.argmin(np.abs(lo[:, :, None] - hi[:, None, :]), axis=2), axis=1)
+    t = ((rest - anchors[pos - 1]) / (anchors[pos] - anchors[pos - 1]))[:, None]
+    z, ok = aberth(a[rest], lo[pos - 1] + t * (hi[pos - 1] - lo[pos - 1]), real=not np.iscomplexobj(a))
+    out[rest[ok]] = z[ok]
+    if not ok.all():
+        out[rest[~ok]] = companion_roots(a[rest[~ok]])
+    return out if turn == 1 else 1j * out
+
+
 _SCALAR_POINTS = 16
 """Up to this many speeds, the generated coefficients are evaluated point by point on Python numbers
 (``*_scalar``, ~10 us a point) instead of on arrays (~150 us a call, whatever its size up to ~100)."""
@@ -338,7 +377,8 @@ class CharacteristicPolynomial(_DeflatedRoots):
         :meth:`_DeflatedRoots.own_roots`); one speed takes a short path with the same arithmetic."""
         omega = np.atleast_1d(np.asarray(omega, dtype=float))
         if omega.shape != (1,):
-            return batched_roots(self.reduced_coefficients(omega))
+            c = self.reduced_coefficients(omega)
+            return _anchored_roots(c) if omega.ndim == 1 and omega.size >= _ANCHORED_POINTS else batched_roots(c)
         fn, kind, s = self._one_point
         parts = fn(float(omega[0]), *self._scalar_rest)
         if len(parts) == 1:
