@@ -11,6 +11,8 @@ stability verdict in :mod:`coleman.core.verdict` (see ``docs/theory.md``).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from .polynomial import CharacteristicPolynomial
 
@@ -125,4 +127,9 @@ def point_e_speeds(poly: CharacteristicPolynomial, omega_max: float) -> list[flo
     """
     if poly.rotor.blades < 3 or getattr(poly.rotor, "s", None) == 0.0:  # a ModalRotor has no s
         return []
-    return real_roots_in(poly.point_e_polynomial(), 0.0, omega_max)
+    # every positive one, once per polynomial (the range ends ask again near each end); the Newton
+    # polish of real_roots_in does not depend on the interval, so this is its answer on (0, omega_max]
+    memo = poly.__dict__
+    if "_point_e_all" not in memo:
+        memo["_point_e_all"] = real_roots_in(poly.point_e_polynomial(), 0.0, math.inf)
+    return [w for w in memo["_point_e_all"] if w <= omega_max]

@@ -372,6 +372,26 @@ class CharacteristicPolynomial(_DeflatedRoots):
     def _one_point(self):
         return getattr(gen, self._generated_name + "_scalar"), self._s_kind, float(self.rotor.s)
 
+    def _coefficients_one(self, omega: float) -> list:
+        """:meth:`reduced_coefficients` at one speed as Python numbers (to rounding; Newton steps that
+        follow one root)."""
+        fn, kind, s = self._one_point
+        parts = fn(omega, *self._scalar_rest)
+        if len(parts) == 1 or kind == S_ZERO:
+            c = list(parts[0])
+        elif kind == S_INF:
+            c = list(parts[1])
+        else:
+            c0, c1 = list(parts[0]), list(parts[1])
+            n = max(len(c0), len(c1))
+            c0, c1 = [0.0] * (n - len(c0)) + c0, [0.0] * (n - len(c1)) + c1
+            c = [b + a / s for a, b in zip(c0, c1)] if kind == S_ABOVE_1 else [a + s * b for a, b in zip(c0, c1)]
+        k = self.deflation
+        if k:
+            c = c[: len(c) - k]
+        lead = c[0]
+        return [complex(v) / lead for v in c]
+
     def own_roots(self, omega) -> np.ndarray:
         """Roots of :meth:`reduced_coefficients` at each speed, ``(len(omega), degree)`` (see
         :meth:`_DeflatedRoots.own_roots`); one speed takes a short path with the same arithmetic."""

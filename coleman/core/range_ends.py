@@ -103,6 +103,69 @@ def _coleman(poly: CharacteristicPolynomial, w0: float, om0: float) -> np.ndarra
     return _newton2(F, np.array([w0, om0]))
 
 
+class _Lost(Exception):
+    """Newton's method lost the followed root (the caller falls back to all the roots)."""
+
+
+_FOLLOW_STEPS = 16
+
+
+class _Followed:
+    """One root of the polynomial's own factor followed across speed by Newton's method.
+
+    At each speed Newton's method (Horner's scheme with the ``w``-derivative,
+    on the coefficients at that speed) starts from the root at the nearest
+    speed already solved.  It is used inside Brent's iterations, where only
+    the root that decides the growth matters; every answer found with it is
+    then checked against all the roots (:func:`_certified`).
+    """
+
+    def __init__(self, poly: CharacteristicPolynomial, om0: float, w0: complex):
+        self.coefficients = poly._coefficients_one
+        self.seen = {float(om0): complex(w0)}
+
+    def root(self, om: float) -> complex:
+        om = float(om)
+        if om in self.seen:
+            return self.seen[om]
+        w = self.seen[min(self.seen, key=lambda x: abs(x - om))]
+        c = self.coefficients(om)
+        head, tail = c[0], c[1:]
+        for _ in range(_FOLLOW_STEPS):
+            p, dp = head, 0j
+            for a in tail:
+                dp = dp * w + p
+                p = p * w + a
+            if dp == 0 or p != p or dp != dp:
+                raise _Lost
+            step = p / dp
+            w -= step
+            if abs(step) <= 1e-15 * (1.0 + abs(w)):
+                self.seen[om] = w
+                return w
+        raise _Lost
+
+    def growth(self, om: float) -> float:
+        return -self.root(om).imag
+
+
+def _follower(poly: CharacteristicPolynomial, om: float) -> _Followed | None:
+    """A :class:`_Followed` from the worst root at ``om``, or ``None`` for a polynomial without
+    ``_coefficients_one`` (airframe modes)."""
+    if getattr(poly, "_coefficients_one", None) is None:
+        return None
+    return _Followed(poly, om, worst_root(poly, om))
+
+
+def _certified(poly: CharacteristicPolynomial, fol: _Followed, om: float) -> bool:
+    """The followed root at ``om`` is a root there (within ``1e-8``, relative) and the worst of all
+    the roots (within ``1e-13``): then the largest growth equals the followed root's growth."""
+    w = fol.root(om)
+    r = poly.own_roots(np.array([om]))[0]
+    scale = 1.0 + abs(w)
+    return bool(np.min(np.abs(r - w)) <= 1e-8 * scale and np.max(-r.imag) <= -w.imag + 1e-13 * scale)
+
+
 def _growth_scalar(poly: CharacteristicPolynomial, om: float) -> float:
     return float(growth_rate(poly, np.array([om]))[0])
 
@@ -145,11 +208,22 @@ def refine_boundary(poly: CharacteristicPolynomial, om_stable: float, om_unstabl
     inside = lambda om: lo - 1e-9 * max(1.0, hi) <= om <= hi + 1e-9 * max(1.0, hi)  # noqa: E731
     if poly.rotor.damped:
         g = lambda om: _growth_scalar(poly, om)  # noqa: E731
+        om_g = None
         if g(om_stable) < 0 < g(om_unstable):  # the exact crossing g = 0 is bracketed
             f = g
+            # Brent's method on the growth of the crossing root alone, followed by Newton's method;
+            # kept only where that root is the worst of all at the answer (else on all the roots)
+            fol = _follower(poly, om_unstable)
+            if fol is not None:
+                try:
+                    om_g = crossing(fol.growth, lo, hi)
+                    om_g = om_g if _certified(poly, fol, om_g) else None
+                except (_Lost, ValueError):
+                    om_g = None
         else:  # the edge of the tolerance band
             f = lambda om: float(verdict_growth(poly, om)[0])  # noqa: E731
-        om_g = crossing(f, lo, hi)
+        if om_g is None:
+            om_g = crossing(f, lo, hi)
         # the crossing root: the one nearest the unstable side's worst root (neutral modes that
         # no damper reaches may tie with it on growth at om_g)
         r_g = poly.own_roots(np.array([om_g]))[0]
@@ -216,5 +290,30 @@ def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: 
     """
     seed = float(min(max(seed, lo), hi))
     xs = np.union1d(np.linspace(lo, hi, 33), [seed])
-    best_om, best_g = polish_maximum(lambda om: _growth_scalar(poly, om), xs, growth_rate(poly, xs))
+    gs = growth_rate(poly, xs)
+    f = lambda om: _growth_scalar(poly, om)  # noqa: E731
+    if getattr(poly, "_coefficients_one", None) is not None:
+        # each peak polished on the growth of the root that is the worst at its sample, followed by
+        # Newton's method; the answer is kept where every polished peak is certified by all the roots
+        polished: list[tuple[_Followed, float]] = []
+
+        def local(k: int):
+            fol = _follower(poly, float(xs[k]))
+
+            def growth(om: float) -> float:
+                polished.append((fol, float(om)))
+                return fol.growth(om)
+            return growth
+
+        try:
+            best_om, best_g = polish_maximum(f, xs, gs, local=local)
+            last = {}
+            for fol, om in polished:  # minimize_scalar's answer is its last evaluation of each peak
+                last[id(fol)] = (fol, om)
+            if all(_certified(poly, fol, om) for fol, om in last.values()):
+                root = worst_root(poly, best_om)
+                return best_om, float(-root.imag), root
+        except _Lost:
+            pass
+    best_om, best_g = polish_maximum(f, xs, gs)
     return best_om, best_g, worst_root(poly, best_om)

@@ -126,7 +126,8 @@ def local_maxima(gs, count: int) -> list[int]:
 
 
 def polish_maximum(f: Callable[[float], float], xs, gs, *, peaks: int = 3, xatol: float | None = None,
-                   xrtol: float = 1e-12) -> tuple[float, float]:
+                   xrtol: float = 1e-12, local: Callable[[int], Callable[[float], float]] | None = None
+                   ) -> tuple[float, float]:
     """Largest value of a scalar ``f`` over ``[xs[0], xs[-1]]`` from samples ``gs = f(xs)``.
 
     The ``peaks`` best local maxima of the samples are each polished by
@@ -145,6 +146,11 @@ def polish_maximum(f: Callable[[float], float], xs, gs, *, peaks: int = 3, xatol
         Brent's absolute tolerance; ``xrtol max(1, b)`` for a bracket ending at ``b`` by default.
     xrtol : float
         Relative tolerance used when ``xatol`` is not given.
+    local : callable, optional
+        ``local(k)``: the function maximised on the bracket of sample ``k``
+        instead of ``f`` (a cheaper one that equals ``f`` near that peak,
+        such as the growth of the one root that is the worst there); the
+        caller certifies the answer against ``f``.
 
     Returns
     -------
@@ -161,7 +167,8 @@ def polish_maximum(f: Callable[[float], float], xs, gs, *, peaks: int = 3, xatol
     for k in local_maxima(gs, peaks):
         a, b = xs[max(k - 1, 0)], xs[min(k + 1, n - 1)]
         tol = xrtol * max(1.0, b) if xatol is None else xatol
-        res = minimize_scalar(lambda x: -f(x), bounds=(a, b), method="bounded", options={"xatol": tol})
+        fk = f if local is None else local(k)
+        res = minimize_scalar(lambda x: -fk(x), bounds=(a, b), method="bounded", options={"xatol": tol})
         if -res.fun > best_g:
             best_x, best_g = float(res.x), float(-res.fun)
     return best_x, best_g
