@@ -248,7 +248,7 @@ def _march(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool, co
 
 def _fill(out, omega, rows, path, skind, k, params, chunk_points) -> None:
     """Growth rates of ``rows`` (one group of :func:`~coleman.core.batch_polynomials.groups`) by companion
-    eigenvalues at every point, as :meth:`coleman.core.polynomial.CharacteristicPolynomial.roots` computes them."""
+    eigenvalues at every point (:func:`coleman.core.polynomial.batched_roots`)."""
     S = omega.shape[1]
     flat_r = np.repeat(rows, S)
     flat_s = np.tile(np.arange(S), rows.size)

@@ -7,13 +7,16 @@ bracketed too) and then refined:
 - undamped: a pair of real roots merges (the vertical tangent B and D of
   Fig. 2).  Newton's method on ``P = dP/dw = 0`` in ``(w, omega)``;
 - damped: a root crosses the real axis.  Brent's method on the largest
-  growth rate, then Coleman's method (report p. 29): Newton on the real
+  growth rate (on the growth of the crossing root alone, followed by
+  Newton's method, where that root is then certified the worst of all the
+  roots at the answer), then Coleman's method (report p. 29): Newton on the real
   and imaginary parts of ``P(w, omega) = 0`` with ``w`` real.  Both values
   are kept; Coleman's crossing is reported when the two agree, or when the
   growth between them is below the verdict tolerance (a root leaving the
   axis slowly, as at point E with pylon damping only).
 
-The largest growth rate in a range: :func:`maximise_growth`.  The scalar
+The largest growth rate in a range: :func:`maximise_growth` (its Brent
+iterations also follow one root, certified by all the roots at the end).  The scalar
 searches themselves are those of :mod:`coleman.core.search`; see ``docs/theory.md``.
 """
 
@@ -267,7 +270,11 @@ def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: 
     The growth is sampled at 33 speeds across ``[lo, hi]`` and at ``seed``;
     the three best local maxima of the samples are each polished by bounded
     Brent maximisation between their neighbouring samples
-    (:func:`coleman.core.search.polish_maximum`).
+    (:func:`coleman.core.search.polish_maximum`), on the growth of the root
+    that is the worst at that sample, followed by Newton's method.  The
+    answer is kept only when, at every polished peak, that root is the worst
+    of all the roots (else the peaks are polished on all the roots); the
+    growth returned is that of all the roots at the answer.
 
     Parameters
     ----------

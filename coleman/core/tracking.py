@@ -1,6 +1,7 @@
 """Whirl-speed branches tracked continuously across rotor speed.
 
-Roots at each speed come from batched companion-matrix eigenvalues.  They are
+Roots at each speed come from :meth:`CharacteristicPolynomial.roots` (on a grid, companion
+eigenvalues at every 8th speed and the Aberth-Ehrlich method between them).  They are
 matched to a linear extrapolation of the previous two points by an optimal
 assignment (:func:`match_roots`), which carries branches straight through exact crossings
 (``A3 = 0``) and near-crossings.  An interval is bisected wherever a matched
