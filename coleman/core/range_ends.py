@@ -7,13 +7,16 @@ bracketed too) and then refined:
 - undamped: a pair of real roots merges (the vertical tangent B and D of
   Fig. 2).  Newton's method on ``P = dP/dw = 0`` in ``(w, omega)``;
 - damped: a root crosses the real axis.  Brent's method on the largest
-  growth rate, then Coleman's method (report p. 29): Newton on the real
+  growth rate (on the growth of the crossing root alone, followed by
+  Newton's method, where that root is then certified the worst of all the
+  roots at the answer), then Coleman's method (report p. 29): Newton on the real
   and imaginary parts of ``P(w, omega) = 0`` with ``w`` real.  Both values
   are kept; Coleman's crossing is reported when the two agree, or when the
   growth between them is below the verdict tolerance (a root leaving the
   axis slowly, as at point E with pylon damping only).
 
-The largest growth rate in a range: :func:`maximise_growth`.  The scalar
+The largest growth rate in a range: :func:`maximise_growth` (its Brent
+iterations also follow one root, certified by all the roots at the end).  The scalar
 searches themselves are those of :mod:`coleman.core.search`; see ``docs/theory.md``.
 """
 
@@ -72,14 +75,20 @@ def _newton2(F, x0: np.ndarray, tol: float = 1e-14, maxit: int = 60) -> np.ndarr
     return None
 
 
+def _derivatives(poly: CharacteristicPolynomial, w, om, second: bool = True) -> tuple:
+    """``P``, ``P_w``, ``P_ww``, ``P_omega``, ``P_w omega`` at ``(w, om)`` (the last two ``None`` unless
+    ``second``), from the coefficients once where the polynomial offers it."""
+    fn = getattr(poly, "_derivatives", None)
+    if fn is not None:
+        return fn(w, om, second)
+    return (poly.evaluate(w, om), poly.evaluate(w, om, dw=1), poly.evaluate(w, om, dw=2) if second else None,
+            poly.evaluate(w, om, domega=True), poly.evaluate(w, om, dw=1, domega=True) if second else None)
+
+
 def _double_root(poly: CharacteristicPolynomial, w0: float, om0: float) -> np.ndarray | None:
     def F(x):
         w, om = x
-        P = poly.evaluate(w, om).real
-        Pw = poly.evaluate(w, om, dw=1).real
-        Pww = poly.evaluate(w, om, dw=2).real
-        Po = poly.evaluate(w, om, domega=True).real
-        Pwo = poly.evaluate(w, om, dw=1, domega=True).real
+        P, Pw, Pww, Po, Pwo = (v.real for v in _derivatives(poly, w, om))
         scale = 1.0 + abs(P) + abs(Pw)
         return np.array([P, Pw]) / scale, np.array([[Pw, Po], [Pww, Pwo]]) / scale
 
@@ -89,14 +98,75 @@ def _double_root(poly: CharacteristicPolynomial, w0: float, om0: float) -> np.nd
 def _coleman(poly: CharacteristicPolynomial, w0: float, om0: float) -> np.ndarray | None:
     def F(x):
         w, om = x
-        P = poly.evaluate(w, om)
-        Pw = poly.evaluate(w, om, dw=1)
-        Po = poly.evaluate(w, om, domega=True)
+        P, Pw, _, Po, _ = _derivatives(poly, w, om, second=False)
         scale = 1.0 + abs(P)
         return (np.array([P.real, P.imag]) / scale,
                 np.array([[Pw.real, Po.real], [Pw.imag, Po.imag]]) / scale)
 
     return _newton2(F, np.array([w0, om0]))
+
+
+class _Lost(Exception):
+    """Newton's method lost the followed root (the caller falls back to all the roots)."""
+
+
+_FOLLOW_STEPS = 16
+
+
+class _Followed:
+    """One root of the polynomial's own factor followed across speed by Newton's method.
+
+    At each speed Newton's method (Horner's scheme with the ``w``-derivative,
+    on the coefficients at that speed) starts from the root at the nearest
+    speed already solved.  It is used inside Brent's iterations, where only
+    the root that decides the growth matters; every answer found with it is
+    then checked against all the roots (:func:`_certified`).
+    """
+
+    def __init__(self, poly: CharacteristicPolynomial, om0: float, w0: complex):
+        self.coefficients = poly._coefficients_one
+        self.seen = {float(om0): complex(w0)}
+
+    def root(self, om: float) -> complex:
+        om = float(om)
+        if om in self.seen:
+            return self.seen[om]
+        w = self.seen[min(self.seen, key=lambda x: abs(x - om))]
+        c = self.coefficients(om)
+        head, tail = c[0], c[1:]
+        for _ in range(_FOLLOW_STEPS):
+            p, dp = head, 0j
+            for a in tail:
+                dp = dp * w + p
+                p = p * w + a
+            if dp == 0 or p != p or dp != dp:
+                raise _Lost
+            step = p / dp
+            w -= step
+            if abs(step) <= 1e-15 * (1.0 + abs(w)):
+                self.seen[om] = w
+                return w
+        raise _Lost
+
+    def growth(self, om: float) -> float:
+        return -self.root(om).imag
+
+
+def _follower(poly: CharacteristicPolynomial, om: float) -> _Followed | None:
+    """A :class:`_Followed` from the worst root at ``om``, or ``None`` for a polynomial without
+    ``_coefficients_one`` (airframe modes)."""
+    if getattr(poly, "_coefficients_one", None) is None:
+        return None
+    return _Followed(poly, om, worst_root(poly, om))
+
+
+def _certified(poly: CharacteristicPolynomial, fol: _Followed, om: float) -> bool:
+    """The followed root at ``om`` is a root there (within ``1e-8``, relative) and the worst of all
+    the roots (within ``1e-13``): then the largest growth equals the followed root's growth."""
+    w = fol.root(om)
+    r = poly.own_roots(np.array([om]))[0]
+    scale = 1.0 + abs(w)
+    return bool(np.min(np.abs(r - w)) <= 1e-8 * scale and np.max(-r.imag) <= -w.imag + 1e-13 * scale)
 
 
 def _growth_scalar(poly: CharacteristicPolynomial, om: float) -> float:
@@ -141,11 +211,22 @@ def refine_boundary(poly: CharacteristicPolynomial, om_stable: float, om_unstabl
     inside = lambda om: lo - 1e-9 * max(1.0, hi) <= om <= hi + 1e-9 * max(1.0, hi)  # noqa: E731
     if poly.rotor.damped:
         g = lambda om: _growth_scalar(poly, om)  # noqa: E731
+        om_g = None
         if g(om_stable) < 0 < g(om_unstable):  # the exact crossing g = 0 is bracketed
             f = g
+            # Brent's method on the growth of the crossing root alone, followed by Newton's method;
+            # kept only where that root is the worst of all at the answer (else on all the roots)
+            fol = _follower(poly, om_unstable)
+            if fol is not None:
+                try:
+                    om_g = crossing(fol.growth, lo, hi)
+                    om_g = om_g if _certified(poly, fol, om_g) else None
+                except (_Lost, ValueError):
+                    om_g = None
         else:  # the edge of the tolerance band
             f = lambda om: float(verdict_growth(poly, om)[0])  # noqa: E731
-        om_g = crossing(f, lo, hi)
+        if om_g is None:
+            om_g = crossing(f, lo, hi)
         # the crossing root: the one nearest the unstable side's worst root (neutral modes that
         # no damper reaches may tie with it on growth at om_g)
         r_g = poly.own_roots(np.array([om_g]))[0]
@@ -189,7 +270,11 @@ def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: 
     The growth is sampled at 33 speeds across ``[lo, hi]`` and at ``seed``;
     the three best local maxima of the samples are each polished by bounded
     Brent maximisation between their neighbouring samples
-    (:func:`coleman.core.search.polish_maximum`).
+    (:func:`coleman.core.search.polish_maximum`), on the growth of the root
+    that is the worst at that sample, followed by Newton's method.  The
+    answer is kept only when, at every polished peak, that root is the worst
+    of all the roots (else the peaks are polished on all the roots); the
+    growth returned is that of all the roots at the answer.
 
     Parameters
     ----------
@@ -212,5 +297,30 @@ def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: 
     """
     seed = float(min(max(seed, lo), hi))
     xs = np.union1d(np.linspace(lo, hi, 33), [seed])
-    best_om, best_g = polish_maximum(lambda om: _growth_scalar(poly, om), xs, growth_rate(poly, xs))
+    gs = growth_rate(poly, xs)
+    f = lambda om: _growth_scalar(poly, om)  # noqa: E731
+    if getattr(poly, "_coefficients_one", None) is not None:
+        # each peak polished on the growth of the root that is the worst at its sample, followed by
+        # Newton's method; the answer is kept where every polished peak is certified by all the roots
+        polished: list[tuple[_Followed, float]] = []
+
+        def local(k: int):
+            fol = _follower(poly, float(xs[k]))
+
+            def growth(om: float) -> float:
+                polished.append((fol, float(om)))
+                return fol.growth(om)
+            return growth
+
+        try:
+            best_om, best_g = polish_maximum(f, xs, gs, local=local)
+            last = {}
+            for fol, om in polished:  # minimize_scalar's answer is its last evaluation of each peak
+                last[id(fol)] = (fol, om)
+            if all(_certified(poly, fol, om) for fol, om in last.values()):
+                root = worst_root(poly, best_om)
+                return best_om, float(-root.imag), root
+        except _Lost:
+            pass
+    best_om, best_g = polish_maximum(f, xs, gs)
     return best_om, best_g, worst_root(poly, best_om)
