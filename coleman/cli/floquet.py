@@ -23,7 +23,7 @@ from ..io.files import plot_path as _plot_path
 from ..io.files import write_figure as _write_figure
 from ..rotor.speed import RAD_S_PER_RPM as _RPM
 from .commands import HELP
-from .options import add_example_option, integer, number, resolve_example
+from .options import add_example_option, add_speed_grid_options, integer, number, resolve_example, speed_grid_options
 
 __all__ = ["add_floquet_parsers", "MAX_POINTS", "DEFAULT_POINTS"]
 
@@ -46,19 +46,8 @@ def _load(path: str, airframe: bool = False):
 def _speeds(args, cfg, rotor):
     import numpy as np
 
-    if cfg.speed_range is not None:
-        lo, hi = cfg.speed_range
-    else:
-        lo, hi = 0.0, DEFAULT_SPEED_MAX * rotor.reference_frequency
-    if args.rpm_min is not None:
-        lo = args.rpm_min * _RPM
-    if args.rpm_max is not None:
-        hi = args.rpm_max * _RPM
-    if not lo < hi:
-        raise ColemanError(f"speed range {lo / _RPM:g} .. {hi / _RPM:g} rpm: the lower speed must be below the upper")
-    points = next((p for p in (args.points, cfg.points) if p is not None), DEFAULT_POINTS)
-    if not 3 <= points <= MAX_POINTS:
-        raise ColemanError(f"points = {points}: must be between 3 and {MAX_POINTS}")
+    lo, hi, points = speed_grid_options(args, cfg, DEFAULT_SPEED_MAX * rotor.reference_frequency, DEFAULT_POINTS,
+                                        (3, MAX_POINTS))
     return np.linspace(lo, hi, points)
 
 
@@ -280,11 +269,7 @@ def add_floquet_parsers(sub) -> None:
     fl.add_argument("rotor_file", nargs="?", metavar="ROTOR.toml",
                     help="rotor file, may have [[blade]] and [[airframe_mode]] tables")
     add_example_option(fl)
-    fl.add_argument("--rpm-min", dest="rpm_min", type=number("rpm-min", at_least=0), help="lowest rotor speed [rpm]")
-    fl.add_argument("--rpm-max", dest="rpm_max", type=number("rpm-max", above=0),
-                    help="highest rotor speed [rpm]")
-    fl.add_argument("--points", type=integer("points"),
-                    help=f"speed grid (3 .. {MAX_POINTS}, default {DEFAULT_POINTS})")
+    add_speed_grid_options(fl, f"speed grid (3 .. {MAX_POINTS}, default {DEFAULT_POINTS})")
     fl.add_argument("--method", choices=("auto", "rotating", "monodromy", "hill"), default="auto",
                     help="auto: rotating-frame eigenproblem on an isotropic pylon, else monodromy (default auto)")
     fl.add_argument("--plot", metavar="FILE", help="write growth rates and frequencies vs rpm (.png/.svg/.pdf)")

@@ -18,9 +18,8 @@ import sys
 from ..errors import ColemanError
 from ..io.files import plot_path as _plot_path
 from ..io.files import write_figure as _write_figure
-from ..rotor.speed import RAD_S_PER_RPM as _RPM
 from .commands import HELP
-from .options import add_example_option, integer, number, resolve_example
+from .options import add_example_option, add_speed_grid_options, integer, number, resolve_example, speed_grid_options
 
 __all__ = ["add_limit_cycle_parser", "DEFAULT_SPEEDS", "MAX_SPEEDS", "MAX_AMPLITUDES"]
 
@@ -34,16 +33,8 @@ _DEFAULT_SPEED_MAX = 3.0  # in w_r, as ``coleman stability``
 def _speeds(args, cfg, w_r: float):
     import numpy as np
 
-    lo, hi = cfg.speed_range if cfg.speed_range is not None else (0.0, _DEFAULT_SPEED_MAX * w_r)
-    if args.rpm_min is not None:
-        lo = args.rpm_min * _RPM
-    if args.rpm_max is not None:
-        hi = args.rpm_max * _RPM
-    if not lo < hi:
-        raise ColemanError(f"speed range {lo / _RPM:g} .. {hi / _RPM:g} rpm: the lower speed must be below the upper")
-    points = next((p for p in (args.points, cfg.points) if p is not None), DEFAULT_SPEEDS)
-    if not 1 <= points <= MAX_SPEEDS:
-        raise ColemanError(f"points = {points}: must be between 1 and {MAX_SPEEDS} (speeds of the map)")
+    lo, hi, points = speed_grid_options(args, cfg, _DEFAULT_SPEED_MAX * w_r, DEFAULT_SPEEDS, (1, MAX_SPEEDS),
+                                        " (speeds of the map)")
     if points == 1:
         return np.array([hi])
     if lo == 0.0:  # the map starts one step above rest (no lag motion at zero speed without a lag spring)
@@ -150,9 +141,7 @@ def add_limit_cycle_parser(sub) -> None:
                         "(an elastomeric law: its table's range), log-spaced.")
     lc.add_argument("rotor_file", nargs="?", metavar="ROTOR.toml", help="rotor file with a [lag_damper_law] table")
     add_example_option(lc)
-    lc.add_argument("--rpm-min", dest="rpm_min", type=number("rpm-min", at_least=0), help="lowest rotor speed [rpm]")
-    lc.add_argument("--rpm-max", dest="rpm_max", type=number("rpm-max", above=0), help="highest rotor speed [rpm]")
-    lc.add_argument("--points", type=integer("points"), help=f"number of speeds (1 .. {MAX_SPEEDS})")
+    add_speed_grid_options(lc, f"number of speeds (1 .. {MAX_SPEEDS})")
     lc.add_argument("--amplitude-min", dest="amplitude_min", type=number("amplitude-min", above=0),
                     help="smallest lag amplitude [deg]")
     lc.add_argument("--amplitude-max", dest="amplitude_max", type=number("amplitude-max", above=0),

@@ -16,7 +16,7 @@ import math
 from ..errors import ColemanError
 
 __all__ = ["number", "integer", "add_rotor_options", "add_example_option", "resolve_example", "rotor_from_options",
-           "ROTOR_DEFAULTS", "NONDIMENSIONAL"]
+           "add_speed_grid_options", "speed_grid_options", "ROTOR_DEFAULTS", "NONDIMENSIONAL"]
 
 #: Defaults of the nondimensional rotor options (``A1``-``A3`` have none).
 ROTOR_DEFAULTS = dict(s=1.0, mu=1.0, lambda_x=0.0, lambda_y=0.0, lambda_beta=0.0, lambda_a=0.0, blades=4)
@@ -117,6 +117,66 @@ def add_example_option(p: argparse.ArgumentParser) -> None:
 
     p.add_argument("--example", choices=EXAMPLE_FILES, metavar="NAME",
                    help=f"a rotor file shipped with the package instead of ROTOR.toml: {', '.join(EXAMPLE_FILES)}")
+
+
+def add_speed_grid_options(p: argparse.ArgumentParser, points_help: str) -> None:
+    """Add ``--rpm-min``, ``--rpm-max`` and ``--points``: a rotor-speed grid that overrides the file's.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+    points_help : str
+        The help of ``--points`` (its range and default).
+    """
+    p.add_argument("--rpm-min", dest="rpm_min", type=number("rpm-min", at_least=0), help="lowest rotor speed [rpm]")
+    p.add_argument("--rpm-max", dest="rpm_max", type=number("rpm-max", above=0), help="highest rotor speed [rpm]")
+    p.add_argument("--points", type=integer("points"), help=points_help)
+
+
+def speed_grid_options(args, cfg, default_max: float, default_points: int, points_range: tuple[int, int],
+                       what: str = "") -> tuple[float, float, int]:
+    """The speed range [rad/s] and number of speeds of :func:`add_speed_grid_options`.
+
+    Each option overrides the rotor file's ``range`` / ``points``, which override the defaults.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+    cfg : RotorConfig
+        The loaded file (``speed_range``, ``points``).
+    default_max : float
+        Highest speed [rad/s] when neither ``--rpm-max`` nor the file gives one (the lowest is then 0).
+    default_points : int
+    points_range : (int, int)
+        Smallest and largest number of speeds allowed.
+    what : str
+        Appended to the message of a bad ``points`` (``" (speeds of the map)"``).
+
+    Returns
+    -------
+    lo, hi : float
+        [rad/s], ``lo < hi``.
+    points : int
+
+    Raises
+    ------
+    ColemanError
+        For ``lo >= hi`` or a number of speeds outside ``points_range``.
+    """
+    from ..rotor.speed import RAD_S_PER_RPM
+
+    lo, hi = cfg.speed_range if cfg.speed_range is not None else (0.0, default_max)
+    if args.rpm_min is not None:
+        lo = args.rpm_min * RAD_S_PER_RPM
+    if args.rpm_max is not None:
+        hi = args.rpm_max * RAD_S_PER_RPM
+    if not lo < hi:
+        raise ColemanError(f"speed range {lo / RAD_S_PER_RPM:g} .. {hi / RAD_S_PER_RPM:g} rpm: the lower speed must "
+                           "be below the upper")
+    points = next((p for p in (args.points, cfg.points) if p is not None), default_points)
+    if not points_range[0] <= points <= points_range[1]:
+        raise ColemanError(f"points = {points}: must be between {points_range[0]} and {points_range[1]}{what}")
+    return lo, hi, points
 
 
 def resolve_example(args, *, required: bool = False) -> None:

@@ -20,7 +20,7 @@ from ..io.files import plot_path as _plot_path
 from ..io.files import write_figure as _write_figure
 from ..rotor.speed import RAD_S_PER_RPM as _RPM
 from .commands import HELP
-from .options import add_example_option, integer, number, resolve_example
+from .options import add_example_option, add_speed_grid_options, resolve_example
 
 __all__ = ["add_response_parser", "parse_blade_mass"]
 
@@ -193,9 +193,7 @@ def add_response_parser(sub) -> None:
     p.add_argument("--blade-mass", dest="blade_mass", action="append", metavar="K:MASS[@RADIUS]",
                    help="a point mass on blade K, at its centre of mass or at RADIUS from its lag hinge, e.g. "
                         "'0:0.5 kg' or '0:0.5 kg@4 m' (repeatable)")
-    p.add_argument("--rpm-min", dest="rpm_min", type=number("rpm-min", at_least=0), help="lowest rotor speed [rpm]")
-    p.add_argument("--rpm-max", dest="rpm_max", type=number("rpm-max", above=0), help="highest rotor speed [rpm]")
-    p.add_argument("--points", type=integer("points"), help=f"speed grid (3 .. {MAX_POINTS}, default {DEFAULT_POINTS})")
+    add_speed_grid_options(p, f"speed grid (3 .. {MAX_POINTS}, default {DEFAULT_POINTS})")
     p.add_argument("--method", choices=RESPONSE_METHODS, default="auto",
                    help="steady-response method: auto (rotating frame on an isotropic pylon, multiblade for equal "
                         "blades, else harmonic balance), rotating, multiblade, hill, monodromy (default auto)")

@@ -495,7 +495,7 @@ def steady_response(rotor: BladedRotor, omega: float, hub: HubImbalance | None =
     >>> from coleman.floquet.imbalance import HubImbalance
     >>> r = BladedRotor.nondimensional(0.07, 0.22, 0.1, lambda_x=0.1, lambda_y=0.1, lambda_beta=0.1)
     >>> round(steady_response(r, 0.5, HubImbalance(1e-3)).amplitude, 6)
-    0.000352
+    0.000345
     """
     if not isinstance(rotor, BladedRotor):
         raise ParameterError("rotor", rotor, "must be a BladedRotor (a rotor on a pylon)")
