@@ -85,3 +85,18 @@ def test_friction_cannot_act_at_the_seed_unbalance_even_with_the_bare_dead_band(
         # (it shifts where the BHA comes to rest in the dead band: 7e-7 at most), not the 30 % of the seed
         tol = 1e-5 if initial else 1e-12
         assert np.allclose(m.acceleration_rms[1::2], m.acceleration_rms[::2], rtol=tol, atol=0), k0
+
+
+def test_seed_equations_as_written_friction_drives_a_backward_stabilizer_whirl(rig):
+    """The seed's equations as written (bare dead band k_0 = 0, quadratic drag only, no linear damping), at its
+    unbalance (docs/drillstring.md, "Checks and the seed's findings"): without friction the BHA barely touches
+    the stabilizers; with friction it whirls backwards on them (0.13) and strikes the tube (0.22).  Friction
+    changes the RMS acceleration by factors there, not the seed's 30 %, and 0.22 contradicts the seed's
+    "the shaft did not shock against the tube": this reading does not reproduce fig. 7 either."""
+    model = replace(rig, support_stiffness=0.0, linear_damping=0.0)
+    m = simulate_batch(model, np.full(3, 2400.0 * np.pi / 30), 0.1, [0.0, 0.13, 0.22], settings=SETTINGS)
+    assert m.stabilizer_contact[0] < 0.5 and m.wall_contact[0] == 0          # measured 25 %
+    assert m.stabilizer_contact[1] > 0.95 and m.wall_contact[1] == 0         # measured 100 %, 0
+    assert m.wall_contact[2] > 0.5 and m.whirl_ratio[2] < -0.5               # measured 83 %, -1.21 (backward)
+    a = m.acceleration_rms                                                  # measured 0.0123, 0.327, 1.020
+    assert a[1] > 10 * a[0] and a[2] > 2 * a[1]
