@@ -119,16 +119,22 @@ def test_campbell_on_the_command_line(tmp_path):
     assert (tmp_path / "c.png").stat().st_size > 10_000
 
 
-def test_campbell_takes_pinned_supports():
-    """The tail-rotor shaft on pinned hangers: Lund's frequencies at zero spin are Prohl's, each in both planes."""
-    out = _run("campbell", str(EXAMPLES / "tail_rotor_drive_shaft.toml"), "--points", "2", "--json", "--no-progress")
+def test_campbell_takes_pinned_supports(tmp_path):
+    """A shaft on three pinned supports with a disc: Lund's frequencies at zero spin (the command's first
+    speed) are Prohl's, each in both planes."""
+    f = tmp_path / "pinned.toml"
+    f.write_text(BASE.replace("repeat = 4", "repeat = 8").replace("station = 4", "station = 8")
+                 + '[[bearing]]\nstation = 4\nrigid = true\n[[disc]]\nstation = 2\nmass = "20 kg"\n'
+                 'polar_inertia = "0.2 kg*m^2"\ndiametral_inertia = "0.1 kg*m^2"\n')
+    out = _run("campbell", str(f), "--points", "2", "--json", "--no-progress")
     assert out.returncode == 0, out.stderr
     d = json.loads(out.stdout)
-    cfg = load_shaft(EXAMPLES / "tail_rotor_drive_shaft.toml")
+    cfg = load_shaft(f)
     from coleman.shaft import Disc, Shaft
 
     still = Shaft(cfg.shaft.sections, tuple(Disc(x.station, x.mass, 0.0, x.diametral_inertia) for x in cfg.shaft.discs),
                   cfg.shaft.bearings)
     prohl = critical_speeds(still, cfg.speed_range[1]).speeds
-    got = sorted({round(m["frequency"]["rad_s"], 6) for m in d["speeds"][0]["modes"]})
-    assert got == pytest.approx(list(prohl), rel=1e-9)
+    got = [m["frequency"]["rad_s"] for m in d["speeds"][0]["modes"]]
+    assert len(prohl) >= 2 and len(got) == 2 * len(prohl)
+    assert sorted(got) == pytest.approx(sorted(list(prohl) * 2), rel=1e-9)

@@ -137,8 +137,9 @@ def test_threshold_on_the_command_line(tmp_path):
     assert d["threshold"]["speed"]["rad_s"] == pytest.approx(direct.speed, rel=1e-12)
     assert d["threshold"]["whirl_ratio"] == pytest.approx(direct.whirl_ratio, rel=1e-12)
     assert (tmp_path / "t.png").stat().st_size > 10_000
-    text = _run("threshold", str(EXAMPLES / "oil_film_rotor.toml"), "--points", "7", "--no-progress")
-    assert text.returncode == 0 and "Stability threshold speed:" in text.stdout and "whirl ratio" in text.stdout
+    text = _run("threshold", str(EXAMPLES / "oil_film_rotor.toml"), "--points", "5", "--no-progress")
+    assert text.returncode == 0 and f"Stability threshold speed: {direct.speed / (2 * math.pi / 60):.2f} rpm" in text.stdout
+    assert "whirl ratio" in text.stdout
 
 
 def test_campbell_json_has_the_damped_critical_speeds_and_the_threshold(tmp_path):
