@@ -203,9 +203,12 @@ def _hits(pattern: re.Pattern, text: str) -> list[str]:
 
 
 def test_code_text_blanks_docstrings_and_comments():
-    text = _code_text(PKG / "io" / "rotor_file.py")
-    assert "tomllib.loads" in text
-    assert "no pickle" not in text  # the module docstring says "(no ``eval``, no sympy, no pickle)"
+    assert "tomllib.loads" in _code_text(PKG / "io" / "files.py")
+    path = PKG / "io" / "rotor_file.py"
+    text = _code_text(path)
+    assert "parse_toml(text, source)" in text
+    # the module docstring says "(no ``eval``, no sympy, no pickle)"; the code text has it blanked
+    assert "no pickle" in path.read_text(encoding="utf-8") and "no pickle" not in text
 
 
 @pytest.mark.parametrize("mod", list(MODULES))
