@@ -24,7 +24,7 @@ import numpy as np
 from ..errors import FloquetRequired, ParameterError
 from .batch_polynomials import FLOQUET, coefficients, groups, horner, parameters, paths, tables
 from .polynomial import batched_roots, deflate
-from .polyroots import aberth, accepted, companion_roots, factors_from_roots, match_factors, max_real_part, refine
+from .polyroots import aberth, companion_roots, converge, factors_from_roots, match_factors, max_real_part
 from .rotor_batch import RotorBatch
 
 __all__ = ["METHODS", "CHUNK_POINTS", "growth_rates", "eig_points"]
@@ -38,7 +38,8 @@ METHODS = ("bairstow", "eigvals")
 TABLE_ROTORS = 4096  # rotors per omega_tables call and per march (and per verdict call)
 _LANES = 4096  # tracked polynomials per vectorised step
 _MIN_LANES = 256  # below this, rotors' speed grids are split into blocks (each block starts by eigenvalues)
-_ITERATIONS = 4  # Bairstow steps from the predicted factors (the last one is the error estimate)
+_FIRST = 4  # Bairstow steps from the predicted factors before the first test (the last one is the error estimate)
+_ITERATIONS = 8  # most Bairstow steps (the points not converged after _FIRST go on alone, up to this many)
 
 
 def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairstow",
@@ -164,18 +165,21 @@ def _extrapolate(hist: list, xs: list, x: np.ndarray):
     """Lagrange extrapolation of the factor history (``hist[i]``: factors at speeds ``xs[i]``) to ``x``."""
     n = len(hist)
     if n == 1:
-        w = [np.ones_like(x)]
-    else:
-        nodes = xs[-min(n, 3):]
-        w = []
-        for i, xi in enumerate(nodes):
-            li = np.ones_like(x)
-            for m, xm in enumerate(nodes):
-                if m != i:
-                    li = li * (x - xm) / (xi - xm)
-            w.append(li)
-        w = [np.where(np.all(np.isfinite(w), axis=0), wi, float(i == len(nodes) - 1)) for i, wi in enumerate(w)]
-        hist = hist[-len(nodes):]
+        return hist[0]
+    nodes = xs[-min(n, 3):]
+    w = []
+    for i, xi in enumerate(nodes):
+        li = None
+        for m, xm in enumerate(nodes):
+            if m != i:
+                li = (x - xm) / (xi - xm) if li is None else li * (x - xm) / (xi - xm)
+        w.append(li)
+    bad = ~np.isfinite(w[0])  # repeated speeds (padded lanes): the last factors
+    for wi in w[1:]:
+        bad |= ~np.isfinite(wi)
+    if bad.any():
+        w = [np.where(bad, float(i == len(nodes) - 1), wi) for i, wi in enumerate(w)]
+    hist = hist[-len(nodes):]
     u = sum(wi * h[0] for wi, h in zip(w, hist))
     v = sum(wi * h[1] for wi, h in zip(w, hist))
     t = None if hist[0][2] is None else sum(wi * h[2] for wi, h in zip(w, hist))
@@ -208,16 +212,7 @@ def _march(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool, co
                 u_p, v_p, t_p = _extrapolate(hist, xs, x)
                 u, v = u_p.copy(), v_p.copy()
                 t = None if t_p is None else t_p.copy()
-                bad = np.flatnonzero(~accepted(u, v, t, *refine(a, u, v, t, _ITERATIONS)))
-                if bad.size:  # two more steps for the stragglers, then eigenvalues
-                    ab = a[:, bad]
-                    ub, vb = u[:, bad], v[:, bad]
-                    tb = None if t is None else t[bad]
-                    ok = accepted(ub, vb, tb, *refine(ab, ub, vb, tb, 2))
-                    u[:, bad], v[:, bad] = ub, vb
-                    if t is not None:
-                        t[bad] = tb
-                    bad = bad[~ok]
+                bad = np.flatnonzero(~converge(a, u, v, t, _ITERATIONS, _FIRST))
                 if bad.size:  # Aberth-Ehrlich from the predicted factors' roots
                     z, ok = aberth(a[:, bad].T, _factor_roots(u_p[:, bad], v_p[:, bad],
                                                               None if t_p is None else t_p[bad]), real=True)

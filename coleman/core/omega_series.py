@@ -39,14 +39,16 @@ class OmegaSeries:
     def _lift(x, R: int) -> np.ndarray:
         if isinstance(x, OmegaSeries):
             return x.coef
-        a = np.asarray(x, dtype=complex)
-        return np.broadcast_to(a, (R,))[:, None]
+        a = np.asarray(x, dtype=complex)  # a scalar or one value per rotor: a column that broadcasts to R rows
+        return a.reshape(-1, 1) if a.ndim else a.reshape(1, 1)
 
     def __add__(self, other):
         a, b = self.coef, self._lift(other, self.coef.shape[0])
-        K = max(a.shape[1], b.shape[1])
-        out = np.zeros((a.shape[0], K), dtype=complex)
-        out[:, : a.shape[1]] += a
+        if a.shape[1] == b.shape[1]:
+            return OmegaSeries(a + b)
+        if a.shape[1] < b.shape[1]:
+            a, b = b, a
+        out = np.array(a, dtype=complex)  # the longer one; the other added to its leading columns
         out[:, : b.shape[1]] += b
         return OmegaSeries(out)
 

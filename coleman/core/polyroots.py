@@ -32,7 +32,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["companion_roots", "aberth", "factors_from_roots", "refine", "match_factors", "accepted", "max_real_part",
+__all__ = ["companion_roots", "aberth", "factors_from_roots", "refine", "converge", "match_factors", "accepted",
+           "converged", "separated", "max_real_part",
            "STEP_TOL", "SEPARATION_TOL"]
 
 STEP_TOL = 1e-13
@@ -109,27 +110,33 @@ def aberth(c: np.ndarray, z: np.ndarray, iterations: int = 12, *, real: bool = F
     if not d:
         return z, ~ok
     todo = np.arange(N)
+    diag = np.arange(d)
+    zt, ct, dct = z, c[:, 1:], dc[:, 1:]
     with np.errstate(all="ignore"):
         for _ in range(iterations):
-            zt, ct, dct = z[todo], c[todo], dc[todo]
-            p = zt + ct[:, 1]
-            for k in range(2, d + 1):
-                p = p * zt + ct[:, k]
-            dp = np.full_like(zt, d)
+            p = zt + ct[:, 0]
             for k in range(1, d):
-                dp = dp * zt + dct[:, k]
+                p *= zt
+                p += ct[:, k]
+            dp = np.full_like(zt, d)
+            for k in range(d - 1):
+                dp *= zt
+                dp += dct[:, k]
             diff = zt[:, :, None] - zt[:, None, :]
-            diff[:, ~off] = np.inf
+            diff[:, diag, diag] = np.inf
             newton = p / dp
             step = newton / (1.0 - newton * np.sum(1.0 / diff, axis=2))
             step[p == 0] = 0.0
             zt -= step
-            z[todo] = zt
             done = np.all(np.abs(step) <= STEP_TOL * (1.0 + np.abs(zt)), axis=1)
-            ok[todo[done]] = True
-            todo = todo[~done]
-            if not todo.size:
-                break
+            z[todo] = zt
+            if done.any():
+                ok[todo[done]] = True
+                keep = ~done
+                todo = todo[keep]
+                if not todo.size:
+                    break
+                zt, ct, dct = zt[keep], ct[keep], dct[keep]
         scale = 1.0 + np.abs(z)
         sep = np.min(np.abs(z[:, :, None] - z[:, None, :])[:, off].reshape(N, d, d - 1), axis=2) if d > 1 \
             else np.full((N, 1), np.inf)
@@ -280,9 +287,9 @@ def accepted(u: np.ndarray, v: np.ndarray, t: np.ndarray | None, du: np.ndarray,
              dt: np.ndarray | None) -> np.ndarray:
     """Per polynomial: the factors are converged and share no root (module notes), shape ``(M,)``.
 
-    Converged: the last Newton steps are below :data:`STEP_TOL` times the
+    Converged (:func:`converged`): the last Newton steps are below :data:`STEP_TOL` times the
     factor's root scale ``rho_f = max(|u_f|, sqrt|v_f|)`` (``rho_f**2`` for
-    ``v``).  No shared root: the resultant of every two quadratic factors,
+    ``v``).  No shared root (:func:`separated`): the resultant of every two quadratic factors,
     ``(v_f - v_g)**2 + (u_f - u_g)(u_f v_g - u_g v_f)`` (the product of the
     four root differences), exceeds :data:`SEPARATION_TOL` times
     ``(rho_f rho_g)**2``, and so does ``|Q_f(-t)| / rho_f**2`` for the linear
@@ -300,19 +307,100 @@ def accepted(u: np.ndarray, v: np.ndarray, t: np.ndarray | None, du: np.ndarray,
     dt : ndarray, shape (M,), or None
         Last step of the linear factor.
     """
+    return converged(u, v, t, du, dv, dt) & separated(u, v, t)
+
+
+def converged(u: np.ndarray, v: np.ndarray, t: np.ndarray | None, du: np.ndarray, dv: np.ndarray,
+              dt: np.ndarray | None) -> np.ndarray:
+    """Per polynomial: every factor's last step is below :data:`STEP_TOL` of its root scale, shape ``(M,)``.
+
+    The first half of :func:`accepted` (see there); NaN fails.
+
+    Parameters
+    ----------
+    u, v, t, du, dv, dt
+        As for :func:`accepted`.
+    """
     with np.errstate(all="ignore"):
         rho = np.maximum(np.abs(u), np.sqrt(np.abs(v)))
         ok = np.all((np.abs(du) <= STEP_TOL * rho) & (np.abs(dv) <= STEP_TOL * rho * rho), axis=0)
+        if t is not None:
+            ok &= np.abs(dt) <= STEP_TOL * np.maximum(np.abs(t), np.max(rho, axis=0) if u.shape[0] else 0.0)
+        return ok
+
+
+def separated(u: np.ndarray, v: np.ndarray, t: np.ndarray | None) -> np.ndarray:
+    """Per polynomial: no two factors share a root (resultants not small), shape ``(M,)``.
+
+    The second half of :func:`accepted` (see there); NaN fails.
+
+    Parameters
+    ----------
+    u, v, t
+        As for :func:`accepted`.
+    """
+    with np.errstate(all="ignore"):
+        rho = np.maximum(np.abs(u), np.sqrt(np.abs(v)))
+        ok = np.ones(u.shape[1], dtype=bool)
         F = u.shape[0]
         for f in range(F):
             for g in range(f + 1, F):
                 res = (v[f] - v[g]) ** 2 + (u[f] - u[g]) * (u[f] * v[g] - u[g] * v[f])
                 ok &= np.abs(res) > SEPARATION_TOL * (rho[f] * rho[g]) ** 2
         if t is not None:
-            ok &= np.abs(dt) <= STEP_TOL * np.maximum(np.abs(t), np.max(rho, axis=0) if F else 0.0)
             for f in range(F):
                 ok &= np.abs(t * t - u[f] * t + v[f]) > SEPARATION_TOL * np.maximum(rho[f], np.abs(t)) ** 2
         return ok
+
+
+def converge(a: np.ndarray, u: np.ndarray, v: np.ndarray, t: np.ndarray | None, iterations: int,
+             first: int = 1) -> np.ndarray:
+    """Bairstow steps (:func:`refine`) on each polynomial until it passes :func:`accepted`, in place.
+
+    ``first`` steps on every polynomial, then each polynomial stops at the first step that passes
+    :func:`converged` (at most ``iterations`` steps in all); the polynomials still stepping are gathered into smaller
+    arrays as the others stop, so the work follows the unconverged ones.  The result
+    is the test of :func:`accepted` on each polynomial's last step.
+
+    Parameters
+    ----------
+    a : ndarray, shape (d + 1, M)
+        Monic coefficients (``a[0] == 1``), highest power first.
+    u, v : ndarray, shape (F, M)
+        Quadratic factors; overwritten with the refined ones.
+    t : ndarray, shape (M,), or None
+        Linear factor (odd degree); overwritten.
+    iterations : int
+        Most steps per polynomial (>= ``first``).
+    first : int
+        Steps taken by every polynomial before the first test (>= 1; tests cost about a step's
+        time, so ``first`` is the number of steps most polynomials need).
+
+    Returns
+    -------
+    ndarray of bool, shape (M,)
+        Accepted polynomials (:func:`accepted` on their last step).
+    """
+    idx = np.arange(u.shape[1])
+    ok = np.zeros(idx.size, dtype=bool)
+    aa, uu, vv, tt = a, u, v, t  # the polynomials still stepping (at first the caller's arrays, in place)
+    for it in range(first - 1, iterations):
+        conv = converged(uu, vv, tt, *refine(aa, uu, vv, tt, first if uu is u else 1))
+        if uu is not u:  # write the gathered factors back
+            u[:, idx], v[:, idx] = uu, vv
+            if t is not None:
+                t[idx] = tt
+        ok[idx[conv]] = True
+        keep = np.flatnonzero(~conv)
+        if not keep.size or it == iterations - 1:
+            break
+        idx = idx[keep]
+        aa, uu, vv = aa[:, keep], uu[:, keep], vv[:, keep]
+        tt = None if t is None else tt[keep]
+    if ok.all():
+        return separated(u, v, t)
+    ok[ok] = separated(u[:, ok], v[:, ok], None if t is None else t[ok])
+    return ok
 
 
 def max_real_part(u: np.ndarray, v: np.ndarray, t: np.ndarray | None) -> np.ndarray:
