@@ -19,9 +19,11 @@ once and with no Python loop over points.  Two root-finding methods
        conjugate, which has the conjugate roots and the same growth rates);
     3. its quadratic factors are tracked along each rotor's sorted speeds:
        extrapolated from the previous speeds, refined by Bairstow's method
-       (:func:`coleman.core.polyroots.refine`) and accepted only when converged to
-       ``d`` distinct roots (:func:`coleman.core.polyroots.accepted`); the first
-       speed, and any point that fails, is solved by companion eigenvalues.
+       (:func:`coleman.core.polyroots.converge`: four steps, then the points not
+       yet converged go on alone, up to eight) and accepted only when converged to
+       ``d`` distinct roots (:func:`coleman.core.polyroots.accepted`); a point that
+       fails is rescued by the Aberth-Ehrlich method; the first speed, and any
+       point that fails both, is solved by companion eigenvalues.
        ``g`` is the largest real part of the factors' roots.
 ``method="eigvals"``
     The single-rotor arithmetic: companion eigenvalues of the polynomial in

@@ -20,6 +20,10 @@ odd ``d``, one linear factor ``lambda + t``.
   found twice.  Factors that converged to the same root, diverged, or stalled
   at a multiple root fail it, and :mod:`coleman.core.batch` recomputes those
   points by eigenvalues.
+* :func:`converge` drives :func:`refine` point by point: each polynomial stops
+  at its first step that passes :func:`converged`, the unconverged ones go on
+  alone in smaller arrays, and the result is :func:`accepted` on each
+  polynomial's last step (:func:`converged` and :func:`separated`).
 * :func:`factors_from_roots` turns roots (from eigenvalues) into factors,
   the start of the tracking along each rotor's speed grid.
 * :func:`aberth` polishes all roots of many polynomials at once from
