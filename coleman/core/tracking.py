@@ -71,7 +71,7 @@ def _extrapolate(prev: np.ndarray, before: np.ndarray, fac) -> np.ndarray:
     return prev + (prev - before) * fac
 
 
-_RUN = 64  # speeds matched together by _accepted_run
+_RUN = 1024  # at most this many speeds matched together by _accepted_run
 
 
 def _accepted_run(om2: np.ndarray, out2: np.ndarray, grid: np.ndarray, raw: np.ndarray,
@@ -105,35 +105,46 @@ def _accepted_run(om2: np.ndarray, out2: np.ndarray, grid: np.ndarray, raw: np.n
     prev, new = R[1:-1], R[2:]
     rows = np.arange(m)
     tau = np.argmin(np.abs(prev[:, :, None] - new[:, None, :]), axis=2)  # nearest-neighbour links
-    k = 0
+    nxt, stop = np.empty_like(tau), np.empty(L, dtype=bool)
+    todo = np.arange(L)  # the speeds whose prediction changed: only they are matched again
+    first = L  # the first speed whose link the last iteration changed (the links before it are exact)
     for _ in range(8):
-        pre = np.zeros_like(tau)  # pre[s, a]: the root at the speed before prev[s] that prev[s, a] follows
-        pre[0] = rows
-        pre[1:, :][np.arange(L - 1)[:, None], tau[:-1]] = rows
-        before = np.take_along_axis(R[:-2], pre, axis=1)
-        pred = np.where(ok[:, None], _extrapolate(prev, before, fac), prev)
-        cost = np.abs(pred[:, :, None] - new[:, None, :])
-        nxt = np.argmin(cost, axis=2)
-        srt = np.sort(nxt, axis=1)
+        pre = np.zeros((todo.size, m), dtype=tau.dtype)  # the root at the speed before prev[s] that prev[s, a] follows
+        at0 = todo == 0
+        pre[at0] = rows
+        pre[np.flatnonzero(~at0)[:, None], tau[todo[~at0] - 1]] = rows
+        p_s = prev[todo]
+        before = np.take_along_axis(R[todo], pre, axis=1)
+        pred = np.where(ok[todo, None], _extrapolate(p_s, before, fac[todo]), p_s)
+        n_s = new[todo]
+        cost = np.abs(pred[:, :, None] - n_s[:, None, :])
+        nx = np.argmin(cost, axis=2)
+        srt = np.sort(nx, axis=1)
         valid = np.isfinite(cost).all(axis=(1, 2)) & np.all(srt[:, 1:] != srt[:, :-1], axis=1)
-        matched = np.take_along_axis(new, nxt, axis=1)
-        step = np.max(np.abs(matched - prev) / (1.0 + np.abs(prev)), axis=1)
+        matched = np.take_along_axis(n_s, nx, axis=1)
+        step = np.max(np.abs(matched - p_s) / (1.0 + np.abs(p_s)), axis=1)
         miss = np.max(np.abs(matched - pred) / (1.0 + np.abs(pred)), axis=1)
-        stop = ~valid | (((step > max_step) | (miss > 0.25 * max_step)) & gap_ok)
-        changed = np.flatnonzero(np.any(nxt != tau, axis=1))
-        chg = int(changed[0]) if changed.size else L  # nxt[: chg + 1] and stop[: chg + 1] are exact
-        bad = np.flatnonzero(stop[: chg + 1])
-        k = int(bad[0]) if bad.size else min(chg + 1, L)
-        if bad.size or chg == L:
+        nxt[todo] = nx
+        stop[todo] = ~valid | (((step > max_step) | (miss > 0.25 * max_step)) & gap_ok[todo])
+        changed = todo[np.any(nx != tau[todo], axis=1)]
+        first = int(changed[0]) if changed.size else L  # nxt[: first + 1] and stop[: first + 1] are exact
+        bad = np.flatnonzero(stop[: first + 1])
+        if bad.size or not changed.size:
             break
-        tau = nxt
-    # back to the branch order: out[s][j] = raw[s][P_s[j]], P_s = tau_s o P_(s-1)
-    out = np.empty((k, m), dtype=raw.dtype)
-    perm = rows
-    for s in range(k):
-        perm = nxt[s][perm]
-        out[s] = raw[s][perm]
-    return out
+        tau[changed] = nxt[changed]
+        todo = changed[changed + 1 < L] + 1  # a changed link moves the prediction at the next speed only
+        if not todo.size:
+            first = L
+            break
+    k = int(bad[0]) if bad.size else min(first + 1, L)
+    if not k:
+        return raw[:0]
+    # back to the branch order: out[s][j] = raw[s][P_s[j]], P_s = tau_s o P_(s-1): a prefix scan by doubling
+    perm, d = nxt[:k].copy(), 1
+    while d < k:
+        perm[d:] = np.take_along_axis(perm[d:], perm[:-d], axis=1)
+        d *= 2
+    return np.take_along_axis(raw[:k], perm, axis=1)
 
 
 def track_roots(
@@ -182,14 +193,16 @@ def track_roots(
     window, wait = _RUN, 0  # matched at once: how many speeds, from which grid index on
     while mids or p < len(grid):
         if not mids and len(om) >= 2 and p >= wait:
+            asked = min(window, len(grid) - p)
             run = _accepted_run(np.array(om[-2:]), np.array(out[-2:]), grid[p: p + window],
                                 raw[p: p + window], max_step)
             om.extend(grid[p: p + len(run)])
             out.extend(run)
             p += len(run)
-            # where the grid is being refined, step by step for a while (the result is the same)
+            # where the grid is being refined, step by step for a while (the result is the same); a run
+            # that ended early mostly ended at a speed to bisect, which a new run would stop at at once
             window = min(_RUN, max(8, 2 * len(run)))
-            if not len(run):
+            if len(run) < asked:
                 wait = p + 8
             if len(run) or p == len(grid):
                 continue
