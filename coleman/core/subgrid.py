@@ -311,12 +311,21 @@ def subgrid_speeds(poly: CharacteristicPolynomial, om: np.ndarray, *, own: np.nd
     hh = h[:, None]
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         dv0, dv1 = v0[:, J] - v0[:, K], v1[:, J] - v1[:, K]
-        # smallest |d + t h dv| over t in [0, 1], extrapolated from either end
-        t0 = np.clip(np.nan_to_num(-np.real(np.conj(d0) * dv0) / (np.abs(dv0) ** 2 * hh), nan=0.0), 0.0, 1.0)
-        t1 = np.clip(np.nan_to_num(np.real(np.conj(d1) * dv1) / (np.abs(dv1) ** 2 * hh), nan=0.0), 0.0, 1.0)
-        close0 = np.abs(d0 + t0 * hh * dv0) <= 0.5 * np.abs(d0)
-        close1 = np.abs(d1 - t1 * hh * dv1) <= 0.5 * np.abs(d1)
-    close = (close0 | close1 | ~np.isfinite(dv0) | ~np.isfinite(dv1)) & (np.abs(d0) + np.abs(d1) > 0)
+        a0, a1 = np.abs(d0), np.abs(d1)
+        # |d + t h dv| <= |d| / 2 with t <= 1 needs h |dv| >= |d| / 2: the pairs that cannot close in by
+        # half from either end are left out before the exact test (a margin of 1 % for rounding)
+        far = (2.02 * hh * np.abs(dv0) < a0) & (2.02 * hh * np.abs(dv1) < a1)
+    close = np.zeros(d0.shape, dtype=bool)
+    ic, pc = np.nonzero(~far)
+    if ic.size:
+        e0, e1, f0, f1, hc = d0[ic, pc], d1[ic, pc], dv0[ic, pc], dv1[ic, pc], h[ic]
+        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+            # smallest |d + t h dv| over t in [0, 1], extrapolated from either end
+            t0 = np.clip(np.nan_to_num(-np.real(np.conj(e0) * f0) / (np.abs(f0) ** 2 * hc), nan=0.0), 0.0, 1.0)
+            t1 = np.clip(np.nan_to_num(np.real(np.conj(e1) * f1) / (np.abs(f1) ** 2 * hc), nan=0.0), 0.0, 1.0)
+            close0 = np.abs(e0 + t0 * hc * f0) <= 0.5 * a0[ic, pc]
+            close1 = np.abs(e1 - t1 * hc * f1) <= 0.5 * a1[ic, pc]
+        close[ic, pc] = (close0 | close1 | ~np.isfinite(f0) | ~np.isfinite(f1)) & (a0[ic, pc] + a1[ic, pc] > 0)
     if not poly.mirrored:  # eq. 31's roots pair as w, -conj(w) with equal growth: one pair of each mirror image
         close &= np.real(w0[:, J] + w0[:, K]) >= 0
     ii, pp = np.nonzero(close)
