@@ -352,11 +352,33 @@ class CharacteristicPolynomial(_DeflatedRoots):
             hit = self._memo.get(suffix)
             if hit is not None and hit[0] == key and hit[1].shape[:-1] == omega.shape:
                 return hit[1]
-            out = self._generated_array(omega, suffix)
+            out = self._extended(hit[2], hit[1], omega, suffix) if hit is not None and hit[2] is not None else None
+            if out is None:
+                out = self._generated_array(omega, suffix)
             out.setflags(write=False)
-            self._memo[suffix] = (key, out)
+            increasing = omega.ndim == 1 and bool(np.all(omega[1:] > omega[:-1]))
+            self._memo[suffix] = (key, out, omega.copy() if increasing else None)
             return out
         return self._generated_array(omega, suffix)
+
+    def _extended(self, known: np.ndarray, values: np.ndarray, omega: np.ndarray, suffix: str) -> np.ndarray | None:
+        """The coefficients at ``omega`` (1-d) from those at the increasing speeds ``known``, computed only at
+        the few speeds not among them (a refined grid: the bisection and range-end speeds); ``None`` when
+        more than a few are new."""
+        if omega.ndim != 1:
+            return None
+        pos = np.minimum(np.searchsorted(known, omega), known.size - 1)
+        new = known[pos] != omega
+        count = int(np.count_nonzero(new))
+        if count > _SCALAR_POINTS:
+            return None
+        out = values[pos]
+        if count:
+            fresh = self._generated_array(omega[new], suffix)
+            if fresh.shape[-1] != out.shape[-1]:
+                return None
+            out[new] = fresh
+        return out
 
     def _generated_array(self, omega: np.ndarray, suffix: str) -> np.ndarray:
         if 0 < omega.size <= _SCALAR_POINTS:  # root-finding steps: the generated code on Python numbers
