@@ -381,13 +381,18 @@ class CharacteristicPolynomial(_DeflatedRoots):
         return out
 
     def _generated_array(self, omega: np.ndarray, suffix: str) -> np.ndarray:
+        parts = None
         if 0 < omega.size <= _SCALAR_POINTS:  # root-finding steps: the generated code on Python numbers
             fn = getattr(gen, self._generated_name + suffix + "_scalar")
             rest = self._scalar_rest
-            each = [fn(w, *rest) for w in omega.ravel().tolist()]
-            parts = tuple(np.array(p, dtype=complex).reshape(omega.shape + (-1,)) for p in zip(*each))
-        else:
-            parts = getattr(gen, self._generated_name + suffix)(*self._args(omega))
+            try:
+                each = [fn(w, *rest) for w in omega.ravel().tolist()]
+                parts = tuple(np.array(p, dtype=complex).reshape(omega.shape + (-1,)) for p in zip(*each))
+            except OverflowError:  # a speed so large (a diverging Newton step) that a power overflows
+                parts = None
+        if parts is None:  # on arrays, an overflow gives inf (the callers' tests for finite values catch it)
+            with np.errstate(over="ignore", invalid="ignore"):
+                parts = getattr(gen, self._generated_name + suffix)(*self._args(omega))
         return self.combine_s(parts) if len(parts) == 2 else parts[0]
 
     @cached_property
@@ -398,7 +403,10 @@ class CharacteristicPolynomial(_DeflatedRoots):
         """:meth:`reduced_coefficients` at one speed as Python numbers (to rounding; Newton steps that
         follow one root)."""
         fn, kind, s = self._one_point
-        parts = fn(omega, *self._scalar_rest)
+        try:
+            parts = fn(omega, *self._scalar_rest)
+        except OverflowError:  # a diverging Newton step: the array path's inf and nan
+            return [complex(v) for v in self.reduced_coefficients(np.array([omega]))[0]]
         if len(parts) == 1 or kind == S_ZERO:
             c = list(parts[0])
         elif kind == S_INF:
@@ -422,7 +430,10 @@ class CharacteristicPolynomial(_DeflatedRoots):
             c = self.reduced_coefficients(omega)
             return _anchored_roots(c) if omega.ndim == 1 and omega.size >= _ANCHORED_POINTS else batched_roots(c)
         fn, kind, s = self._one_point
-        parts = fn(float(omega[0]), *self._scalar_rest)
+        try:
+            parts = fn(float(omega[0]), *self._scalar_rest)
+        except OverflowError:
+            return batched_roots(self.reduced_coefficients(omega))
         if len(parts) == 1:
             c = np.array(parts[0], dtype=complex)
         elif kind == S_INF:

@@ -5,7 +5,9 @@
 * a speed grid: the anchored roots (eigenvalues at every 8th speed, Aberth's method between) equal
   companion eigenvalues at every speed to rounding, in the same exact mirror pairs;
 * the range ends and the largest growth found by following one root with Newton's method equal those
-  of Brent's method on all the roots, and a followed root that is not the worst is not certified.
+  of Brent's method on all the roots, and a followed root that is not the worst is not certified;
+* the coefficients at a refined grid, taken from the grid it refines, equal a fresh evaluation, and a
+  speed where a power overflows gives non-finite coefficients (as on arrays), not an exception.
 """
 
 from __future__ import annotations
@@ -114,3 +116,33 @@ def test_newton_that_does_not_converge_is_lost():
     fol = range_ends._Followed(poly, 1.0, complex(np.nan, 0.0))
     with pytest.raises(range_ends._Lost):
         fol.root(1.1)
+
+
+@pytest.mark.parametrize("changes", ROTORS)
+def test_refined_grid_coefficients_equal_a_fresh_evaluation(changes):
+    """The coefficients at a refined grid, taken from those of the grid it refines, equal a fresh evaluation."""
+    rotor = worked_example(blades=3, **changes)
+    poly = CharacteristicPolynomial(rotor)
+    grid = np.linspace(0.0, 3.0, 401)
+    refined = np.union1d(grid, [0.00374, 1.2345, 2.9999])
+    for suffix in ("", "_domega"):
+        poly._generated(grid, suffix)
+        got = poly._generated(refined, suffix)
+        want = CharacteristicPolynomial(rotor)._generated_array(refined, suffix)
+        np.testing.assert_allclose(got, want, rtol=1e-15, atol=0)
+        np.testing.assert_array_equal(got[np.isin(refined, grid)], poly._generated(grid, suffix))
+
+
+def test_a_diverging_newton_speed_gives_inf_not_an_error():
+    """A speed where a power overflows (a Newton step of a range end that diverged) gives non-finite
+    coefficients, as the array path does, not OverflowError; the analysis that met it completes."""
+    rotor = Rotor(A1=1.4935803599467508e-122, A2=0.32, A3=0.1, s=math.inf, lambda_a=0.001)
+    poly = CharacteristicPolynomial(rotor)
+    with np.errstate(all="ignore"):
+        assert not np.all(np.isfinite(poly.coefficients(np.array([2.57e105]))))
+        assert not all(math.isfinite(abs(c)) for c in poly._coefficients_one(2.57e105))
+    from coleman import stability
+
+    with np.errstate(all="ignore"):
+        res = stability(rotor, omega_max=3.0)
+    assert res.unstable_ranges
