@@ -352,20 +352,47 @@ class CharacteristicPolynomial(_DeflatedRoots):
             hit = self._memo.get(suffix)
             if hit is not None and hit[0] == key and hit[1].shape[:-1] == omega.shape:
                 return hit[1]
-            out = self._generated_array(omega, suffix)
+            out = self._extended(hit[2], hit[1], omega, suffix) if hit is not None and hit[2] is not None else None
+            if out is None:
+                out = self._generated_array(omega, suffix)
             out.setflags(write=False)
-            self._memo[suffix] = (key, out)
+            increasing = omega.ndim == 1 and bool(np.all(omega[1:] > omega[:-1]))
+            self._memo[suffix] = (key, out, omega.copy() if increasing else None)
             return out
         return self._generated_array(omega, suffix)
 
+    def _extended(self, known: np.ndarray, values: np.ndarray, omega: np.ndarray, suffix: str) -> np.ndarray | None:
+        """The coefficients at ``omega`` (1-d) from those at the increasing speeds ``known``, computed only at
+        the few speeds not among them (a refined grid: the bisection and range-end speeds); ``None`` when
+        more than a few are new."""
+        if omega.ndim != 1:
+            return None
+        pos = np.minimum(np.searchsorted(known, omega), known.size - 1)
+        new = known[pos] != omega
+        count = int(np.count_nonzero(new))
+        if count > _SCALAR_POINTS:
+            return None
+        out = values[pos]
+        if count:
+            fresh = self._generated_array(omega[new], suffix)
+            if fresh.shape[-1] != out.shape[-1]:
+                return None
+            out[new] = fresh
+        return out
+
     def _generated_array(self, omega: np.ndarray, suffix: str) -> np.ndarray:
+        parts = None
         if 0 < omega.size <= _SCALAR_POINTS:  # root-finding steps: the generated code on Python numbers
             fn = getattr(gen, self._generated_name + suffix + "_scalar")
             rest = self._scalar_rest
-            each = [fn(w, *rest) for w in omega.ravel().tolist()]
-            parts = tuple(np.array(p, dtype=complex).reshape(omega.shape + (-1,)) for p in zip(*each))
-        else:
-            parts = getattr(gen, self._generated_name + suffix)(*self._args(omega))
+            try:
+                each = [fn(w, *rest) for w in omega.ravel().tolist()]
+                parts = tuple(np.array(p, dtype=complex).reshape(omega.shape + (-1,)) for p in zip(*each))
+            except OverflowError:  # a speed so large (a diverging Newton step) that a power overflows
+                parts = None
+        if parts is None:  # on arrays, an overflow gives inf (the callers' tests for finite values catch it)
+            with np.errstate(over="ignore", invalid="ignore"):
+                parts = getattr(gen, self._generated_name + suffix)(*self._args(omega))
         return self.combine_s(parts) if len(parts) == 2 else parts[0]
 
     @cached_property
@@ -376,7 +403,10 @@ class CharacteristicPolynomial(_DeflatedRoots):
         """:meth:`reduced_coefficients` at one speed as Python numbers (to rounding; Newton steps that
         follow one root)."""
         fn, kind, s = self._one_point
-        parts = fn(omega, *self._scalar_rest)
+        try:
+            parts = fn(omega, *self._scalar_rest)
+        except OverflowError:  # a diverging Newton step: the array path's inf and nan
+            return [complex(v) for v in self.reduced_coefficients(np.array([omega]))[0]]
         if len(parts) == 1 or kind == S_ZERO:
             c = list(parts[0])
         elif kind == S_INF:
@@ -400,7 +430,10 @@ class CharacteristicPolynomial(_DeflatedRoots):
             c = self.reduced_coefficients(omega)
             return _anchored_roots(c) if omega.ndim == 1 and omega.size >= _ANCHORED_POINTS else batched_roots(c)
         fn, kind, s = self._one_point
-        parts = fn(float(omega[0]), *self._scalar_rest)
+        try:
+            parts = fn(float(omega[0]), *self._scalar_rest)
+        except OverflowError:
+            return batched_roots(self.reduced_coefficients(omega))
         if len(parts) == 1:
             c = np.array(parts[0], dtype=complex)
         elif kind == S_INF:
