@@ -138,7 +138,8 @@ def test_threshold_on_the_command_line(tmp_path):
     assert d["threshold"]["whirl_ratio"] == pytest.approx(direct.whirl_ratio, rel=1e-12)
     assert (tmp_path / "t.png").stat().st_size > 10_000
     text = _run("threshold", str(EXAMPLES / "oil_film_rotor.toml"), "--points", "5", "--no-progress")
-    assert text.returncode == 0 and f"Stability threshold speed: {direct.speed / (2 * math.pi / 60):.2f} rpm" in text.stdout
+    rpm = direct.speed / (2 * math.pi / 60)
+    assert text.returncode == 0 and f"Stability threshold speed: {rpm:.2f} rpm" in text.stdout
     assert "whirl ratio" in text.stdout
 
 
