@@ -94,9 +94,15 @@ def plot_map(result, quantity: str = "acceleration_rms", ax=None, *, friction: i
     if quantity == "whirl":
         z = np.vectorize(WHIRL_CLASSES.index)(z).astype(float)
     if rpm.size > 1 and result.pull_speeds.size > 1:
-        mesh = ax.pcolormesh(rpm, result.pull_speeds, z, shading="nearest",
-                             cmap="tab10" if quantity == "whirl" else "viridis",
-                             vmin=0 if quantity == "whirl" else None, vmax=9 if quantity == "whirl" else None)
+        if quantity == "whirl":   # one colour per class, one bin each on the colour bar
+            from matplotlib.colors import BoundaryNorm, ListedColormap
+
+            n = len(WHIRL_CLASSES)
+            style = dict(cmap=ListedColormap([f"C{k}" for k in range(n)]),
+                         norm=BoundaryNorm(np.arange(n + 1) - 0.5, n))
+        else:
+            style = dict(cmap="viridis")
+        mesh = ax.pcolormesh(rpm, result.pull_speeds, z, shading="nearest", **style)
         cb = ax.figure.colorbar(mesh, ax=ax)
         if quantity == "whirl":
             cb.set_ticks(range(len(WHIRL_CLASSES)))
