@@ -24,12 +24,14 @@ from __future__ import annotations
 
 import argparse
 import os
+import statistics
 import time
 
 import numpy as np
 
 from coleman import CharacteristicPolynomial, Rotor
 from coleman.core.batch import as_batch, stability, verdicts
+from coleman.core.engine import ENGINES, resolve_engine
 from coleman.core.verdict import growth_rate
 
 
@@ -71,10 +73,14 @@ def state_growth(p: dict, om: np.ndarray) -> np.ndarray:
     return np.max(np.linalg.eigvals(A).real, axis=-1)
 
 
-def _time(fn):
-    t = time.process_time()
-    out = fn()
-    return out, time.process_time() - t
+def _time(fn, repeats: int = 1):
+    """The result of ``fn()`` and the median CPU time of ``repeats`` calls."""
+    times = []
+    for _ in range(repeats):
+        t = time.process_time()
+        out = fn()
+        times.append(time.process_time() - t)
+    return out, statistics.median(times)
 
 
 def main() -> None:
@@ -82,41 +88,46 @@ def main() -> None:
     ap.add_argument("--rotors", type=int, default=2000)
     ap.add_argument("--speeds", type=int, default=50)
     ap.add_argument("--loop-points", type=int, default=2000, help="points timed for baseline (a)")
+    ap.add_argument("--repeats", type=int, default=3, help="calls per timing but (a)'s (their median)")
+    ap.add_argument("--engine", choices=ENGINES, default="auto",
+                    help="who runs the Bairstow march (numba: the 'fast' extra; numpy: the reference)")
     args = ap.parse_args()
     rng = np.random.default_rng(0)
     om = np.linspace(0.0, 3.0, args.speeds)
+    engine = resolve_engine(args.engine, "COLEMAN_BATCH_ENGINE")
+    for case in ("aniso-damped", "aniso-undamped", "iso-damped"):  # warm-up (numba: loads the compiled code)
+        stability(rotors(case, 8, np.random.default_rng(1)), om[:5], engine=engine)
     N = args.rotors * args.speeds
-    print(f"{args.rotors} rotors x {args.speeds} speeds = {N} points per case; load average "
-          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}; rates in points per CPU second")
+    print(f"{args.rotors} rotors x {args.speeds} speeds = {N} points per case; Bairstow march by {engine}; "
+          f"load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}; rates in points per CPU second")
     print(f"{'case':15s} {'bairstow':>9s} {'verdicts':>9s} {'eigvals':>9s} {'(a) loop':>9s} {'(b) state':>9s}"
           f" {'B/(a)':>6s} {'B/(b)':>6s} {'V/(a)':>6s} {'V/(b)':>6s} {'|B-eig|':>8s} {'|B-(b)|':>8s} {'verdict':>7s}"
-          f" {'eig %':>6s} {'fallback %':>10s} {'aberth %':>8s}")
+          f" {'eig %':>6s} {'aberth %':>8s}")
     for case in ("aniso-damped", "aniso-undamped", "iso-damped"):
         p = rotors(case, args.rotors, rng)
-        res, t_b = _time(lambda: stability(p, om))
-        unst, t_v = _time(lambda: verdicts(p, om))
-        old, t_e = _time(lambda: stability(p, om, method="eigvals"))
+        res, t_b = _time(lambda: stability(p, om, engine=engine), args.repeats)
+        unst, t_v = _time(lambda: verdicts(p, om), args.repeats)
+        old, t_e = _time(lambda: stability(p, om, method="eigvals"), args.repeats)
         b = as_batch(p)
         n_loop = max(1, args.loop_points // args.speeds)
         loop, t_a = _time(lambda: np.array([[growth_rate(CharacteristicPolynomial(Rotor(**b.row(i))), w)[0]
                                              for w in om] for i in range(n_loop)]))
         t_a *= N / (n_loop * args.speeds)
         assert np.max(np.abs(loop - old.growth[:n_loop])[:, om > 0]) <= 1e-12  # same arithmetic, to rounding
-        g_state, t_s = _time(lambda: state_growth(p, om))
+        g_state, t_s = _time(lambda: state_growth(p, om), args.repeats)
         err_b = np.max(np.abs(res.growth - old.growth)[:, om > 0])  # omega = 0: double roots, ~1e-11 either way
         err_s = np.max(np.abs(g_state - res.growth)) if case.endswith("-damped") else float("nan")
         same = "same" if np.array_equal(unst, res.unstable) and np.array_equal(unst, old.unstable) else "DIFFER"
         print(f"{case:15s} {N / t_b:9.3g} {N / t_v:9.3g} {N / t_e:9.3g} {N / t_a:9.3g} {N / t_s:9.3g}"
               f" {t_a / t_b:6.0f} {t_s / t_b:6.1f} {t_a / t_v:6.0f} {t_s / t_v:6.1f} {err_b:8.1e} {err_s:8.1e}"
-              f" {same:>7s} {100 * res.solved_by['eigenvalues'] / N:6.2f}"
-              f" {100 * (res.solved_by['eigenvalues'] - args.rotors) / (N - args.rotors):10.2f}"
-              f" {100 * res.solved_by['aberth'] / N:8.2f}")
+              f" {same:>7s} {100 * res.solved_by['eigenvalues'] / N:6.2f} {100 * res.solved_by['aberth'] / N:8.2f}")
     print("B = stability (Bairstow growth rates), V = verdicts (Routh-Hurwitz); ratios are speed-ups over each "
           "baseline; |B-eig|: largest growth difference from method='eigvals' (omega > 0); |B-(b)|: from the "
           "state matrices (damped cases; undamped double roots are accurate to ~1e-8 in any method); verdict: "
           "stability, verdicts and method='eigvals' agree at every point; eig %: points solved by companion "
-          "eigenvalues (each rotor's first speed and the fallbacks), fallback %: the fallbacks among the other "
-          "points, aberth %: points rescued by the Aberth-Ehrlich method after Bairstow's failed")
+          "eigenvalues (the fallbacks; with numpy also each rotor's first speed), aberth %: points solved by the "
+          "Aberth-Ehrlich method (after Bairstow's failed; with numba also each rotor's first speed); times: "
+          "medians of --repeats calls but (a)'s")
 
 
 if __name__ == "__main__":

@@ -7,6 +7,7 @@ that every test can ``from reference import ...`` (the independent reference
 models in ``tests/reference/``).
 """
 
+import importlib.util
 import os
 import sys
 from pathlib import Path
@@ -37,3 +38,12 @@ def cli_env() -> dict:
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([str(ROOT), *filter(None, [env.get("PYTHONPATH")])])
     return env
+
+
+@pytest.fixture(params=["numpy", "numba"])
+def engine(request) -> str:
+    """Each engine of the paths with a compiled kernel (coleman.core.engine); numba only when installed
+    (the optional ``fast`` extra: CI installs it), numpy, the reference, always."""
+    if request.param == "numba" and importlib.util.find_spec("numba") is None:
+        pytest.skip("numba is not installed (the optional 'fast' extra): only the numpy path can run")
+    return request.param

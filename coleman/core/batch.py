@@ -154,7 +154,7 @@ class BatchStability:
 
 
 def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | bool | None = None,
-              chunk_points: int = CHUNK_POINTS) -> BatchStability:
+              chunk_points: int = CHUNK_POINTS, engine: str | None = None) -> BatchStability:
     """Largest growth rates and stability verdicts of many rotors at many speeds, vectorised.
 
     Parameters
@@ -178,6 +178,9 @@ def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | b
         largest real part), one per speed.
     chunk_points : int
         Points per vectorised eigenvalue call (memory bound).
+    engine : {"auto", "numba", "numpy"}, optional
+        Who runs the Bairstow march (:func:`growth_rates`; ``None`` reads ``COLEMAN_BATCH_ENGINE``, unset:
+        numba when installed, the ``fast`` extra).
 
     Returns
     -------
@@ -213,7 +216,7 @@ def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | b
     counts = {"eigenvalues": 0, "aberth": 0}
     if constant.size:
         growth[constant] = growth_rates(batch.take(constant), om[constant], method=method, chunk_points=chunk_points,
-                                        counts=counts)
+                                        counts=counts, engine=engine)
     counts["bairstow"] = constant.size * om.shape[1] - counts["eigenvalues"] - counts["aberth"]
     if np.any(fl):
         idx = np.flatnonzero(fl)

@@ -22,9 +22,11 @@ import math
 import numpy as np
 
 from ..errors import FloquetRequired, ParameterError
+from .engine import resolve_engine
 from .batch_polynomials import FLOQUET, coefficients, groups, horner, parameters, paths, tables
 from .polynomial import batched_roots, deflate
-from .polyroots import aberth, companion_roots, converge, factors_from_roots, match_factors, max_real_part
+from .polyroots import (SEPARATION_TOL, STEP_TOL, aberth, companion_roots, converge, factors_from_roots,
+                        match_factors, max_real_part)
 from .rotor_batch import RotorBatch
 
 __all__ = ["METHODS", "CHUNK_POINTS", "growth_rates", "eig_points"]
@@ -43,7 +45,7 @@ _ITERATIONS = 8  # most Bairstow steps (the points not converged after _FIRST go
 
 
 def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairstow",
-                 chunk_points: int = CHUNK_POINTS, counts: dict | None = None) -> np.ndarray:
+                 chunk_points: int = CHUNK_POINTS, counts: dict | None = None, engine: str | None = None) -> np.ndarray:
     """Largest growth rate at every rotor and speed, constant-coefficient rotors only.
 
     Parameters
@@ -66,6 +68,10 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
         point with ``"eigvals"``) and to ``counts["aberth"]`` those rescued
         by :func:`coleman.core.polyroots.aberth` after Bairstow's method
         failed; the other points are Bairstow's.
+    engine : {"auto", "numba", "numpy"}, optional
+        Who runs the Bairstow march (:func:`coleman.core.engine.resolve_engine`; ``None`` reads
+        ``COLEMAN_BATCH_ENGINE``, unset: numba when installed, the ``fast`` extra).  Both take the same steps
+        with the same tests (:mod:`coleman.core._batch_kernel`); numpy is the reference.
 
     Returns
     -------
@@ -83,6 +89,7 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
         return out
     if np.any(paths(batch) == FLOQUET):
         raise FloquetRequired("growth_rates handles constant-coefficient rotors only")
+    march = _march_compiled if resolve_engine(engine, "COLEMAN_BATCH_ENGINE") == "numba" else _march
     real = ~batch.damped
     params = parameters(batch)
     tracked: dict = {}  # polynomials of equal shape are marched together, whatever their case
@@ -105,7 +112,7 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
         q = None if parts[0][2] is None else np.concatenate([p[2] for p in parts])
         for a in range(0, rows.size, TABLE_ROTORS):
             sl = slice(a, a + TABLE_ROTORS)
-            _track_rows(out, omega, rows[sl], T[sl], None if q is None else q[sl], even, counts)
+            _track_rows(out, omega, rows[sl], T[sl], None if q is None else q[sl], even, counts, march)
     return out
 
 
@@ -135,9 +142,9 @@ def eig_points(a: np.ndarray, q: np.ndarray | None):
     return np.max(rho.real, axis=1), (-2.0 * rho.real).T.copy(), (rho.real**2 + rho.imag**2).T.copy(), None
 
 
-def _track_rows(out, omega, rows, T, q, even, counts: dict) -> None:
+def _track_rows(out, omega, rows, T, q, even, counts: dict, march) -> None:
     """Growth rates of ``rows`` (tables ``T``, ``q`` of :func:`~coleman.core.batch_polynomials.tables`), tracked
-    Bairstow factors."""
+    Bairstow factors marched by ``march`` (:func:`_march` or :func:`_march_compiled`)."""
     S = omega.shape[1]
     nr = rows.size
     order = np.argsort(omega[rows], axis=1, kind="stable")
@@ -154,7 +161,7 @@ def _track_rows(out, omega, rows, T, q, even, counts: dict) -> None:
         lr = lane_rotor[sl]
         TL = np.ascontiguousarray(T[lr].transpose(2, 1, 0))
         QL = None if q is None else np.ascontiguousarray(q[lr].transpose(2, 1, 0))
-        g[sl] = _march(TL, QL, lane_om[sl], even, counts)
+        g[sl] = march(TL, QL, lane_om[sl], even, counts)
     g = g.reshape(nr, B * L)[:, :S]
     res = np.empty((nr, S))
     np.put_along_axis(res, order, g, axis=1)
@@ -238,6 +245,49 @@ def _march(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool, co
             if len(hist) > 3:
                 hist.pop(0)
                 xs.pop(0)
+    return g
+
+
+def _march_compiled(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool, counts: dict) -> np.ndarray:
+    """:func:`_march` with each speed's root finding in compiled code (:mod:`coleman.core._batch_kernel`): the
+    first speed by Aberth's method from a circle, the others by Bairstow's and Aberth's as in :func:`_march`;
+    the points where those fail are solved by companion eigenvalues here."""
+    from ._batch_kernel import ABERTH, EIGENVALUES, march_first, march_step
+
+    M, L = om.shape
+    d = TL.shape[1] - 1
+    F, odd = d // 2, bool(d % 2)
+    g = np.empty((M, L))
+    xs, Th = np.zeros((3, M)), np.zeros((3, M))
+    Uh, Vh = np.zeros((3, F, M)), np.zeros((3, F, M))
+    u, v, t = np.empty((F, M)), np.empty((F, M)), np.zeros(M)
+    status = np.empty(M, dtype=np.int64)
+    nh = 0
+    with np.errstate(all="ignore"):
+        for j in range(L):
+            x = np.ascontiguousarray(om[:, j])
+            y = x * x if even else x
+            if j == 0:
+                march_first(TL, y, STEP_TOL, SEPARATION_TOL, u, v, t, g[:, 0], status)
+            else:  # the convergence test after every step (cheap here; numpy tests from step _FIRST on)
+                march_step(TL, x, y, xs, Uh, Vh, Th, nh, odd, 1, _ITERATIONS, STEP_TOL, SEPARATION_TOL,
+                           u, v, t, g[:, j], status)
+            counts["aberth"] += int(np.count_nonzero(status == ABERTH))
+            bad = np.flatnonzero(status == EIGENVALUES)
+            if bad.size:
+                counts["eigenvalues"] += bad.size
+                a = horner(TL[:, :, bad], y[bad])
+                gb, ub, vb, tb = eig_points(a / a[0], None if QL is None else horner(QL[:, :, bad],
+                                                                                      y[bad].astype(complex)))
+                g[bad, j] = gb
+                u[:, bad], v[:, bad] = (ub, vb) if j == 0 else match_factors(ub, vb, u[:, bad], v[:, bad])
+                if odd:
+                    t[bad] = tb
+            if nh == 3:
+                xs[:2], Uh[:2], Vh[:2], Th[:2] = xs[1:].copy(), Uh[1:].copy(), Vh[1:].copy(), Th[1:].copy()
+                nh = 2
+            xs[nh], Uh[nh], Vh[nh], Th[nh] = x, u, v, t
+            nh += 1
     return g
 
 

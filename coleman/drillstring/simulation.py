@@ -10,13 +10,13 @@ integrator stops after :data:`~coleman.drillstring.integrate.MAX_STEPS` step att
 
 from __future__ import annotations
 
-import importlib.util
 import math
-import os
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..core.engine import ENGINES
+from ..core.engine import resolve_engine as core_engine
 from ..errors import ColemanError, ParameterError, check_real
 from ..rotor.speed import speed_point
 from .integrate import MAX_STEPS, Integration, integrate_runs
@@ -299,35 +299,19 @@ def _measures(speeds, pull, fr, P, y0, res, settings: Settings) -> Measures:
                     classify(wall, lam, spread, slip), res.steps)
 
 
-ENGINES = ("auto", "numba", "numpy")
-"""Values of ``engine`` (:func:`simulate_batch`) and of the environment variable ``COLEMAN_DRILLSTRING_ENGINE``."""
-
-
 def resolve_engine(engine: str | None = None) -> str:
     """The integrator that :func:`simulate_batch` uses: ``"numba"`` or ``"numpy"``.
 
     Parameters
     ----------
     engine : {"auto", "numba", "numpy"}, optional
-        ``None`` reads ``COLEMAN_DRILLSTRING_ENGINE`` (unset: ``"auto"``).  ``"auto"`` is numba when
-        ``numba`` can be found (the ``fast`` extra), numpy otherwise; ``"numba"`` without numba installed
-        is an error.  Finding numba does not import it: that happens on the first compiled run.
+        ``None`` reads ``COLEMAN_DRILLSTRING_ENGINE``; the rule of :func:`coleman.core.engine.resolve_engine`.
 
     Returns
     -------
     str
     """
-    name = "engine"
-    if engine is None:
-        name, engine = "COLEMAN_DRILLSTRING_ENGINE", os.environ.get("COLEMAN_DRILLSTRING_ENGINE", "auto") or "auto"
-    if engine not in ENGINES:
-        raise ParameterError(name, engine, f"must be one of {', '.join(ENGINES)}")
-    found = importlib.util.find_spec("numba") is not None
-    if engine == "numba" and not found:
-        raise ParameterError(name, engine, "numba is not installed (pip install 'coleman[fast]')")
-    if engine == "auto":
-        return "numba" if found else "numpy"
-    return engine
+    return core_engine(engine, "COLEMAN_DRILLSTRING_ENGINE")
 
 
 def simulate_batch(model: Drillstring, speeds, pull_speeds=0.0, frictions=None, *, settings: Settings | None = None,

@@ -40,11 +40,11 @@ def _random_rotors(rng, count):
 
 
 @pytest.mark.parametrize("method", ["bairstow", "eigvals"])
-def test_batch_equals_single_rotor_roots_on_random_sets(method):
+def test_batch_equals_single_rotor_roots_on_random_sets(method, engine):
     rng = np.random.default_rng(12)
     rotors = _random_rotors(rng, 150)
     om = np.sort(rng.uniform(0.0, 3.5, 37))
-    res = stability(rotors, om, method=method)
+    res = stability(rotors, om, method=method, engine=engine)
     for i, r in enumerate(rotors):
         ref = np.max(-CharacteristicPolynomial(r).roots(om).imag, axis=1)
         np.testing.assert_allclose(res.growth[i], ref, rtol=0, atol=1e-12, err_msg=str(r))
@@ -52,7 +52,7 @@ def test_batch_equals_single_rotor_roots_on_random_sets(method):
     assert res.unstable.any() and not res.unstable.all()
 
 
-def test_bairstow_path_tracks_most_points(monkeypatch):
+def test_bairstow_path_tracks_most_points(monkeypatch, engine):
     # the acceptance test above would pass vacuously if every point fell back to eigenvalues
     calls = []
     eig = batch_module.eig_points
@@ -60,15 +60,15 @@ def test_bairstow_path_tracks_most_points(monkeypatch):
     rng = np.random.default_rng(12)
     rotors = _random_rotors(rng, 150)
     om = np.sort(rng.uniform(0.0, 3.5, 37))
-    stability(rotors, om)
+    stability(rotors, om, engine=engine)
     assert sum(calls) < 0.25 * om.size * len(rotors)
 
 
-def test_few_rotors_many_unsorted_speeds_split_into_blocks():
+def test_few_rotors_many_unsorted_speeds_split_into_blocks(engine):
     rng = np.random.default_rng(8)
     rotors = [r for r in _random_rotors(rng, 12) if r.blades >= 3][:3]
     om = rng.permutation(np.linspace(0.05, 3.5, 700))
-    res = stability(rotors, om)
+    res = stability(rotors, om, engine=engine)
     for i, r in enumerate(rotors):
         ref = np.max(-CharacteristicPolynomial(r).roots(om).imag, axis=1)
         np.testing.assert_allclose(res.growth[i], ref, rtol=0, atol=1e-12, err_msg=str(r))

@@ -101,18 +101,22 @@ def test_aberth_refuses_a_double_root():
     assert not ok[0]
 
 
-def test_batch_counts_how_each_point_was_solved_and_rarely_falls_back():
+def test_batch_counts_how_each_point_was_solved_and_rarely_falls_back(engine):
     rng = np.random.default_rng(0)
     R, S = 300, 30
     p = {"A1": rng.uniform(0, 0.3, R), "A2": rng.uniform(0, 1, R), "A3": rng.uniform(0.01, 0.2, R),
          "blades": np.full(R, 4), "s": rng.uniform(0.3, 3, R), "mu": rng.uniform(0.8, 1.6, R),
          "lambda_x": rng.uniform(0, 0.1, R), "lambda_y": rng.uniform(0, 0.1, R), "lambda_beta": rng.uniform(0, 0.1, R)}
     om = np.linspace(0.0, 3.0, S)
-    res = batch_stability(p, om)
+    res = batch_stability(p, om, engine=engine)
     n = res.solved_by
     assert n["eigenvalues"] + n["aberth"] + n["bairstow"] == R * S
-    assert n["eigenvalues"] >= R and n["aberth"] > 0  # each first speed; speeds after omega = 0 need the rescue
-    assert n["eigenvalues"] - R <= 0.01 * R * (S - 1)
+    assert n["bairstow"] >= 0.85 * R * (S - 1)  # the march itself: a broken Bairstow step would leave it to Aberth
+    if engine == "numpy":
+        assert n["eigenvalues"] >= R and n["aberth"] > 0  # each first speed; speeds after omega = 0 need the rescue
+        assert n["eigenvalues"] - R <= 0.01 * R * (S - 1)
+    else:  # the kernel starts each rotor by Aberth's method from a circle: few points need eigenvalues
+        assert n["aberth"] >= 0.9 * R and n["eigenvalues"] <= 0.01 * R * S
     ref = batch_stability(p, om, method="eigvals")
     assert ref.solved_by["eigenvalues"] == R * S
     np.testing.assert_allclose(res.growth[:, 1:], ref.growth[:, 1:], rtol=0, atol=1e-12)

@@ -35,6 +35,12 @@ def make_tree(dest: Path) -> Path:
             shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__", "output", "mutation"))
         else:
             shutil.copy2(src, dest / name)
+    # numba's compiled kernels (cache=True): valid in the copy while their source is unchanged (the stamp is
+    # the source's mtime and size, which copy2 keeps), so each copy need not compile them again
+    for cached in (ROOT / "coleman").glob("**/__pycache__/*.nb[ic]"):
+        target = dest / cached.relative_to(ROOT)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(cached, target)
     return dest
 
 

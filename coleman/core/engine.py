@@ -1,0 +1,49 @@
+"""Which arithmetic runs the compiled-or-vectorised paths: numba when it is installed, numpy otherwise.
+
+Two paths have a numba kernel beside their numpy reference: the Bairstow march of
+:func:`coleman.core.batch.growth_rates` (:mod:`coleman.core._batch_kernel`) and the drillstring integrator
+(:mod:`coleman.drillstring._kernel`).  Each reads its own environment variable (``COLEMAN_BATCH_ENGINE``,
+``COLEMAN_DRILLSTRING_ENGINE``); :func:`resolve_engine` is the one rule for all of them.  Finding numba does
+not import it (``import coleman`` stays light): that happens on a kernel's first use.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+
+from ..errors import ParameterError
+
+__all__ = ["ENGINES", "resolve_engine"]
+
+ENGINES = ("auto", "numba", "numpy")
+"""Accepted engines: numba when installed (``"auto"``), numba (an error without it), or numpy."""
+
+
+def resolve_engine(engine: str | None, variable: str) -> str:
+    """The engine that runs: ``"numba"`` or ``"numpy"``.
+
+    Parameters
+    ----------
+    engine : {"auto", "numba", "numpy"} or None
+        ``None`` reads the environment variable ``variable`` (unset or empty: ``"auto"``).  ``"auto"`` is
+        numba when ``numba`` can be found (the ``fast`` extra), numpy otherwise; ``"numba"`` without numba
+        installed is an error.
+    variable : str
+        The environment variable of the path (named in the error when its value is not an engine).
+
+    Returns
+    -------
+    str
+    """
+    name = "engine"
+    if engine is None:
+        name, engine = variable, os.environ.get(variable, "auto") or "auto"
+    if engine not in ENGINES:
+        raise ParameterError(name, engine, f"must be one of {', '.join(ENGINES)}")
+    found = importlib.util.find_spec("numba") is not None
+    if engine == "numba" and not found:
+        raise ParameterError(name, engine, "numba is not installed (pip install 'coleman[fast]')")
+    if engine == "auto":
+        return "numba" if found else "numpy"
+    return engine
