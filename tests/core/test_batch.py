@@ -226,6 +226,16 @@ def test_bad_method_is_named():
         stability(worked_example(), [1.0], method="lapack")
 
 
+def test_bad_engine_is_named(monkeypatch):
+    with pytest.raises(ParameterError, match="engine"):
+        stability(worked_example(), [1.0], engine="gpu")
+    monkeypatch.setenv("COLEMAN_BATCH_ENGINE", "fortran")
+    with pytest.raises(ParameterError, match="COLEMAN_BATCH_ENGINE"):
+        stability(worked_example(), [1.0])
+    monkeypatch.setenv("COLEMAN_BATCH_ENGINE", "numpy")
+    assert stability(worked_example(), [1.7]).unstable.tolist() == [[True]]
+
+
 def test_bad_speeds_are_named():
     with pytest.raises(ParameterError, match="speeds"):
         stability(worked_example(), [1.0, -0.5])
