@@ -94,7 +94,7 @@ def main() -> None:
     args = ap.parse_args()
     rng = np.random.default_rng(0)
     om = np.linspace(0.0, 3.0, args.speeds)
-    engine = resolve_engine(args.engine, "COLEMAN_BATCH_ENGINE")
+    engine = resolve_engine(args.engine, "COLEMAN_ROOTS_ENGINE")
     for case in ("aniso-damped", "aniso-undamped", "iso-damped"):  # warm-up (numba: loads the compiled code)
         stability(rotors(case, 8, np.random.default_rng(1)), om[:5], engine=engine)
     N = args.rotors * args.speeds

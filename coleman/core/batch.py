@@ -179,7 +179,7 @@ def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | b
     chunk_points : int
         Points per vectorised eigenvalue call (memory bound).
     engine : {"auto", "numba", "numpy"}, optional
-        Who runs the Bairstow march (:func:`growth_rates`; ``None`` reads ``COLEMAN_BATCH_ENGINE``, unset:
+        Who runs the Bairstow march (:func:`growth_rates`; ``None`` reads ``COLEMAN_ROOTS_ENGINE``, unset:
         numba when installed, the ``fast`` extra).
 
     Returns

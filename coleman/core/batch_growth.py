@@ -70,7 +70,7 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
         failed; the other points are Bairstow's.
     engine : {"auto", "numba", "numpy"}, optional
         Who runs the Bairstow march (:func:`coleman.core.engine.resolve_engine`; ``None`` reads
-        ``COLEMAN_BATCH_ENGINE``, unset: numba when installed, the ``fast`` extra).  Both take the same steps
+        ``COLEMAN_ROOTS_ENGINE``, unset: numba when installed, the ``fast`` extra).  Both take the same steps
         with the same tests (:mod:`coleman.core._batch_kernel`); numpy is the reference.
 
     Returns
@@ -89,7 +89,7 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
         return out
     if np.any(paths(batch) == FLOQUET):
         raise FloquetRequired("growth_rates handles constant-coefficient rotors only")
-    march = _march_compiled if resolve_engine(engine, "COLEMAN_BATCH_ENGINE") == "numba" else _march
+    march = _march_compiled if resolve_engine(engine, "COLEMAN_ROOTS_ENGINE") == "numba" else _march
     real = ~batch.damped
     params = parameters(batch)
     tracked: dict = {}  # polynomials of equal shape are marched together, whatever their case

@@ -1,9 +1,11 @@
 """Which arithmetic runs the compiled-or-vectorised paths: numba when it is installed, numpy otherwise.
 
-Two paths have a numba kernel beside their numpy reference: the Bairstow march of
-:func:`coleman.core.batch.growth_rates` (:mod:`coleman.core._batch_kernel`) and the drillstring integrator
-(:mod:`coleman.drillstring._kernel`).  Each reads its own environment variable (``COLEMAN_BATCH_ENGINE``,
-``COLEMAN_DRILLSTRING_ENGINE``); :func:`resolve_engine` is the one rule for all of them.  Finding numba does
+Three paths have a numba kernel beside their numpy reference: the Bairstow march of
+:func:`coleman.core.batch.growth_rates` and the Aberth-Ehrlich polish of one rotor's roots between the
+eigenvalue anchors (:meth:`coleman.core.polynomial.CharacteristicPolynomial.own_roots` on 64 speeds or more),
+both in :mod:`coleman.core._batch_kernel` and read ``COLEMAN_ROOTS_ENGINE``, and the drillstring integrator
+(:mod:`coleman.drillstring._kernel`), which reads ``COLEMAN_DRILLSTRING_ENGINE``.  :func:`resolve_engine` is
+the one rule for all of them.  Finding numba does
 not import it (``import coleman`` stays light): that happens on a kernel's first use.
 """
 

@@ -229,10 +229,10 @@ def test_bad_method_is_named():
 def test_bad_engine_is_named(monkeypatch):
     with pytest.raises(ParameterError, match="engine"):
         stability(worked_example(), [1.0], engine="gpu")
-    monkeypatch.setenv("COLEMAN_BATCH_ENGINE", "fortran")
-    with pytest.raises(ParameterError, match="COLEMAN_BATCH_ENGINE"):
+    monkeypatch.setenv("COLEMAN_ROOTS_ENGINE", "fortran")
+    with pytest.raises(ParameterError, match="COLEMAN_ROOTS_ENGINE"):
         stability(worked_example(), [1.0])
-    monkeypatch.setenv("COLEMAN_BATCH_ENGINE", "numpy")
+    monkeypatch.setenv("COLEMAN_ROOTS_ENGINE", "numpy")
     assert stability(worked_example(), [1.7]).unstable.tolist() == [[True]]
 
 
