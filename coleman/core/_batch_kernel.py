@@ -161,10 +161,16 @@ def _aberth(a, z, steps, step_tol, sep_tol):
                         return False
                     sr += dr / q
                     si -= di / q
-            if dpj == 0:
+            if pj == 0:
+                step[j] = 0j
+                continue
+            if dpj == 0:  # (numba raises on a complex division by zero; numpy gives NaN, not accepted)
                 return False
             newton = pj / dpj
-            step[j] = 0j if pj == 0 else newton / (1.0 - newton * complex(sr, si))
+            denom = 1.0 - newton * complex(sr, si)
+            if denom == 0:
+                return False
+            step[j] = newton / denom
         done = True
         for j in range(d):
             z[j] -= step[j]
