@@ -44,7 +44,6 @@ import numpy as np
 from scipy.optimize import brentq
 
 from coleman import stability
-from coleman.core.engine import resolve_engine
 from coleman.models import worked_example
 
 #: The rotor of the report's worked example (docs/theory.md, "Check values"), typed here for the peer.
@@ -159,8 +158,7 @@ def main() -> int:
     ap.add_argument("--tol", type=float, default=1e-8, help="agreement of range ends (default 1e-8)")
     args = ap.parse_args()
     print(f"load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}; medians of {args.repeats} runs "
-          f"(perf_counter, after a warm-up); peer: 301-point eigvals scan + brentq; coleman's grid roots polished by "
-          f"{resolve_engine(None, 'COLEMAN_ROOTS_ENGINE')} (COLEMAN_ROOTS_ENGINE)")
+          f"(perf_counter, after a warm-up); peer: 301-point eigvals scan + brentq")
     print(f"{'case':16s} {'coleman':>9s} {'peer':>9s} {'ratio':>6s} {'max |d end|':>11s}  ranges")
     bad = False
     for name, changes in CASES.items():

@@ -1,5 +1,5 @@
-"""Compiled root finding (numba, the ``fast`` extra): the Bairstow march of :func:`coleman.core.batch.growth_rates`
-and the Aberth-Ehrlich polish of :func:`coleman.core.polyroots.aberth` (:func:`aberth_rows`), row by row.
+"""The numba-compiled Bairstow march: the optional fast path (the ``fast`` extra) of
+:func:`coleman.core.batch.growth_rates`.
 
 One speed of every lane of :func:`coleman.core.batch_growth._march`, point by point in compiled code, with
 the arithmetic of :mod:`coleman.core.polyroots` (the reference): the coefficients from the ``omega``
@@ -13,8 +13,8 @@ first speed, which the numpy march solves by eigenvalues, is found by Aberth's m
 (:func:`march_first`), eigenvalues only where that fails.  Theory: ``docs/theory.md``, "The characteristic
 determinant (eq. 31)".
 
-This module imports numba at its top; :mod:`coleman.core.batch_growth` and :mod:`coleman.core.polynomial`
-import it only on first use, never ``import coleman``.  Functions are compiled with ``cache=True`` (the
+This module imports numba at its top; :mod:`coleman.core.batch_growth` imports it only on first use, never
+``import coleman``.  Functions are compiled with ``cache=True`` (the
 machine code is kept in ``__pycache__``).
 """
 
@@ -25,7 +25,7 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["march_first", "march_step", "aberth_rows", "BAIRSTOW", "ABERTH", "EIGENVALUES"]
+__all__ = ["march_first", "march_step", "BAIRSTOW", "ABERTH", "EIGENVALUES"]
 
 BAIRSTOW, ABERTH, EIGENVALUES = 0, 1, 2
 """Status of a point after :func:`march_step`: accepted Bairstow factors, rescued by Aberth, left to eigenvalues."""
@@ -416,15 +416,3 @@ def march_first(TL, y, step_tol, sep_tol, u, v, t, g, status):
         else:
             status[m] = EIGENVALUES
 
-
-@njit(cache=True, error_model="numpy")
-def aberth_rows(c, z, steps, step_tol, sep_tol, ok):
-    """:func:`coleman.core.polyroots.aberth` with ``real=True``, row by row: the roots ``z`` (shape ``(N, d)``,
-    in place) of the real polynomials ``c`` (shape ``(N, d + 1)``) polished from approximations, ``ok`` (out,
-    shape ``(N,)``) the accepted rows."""
-    N, n = c.shape
-    a = np.empty(n)
-    for m in range(N):
-        for i in range(n):
-            a[i] = c[m, i] / c[m, 0]
-        ok[m] = _aberth(a, z[m], steps, step_tol, sep_tol)

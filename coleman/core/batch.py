@@ -180,7 +180,7 @@ def stability(params, speeds, *, method: str = "bairstow", floquet: Callable | b
         Points per vectorised eigenvalue call (memory bound).
     engine : {"auto", "numba", "numpy"}, optional
         Who runs the Bairstow march (:func:`growth_rates`; ``None`` reads ``COLEMAN_ROOTS_ENGINE``, unset:
-        numba when installed, the ``fast`` extra).
+        ``"auto"``, numba when installed, the ``fast`` extra, and the batch large enough to repay its start-up).
 
     Returns
     -------

@@ -18,6 +18,7 @@ and "Frames and sign conventions".
 from __future__ import annotations
 
 import math
+import sys
 
 import numpy as np
 
@@ -29,7 +30,11 @@ from .polyroots import (SEPARATION_TOL, STEP_TOL, aberth, companion_roots, conve
                         match_factors, max_real_part)
 from .rotor_batch import RotorBatch
 
-__all__ = ["METHODS", "CHUNK_POINTS", "growth_rates", "eig_points"]
+__all__ = ["METHODS", "CHUNK_POINTS", "COMPILED_POINTS", "growth_rates", "eig_points"]
+
+COMPILED_POINTS = 1_000_000
+"""Points from which ``engine="auto"`` runs the compiled march (numba's start-up, about 0.8 s a process, is
+then repaid; a process that has loaded the kernel uses it for any size): :mod:`coleman.core.engine`."""
 
 CHUNK_POINTS = 16_384
 """Rotor-speed points evaluated together (bounds the temporaries to a few tens of MB)."""
@@ -70,8 +75,9 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
         failed; the other points are Bairstow's.
     engine : {"auto", "numba", "numpy"}, optional
         Who runs the Bairstow march (:func:`coleman.core.engine.resolve_engine`; ``None`` reads
-        ``COLEMAN_ROOTS_ENGINE``, unset: numba when installed, the ``fast`` extra).  Both take the same steps
-        with the same tests (:mod:`coleman.core._batch_kernel`); numpy is the reference.
+        ``COLEMAN_ROOTS_ENGINE``, unset: ``"auto"``, numba when installed, the ``fast`` extra, for at least
+        :data:`COMPILED_POINTS` points or once the kernel is loaded).  Both take the same steps with the
+        same tests (:mod:`coleman.core._batch_kernel`); numpy is the reference.
 
     Returns
     -------
@@ -89,7 +95,8 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
         return out
     if np.any(paths(batch) == FLOQUET):
         raise FloquetRequired("growth_rates handles constant-coefficient rotors only")
-    march = _march_compiled if resolve_engine(engine, "COLEMAN_ROOTS_ENGINE") == "numba" else _march
+    worth_it = R * S >= COMPILED_POINTS or "coleman.core._batch_kernel" in sys.modules
+    march = _march_compiled if resolve_engine(engine, "COLEMAN_ROOTS_ENGINE", worth_it=worth_it) == "numba" else _march
     real = ~batch.damped
     params = parameters(batch)
     tracked: dict = {}  # polynomials of equal shape are marched together, whatever their case

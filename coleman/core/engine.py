@@ -1,11 +1,13 @@
 """Which arithmetic runs the compiled-or-vectorised paths: numba when it is installed, numpy otherwise.
 
-Three paths have a numba kernel beside their numpy reference: the Bairstow march of
-:func:`coleman.core.batch.growth_rates` and the Aberth-Ehrlich polish of one rotor's roots between the
-eigenvalue anchors (:meth:`coleman.core.polynomial.CharacteristicPolynomial.own_roots` on 64 speeds or more),
-both in :mod:`coleman.core._batch_kernel` and read ``COLEMAN_ROOTS_ENGINE``, and the drillstring integrator
-(:mod:`coleman.drillstring._kernel`), which reads ``COLEMAN_DRILLSTRING_ENGINE``.  :func:`resolve_engine` is
-the one rule for all of them.  Finding numba does
+Two paths have a numba kernel beside their numpy reference: the Bairstow march of
+:func:`coleman.core.batch.growth_rates` (:mod:`coleman.core._batch_kernel`), which reads
+``COLEMAN_ROOTS_ENGINE``, and the drillstring integrator (:mod:`coleman.drillstring._kernel`), which reads
+``COLEMAN_DRILLSTRING_ENGINE``.  :func:`resolve_engine` is the one rule for both.  Numba costs each process
+about 0.3 s to import and 0.5 s to load the compiled code from its cache (a first compilation, once per
+installation, about 6 s), so ``"auto"`` takes it only for work that repays that: every drillstring run, and
+a batch of at least :data:`coleman.core.batch_growth.COMPILED_POINTS` points or one in a process that has
+loaded the kernel already.  Finding numba does
 not import it (``import coleman`` stays light): that happens on a kernel's first use.
 """
 
@@ -22,7 +24,7 @@ ENGINES = ("auto", "numba", "numpy")
 """Accepted engines: numba when installed (``"auto"``), numba (an error without it), or numpy."""
 
 
-def resolve_engine(engine: str | None, variable: str) -> str:
+def resolve_engine(engine: str | None, variable: str, *, worth_it: bool = True) -> str:
     """The engine that runs: ``"numba"`` or ``"numpy"``.
 
     Parameters
@@ -33,6 +35,8 @@ def resolve_engine(engine: str | None, variable: str) -> str:
         installed is an error.
     variable : str
         The environment variable of the path (named in the error when its value is not an engine).
+    worth_it : bool
+        Whether the work repays numba's start-up (module notes): ``"auto"`` is numpy when it does not.
 
     Returns
     -------
@@ -47,5 +51,5 @@ def resolve_engine(engine: str | None, variable: str) -> str:
     if engine == "numba" and not found:
         raise ParameterError(name, engine, "numba is not installed (pip install 'coleman[fast]')")
     if engine == "auto":
-        return "numba" if found else "numpy"
+        return "numba" if found and worth_it else "numpy"
     return engine

@@ -127,13 +127,12 @@ def _anchored_roots(c: np.ndarray) -> np.ndarray:
     """:func:`batched_roots` of the rows of ``c`` (shape ``(N, d + 1)``, neighbouring speeds of one rotor).
 
     Every :data:`_ANCHOR_STEP`-th row (and the last) is solved by companion
-    eigenvalues; each other row by :func:`coleman.core.polyroots.aberth` (or its compiled twin, see
-    :mod:`coleman.core.engine`), started at the roots of its nearest solved row, and accepted only when all
+    eigenvalues; each other row by :func:`coleman.core.polyroots.aberth`,
+    started at the roots of its nearest solved row, and accepted only when all
     ``d`` roots converged and are distinct (so they are all the roots); the
     rows not accepted are solved by eigenvalues.  The roots come in the same
     exact pairs as :func:`batched_roots` gives them.
     """
-    from .engine import resolve_engine
     from .polyroots import aberth
 
     a, turn = _real_form(np.asarray(c))
@@ -149,15 +148,7 @@ def _anchored_roots(c: np.ndarray) -> np.ndarray:
     # the next anchor's roots in the order of the previous one's (nearest neighbours: only a start)
     hi = np.take_along_axis(hi, np.argmin(np.abs(lo[:, :, None] - hi[:, None, :]), axis=2), axis=1)
     t = ((rest - anchors[pos - 1]) / (anchors[pos] - anchors[pos - 1]))[:, None]
-    z = lo[pos - 1] + t * (hi[pos - 1] - lo[pos - 1])
-    if not np.iscomplexobj(a) and resolve_engine(None, "COLEMAN_ROOTS_ENGINE") == "numba":
-        from ._batch_kernel import aberth_rows
-        from .polyroots import SEPARATION_TOL, STEP_TOL
-
-        z, ok = np.ascontiguousarray(z), np.empty(rest.size, dtype=bool)
-        aberth_rows(np.ascontiguousarray(a[rest]), z, 12, STEP_TOL, SEPARATION_TOL, ok)
-    else:
-        z, ok = aberth(a[rest], z, real=not np.iscomplexobj(a))
+    z, ok = aberth(a[rest], lo[pos - 1] + t * (hi[pos - 1] - lo[pos - 1]), real=not np.iscomplexobj(a))
     out[rest[ok]] = z[ok]
     if not ok.all():
         out[rest[~ok]] = companion_roots(a[rest[~ok]])

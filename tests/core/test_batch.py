@@ -4,6 +4,9 @@ independent real multiblade state-space model."""
 from __future__ import annotations
 
 import math
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -11,6 +14,7 @@ import pytest
 from coleman import CharacteristicPolynomial, FloquetRequired, ParameterError, Rotor
 from coleman.core import batch_growth as batch_module
 from coleman.core.batch import as_batch, stability, verdicts
+from coleman.core.engine import resolve_engine
 from coleman.core.hurwitz import right_of
 from coleman.core.polyroots import accepted, factors_from_roots, refine
 from coleman.models import worked_example
@@ -234,6 +238,17 @@ def test_bad_engine_is_named(monkeypatch):
         stability(worked_example(), [1.0])
     monkeypatch.setenv("COLEMAN_ROOTS_ENGINE", "numpy")
     assert stability(worked_example(), [1.7]).unstable.tolist() == [[True]]
+
+
+def test_auto_engine_loads_numba_only_for_work_that_repays_it():
+    # numba's start-up (about 0.8 s a process) would cost a small batch more than it saves
+    code = ("import sys; from coleman.core.batch import stability; from coleman.models import worked_example; "
+            "stability([worked_example()] * 10, [1.0, 1.7]); print('coleman.core._batch_kernel' in sys.modules)")
+    env = {k: v for k, v in os.environ.items() if k != "COLEMAN_ROOTS_ENGINE"}
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False"]
+    assert resolve_engine("auto", "COLEMAN_ROOTS_ENGINE", worth_it=False) == "numpy"
+    assert resolve_engine("numpy", "COLEMAN_ROOTS_ENGINE") == "numpy"
 
 
 def test_bad_speeds_are_named():

@@ -39,8 +39,7 @@ def test_one_speed_roots_are_those_of_the_batch(changes):
 
 @pytest.mark.parametrize("blades", [1, 2, 3, 4])
 @pytest.mark.parametrize("changes", ROTORS[:2] + ROTORS[3:5])
-def test_anchored_grid_roots_equal_eigenvalues(blades, changes, engine, monkeypatch):
-    monkeypatch.setenv("COLEMAN_ROOTS_ENGINE", engine)  # the Aberth polish in numpy, or compiled
+def test_anchored_grid_roots_equal_eigenvalues(blades, changes):
     if blades <= 2:  # isotropic pylon (constant coefficients)
         lx = changes.get("lambda_x", 0.0)
         changes = dict(lambda_x=lx, lambda_y=lx, lambda_beta=changes.get("lambda_beta", 0.0))
