@@ -17,19 +17,30 @@ An unstable range is found in three steps, whatever produces the growth
 The least damping that stabilises a rotor is the same kind of search, on the
 largest growth over speed as a function of the damping (:func:`least_zero`).
 
+The peaks of a response curve (an amplitude against speed) are refined the
+same way: :func:`curve_peaks` brackets each by the grid, finds it by Brent's
+method (the root of the slope, or the bounded maximum) and its half-power
+speeds by Brent's method too, for the amplification factor of API 684
+(docs/theory.md, eq. R11; docs/shafts.md, "Unbalance response").
+
 The callers are :mod:`coleman.core.ranges` (``stability`` and its fast mode),
 :mod:`coleman.uncertainty.probability` (Monte Carlo) and
-:mod:`coleman.floquet.sweep`.  See ``docs/theory.md`` for the verdict.
+:mod:`coleman.floquet.sweep`; of :func:`curve_peaks`, :mod:`coleman.shaft.unbalance`
+and :mod:`coleman.floquet.response_sweep`.  See ``docs/theory.md`` for the verdict.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 
-__all__ = ["runs", "crossing", "bisect_brackets", "polish_maximum", "bracket_maximum", "least_zero", "local_maxima"]
+from ..errors import ColemanError, ParameterError
+
+__all__ = ["runs", "crossing", "bisect_brackets", "polish_maximum", "bracket_maximum", "least_zero", "local_maxima",
+           "CurvePeak", "curve_peaks"]
 
 _GOLD = (math.sqrt(5.0) - 1.0) / 2.0
 
@@ -156,8 +167,6 @@ def polish_maximum(f: Callable[[float], float], xs, gs, *, peaks: int = 3, xatol
     -------
     x, value : float
     """
-    from scipy.optimize import minimize_scalar
-
     xs, gs = np.asarray(xs, dtype=float), np.asarray(gs, dtype=float)
     best = int(np.argmax(gs))
     best_x, best_g = float(xs[best]), float(gs[best])
@@ -167,11 +176,127 @@ def polish_maximum(f: Callable[[float], float], xs, gs, *, peaks: int = 3, xatol
     for k in local_maxima(gs, peaks):
         a, b = xs[max(k - 1, 0)], xs[min(k + 1, n - 1)]
         tol = xrtol * max(1.0, b) if xatol is None else xatol
-        fk = f if local is None else local(k)
-        res = minimize_scalar(lambda x: -fk(x), bounds=(a, b), method="bounded", options={"xatol": tol})
-        if -res.fun > best_g:
-            best_x, best_g = float(res.x), float(-res.fun)
+        x, g = _bounded_maximum(f if local is None else local(k), a, b, tol)
+        if g > best_g:
+            best_x, best_g = x, g
     return best_x, best_g
+
+
+def _bounded_maximum(f: Callable[[float], float], a: float, b: float, xatol: float) -> tuple[float, float]:
+    """``(x, f(x))`` at the maximum of ``f`` on ``[a, b]`` by bounded Brent maximisation (``minimize_scalar``)."""
+    from scipy.optimize import minimize_scalar  # scipy is loaded on first use, not at import
+
+    res = minimize_scalar(lambda x: -f(x), bounds=(a, b), method="bounded", options={"xatol": xatol})
+    return float(res.x), float(-res.fun)
+
+
+@dataclass(frozen=True)
+class CurvePeak:
+    """A peak of a response curve with its half-power speeds (docs/theory.md, eq. R11; API 684).
+
+    Attributes
+    ----------
+    speed : float
+        ``w_p``, the peak's speed (by root-finding or bounded maximisation, never a grid speed).
+    amplitude : float
+        The amplitude there.
+    half_power : (float, float) or None
+        ``w_1 < w_p < w_2`` where the amplitude is ``1/sqrt(2)`` of the peak, by Brent's method (``None``
+        where the curve does not fall that far on both sides inside its run of the grid).
+    amplification_factor : float or None
+        ``Q = w_p / (w_2 - w_1)`` (``None`` without the half-power speeds).
+    method : str
+        How the peak was found: ``"derivative root"`` (Brent's method on the slope) or ``"bounded maximum"``.
+    """
+
+    speed: float
+    amplitude: float
+    half_power: tuple[float, float] | None
+    amplification_factor: float | None
+    method: str = "bounded maximum"
+
+
+def curve_peaks(xs, values, f: Callable[[float], float], *, slope: Callable[[float], float] | None = None,
+                xrtol: float = 1e-12, maximum_xrtol: float | None = None) -> list[CurvePeak]:
+    """Every local peak of a response curve sampled on a grid, refined on the curve itself.
+
+    The finite ``values`` fall into runs of consecutive grid speeds (``NaN`` separates them, for
+    speeds with no response).  A grid speed ``xs[k]`` inside a run, higher than the speed before
+    it and not lower than the one after, brackets a peak in ``[xs[k-1], xs[k+1]]``.  The peak is
+    the root of ``slope`` there by Brent's method when ``slope`` is given and changes sign
+    from ``+`` to ``-`` on the bracket; otherwise (or when ``slope`` raises a
+    :class:`~coleman.errors.ColemanError`) the maximum of ``f`` by bounded Brent maximisation
+    (``scipy.optimize.minimize_scalar``, whose answer, the curve being flat at its top, is good
+    to about ``sqrt(eps)`` relative in speed while the amplitude is exact).  The half-power
+    speeds are the roots of ``f - peak / sqrt(2)`` by Brent's method, each bracketed by the
+    peak and the nearest grid speed of the run on that side whose value is below that level.
+
+    Parameters
+    ----------
+    xs : array_like
+        Increasing grid speeds.
+    values : array_like
+        The amplitude ``f(xs)`` (``NaN`` where there is none).
+    f : callable
+        ``f(x) -> float``, the amplitude at any speed of the grid's range.
+    slope : callable, optional
+        ``slope(x) -> float``, the derivative of ``f`` (analytic or a difference quotient).
+    xrtol : float
+        Relative tolerance on speed of the Brent roots: ``xrtol xs[k+1]`` for the slope's root in
+        bracket ``k`` (as :func:`polish_maximum`, relative to the bracket's upper end), ``xrtol w_p``
+        for the half-power speeds of the peak ``w_p``.
+    maximum_xrtol : float, optional
+        ``xatol / xs[k+1]`` of the bounded maximisation in bracket ``k`` (``xrtol`` by default); its
+        answer is no finer than about ``sqrt(eps)`` relative whatever this is.
+
+    Returns
+    -------
+    list of CurvePeak
+        In order of speed.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> f = lambda r: 1 / abs(1 - r * r + 0.2j * r)     # one degree of freedom, zeta = 0.1
+    >>> xs = np.linspace(0.1, 3.0, 30)
+    >>> (p,) = curve_peaks(xs, [f(x) for x in xs], f)
+    >>> round(p.speed, 7), round(p.amplitude, 10)       # sqrt(1 - 2 zeta^2), 1 / (2 zeta sqrt(1 - zeta^2))
+    (0.9899495, 5.0251890763)
+    """
+    xs, v = np.asarray(xs, dtype=float), np.asarray(values, dtype=float)
+    if xs.ndim != 1 or v.shape != xs.shape:
+        raise ParameterError("values", v.shape, f"must be one per grid speed ({xs.shape})")
+    if np.any(np.diff(xs) <= 0) or not np.all(np.isfinite(xs)):
+        raise ParameterError("xs", xs.size, "must be increasing finite speeds")
+    out = []
+    for i, j in runs(np.isfinite(v)):
+        for k in range(i + 1, j):
+            if not (v[k] > v[k - 1] and v[k] >= v[k + 1]):
+                continue
+            a, b = float(xs[k - 1]), float(xs[k + 1])
+            xp = None
+            if slope is not None:
+                try:
+                    if slope(a) > 0 > slope(b):
+                        xp = crossing(slope, a, b, xtol=xrtol * b)
+                except ColemanError:   # a speed where the curve cannot be evaluated: fall back
+                    xp = None
+            if xp is None:
+                xp, top = _bounded_maximum(f, a, b, (xrtol if maximum_xrtol is None else maximum_xrtol) * b)
+                how = "bounded maximum"
+            else:
+                top, how = float(f(xp)), "derivative root"
+            level = top / math.sqrt(2.0)
+            left = next((m for m in range(k, i - 1, -1) if xs[m] < xp and v[m] < level), None)
+            right = next((m for m in range(k, j + 1) if xs[m] > xp and v[m] < level), None)
+            if left is None or right is None:
+                out.append(CurvePeak(xp, top, None, None, how))
+                continue
+            g = lambda x: f(x) - level  # noqa: E731
+            w1 = crossing(g, float(xs[left]), xp, xtol=xrtol * xp)
+            w2 = crossing(g, xp, float(xs[right]), xtol=xrtol * xp)
+            out.append(CurvePeak(xp, top, (w1, w2), xp / (w2 - w1), how))
+    return out
 
 
 def bracket_maximum(f: Callable[[np.ndarray], np.ndarray], a, b, *, samples: int | None = None,

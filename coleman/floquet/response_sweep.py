@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import ColemanError, FloquetRequired, ParameterError
+from ..errors import FloquetRequired, ParameterError
 from .imbalance import HubImbalance
 from .model import BladedRotor
 from .response import SteadyResponse, choose_method, equal_blades, steady_response
@@ -421,48 +421,34 @@ def imbalance_response(rotor: BladedRotor, speeds, hub: HubImbalance | None = No
         it = tqdm(grid, desc="response", unit="speed", leave=False)
     responses = [solve(w) if stable(w) else None for w in it]
     amp = np.array([np.nan if r is None else r.amplitude for r in responses])
-    peaks = _peaks(grid, amp, lambda w: solve(w).amplitude, solve)
+    peaks = _peaks(grid, amp, solve)
     rows = _pair(critical, peaks, stable, solve)
     return ImbalanceResponse(rotor, hub, grid, responses, unstable, ranges, rows, peaks, method, source)
 
 
-def _peaks(grid: np.ndarray, amp: np.ndarray, f, solve) -> list[ResponsePeak]:
+def _peaks(grid: np.ndarray, amp: np.ndarray, solve) -> list[ResponsePeak]:
     """Every interior local maximum of ``amp`` within a stable run, refined (module docstring)."""
-    from ..core.search import crossing, runs
-    from scipy.optimize import minimize_scalar
+    from ..core.search import curve_peaks
+
+    seen: dict[float, SteadyResponse] = {}   # the peak's response is solved once, by the search
+
+    def at(w: float) -> SteadyResponse:
+        if w not in seen:
+            seen[w] = solve(w)
+        return seen[w]
+
+    def f(w):
+        return at(w).amplitude
+
+    def slope(w):
+        h = _DIFF_STEP * w
+        return (f(w + h) - f(w - h)) / (2 * h)
 
     out = []
-    for i, j in runs(np.isfinite(amp)):
-        for k in range(i + 1, j):
-            if not (amp[k] > amp[k - 1] and amp[k] >= amp[k + 1]):
-                continue
-            a, b = grid[k - 1], grid[k + 1]
-
-            def slope(w):
-                h = _DIFF_STEP * w
-                return (f(w + h) - f(w - h)) / (2 * h)
-
-            wp, how = None, "derivative root"
-            try:
-                sa, sb = slope(a), slope(b)
-                if sa > 0 > sb:
-                    wp = crossing(slope, a, b, xtol=_XTOL * b)
-            except ColemanError:
-                wp = None
-            if wp is None:
-                res = minimize_scalar(lambda w: -f(w), bounds=(a, b), method="bounded", options={"xatol": _XTOL * b})
-                wp, how = float(res.x), "bounded maximum"
-            peak = solve(wp)
-            level = peak.amplitude / math.sqrt(2)
-            left = next((m for m in range(k, i - 1, -1) if grid[m] < wp and amp[m] < level), None)
-            right = next((m for m in range(k, j + 1) if grid[m] > wp and amp[m] < level), None)
-            hp, af = None, None
-            if left is not None and right is not None:
-                g = lambda w: f(w) - level  # noqa: E731
-                w1 = crossing(g, grid[left], wp, xtol=_XTOL * wp)
-                w2 = crossing(g, wp, grid[right], xtol=_XTOL * wp)
-                hp, af = (w1, w2), wp / (w2 - w1)
-            out.append(ResponsePeak(wp, peak.amplitude, peak.phase("x"), hp, af, how, peak))
+    for p in curve_peaks(grid, amp, f, slope=slope, xrtol=_XTOL):
+        peak = at(p.speed)
+        out.append(ResponsePeak(p.speed, p.amplitude, peak.phase("x"), p.half_power, p.amplification_factor,
+                                p.method, peak))
     return out
 
 

@@ -15,11 +15,11 @@ factor ``AF = N_c / (N_2 - N_1)``, ``N_1, N_2`` the speeds where the response is
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.search import CurvePeak, curve_peaks
 from ..errors import ParameterError, check_real
 from ..rotor.speed import speed_point
 from .field import carry
@@ -208,8 +208,10 @@ def unbalance_response(shaft: Shaft, unbalances, speeds) -> UnbalanceResponse:
 
 
 @dataclass(frozen=True)
-class ResponsePeak:
+class ResponsePeak(CurvePeak):
     """A peak of the unbalance response at one station, in the form API 684 uses.
+
+    The peak of :func:`coleman.core.search.curve_peaks` (whose fields it has) with API 684's margin.
 
     Attributes
     ----------
@@ -222,12 +224,9 @@ class ResponsePeak:
         response does not fall that far inside the speed range).
     amplification_factor : float or None
         ``N_c / (N_2 - N_1)``.
+    method : str
+        ``"bounded maximum"`` (how :func:`~coleman.core.search.curve_peaks` found it).
     """
-
-    speed: float
-    amplitude: float
-    half_power: tuple[float, float] | None
-    amplification_factor: float | None
 
     def required_margin(self, above: bool) -> float | None:
         """API 684's separation margin [fraction of the speed]: ``None`` without an amplification factor,
@@ -258,7 +257,8 @@ def response_peaks(shaft: Shaft, unbalances, speeds, station: int) -> list[Respo
 
     A grid point higher than both neighbours brackets a peak; its speed is the maximum found by
     Brent's method (``scipy.optimize.minimize_scalar``, bounded) and the half-power speeds the roots of
-    ``amplitude - peak / sqrt(2)`` on either side (``brentq``), bracketed by the grid.
+    ``amplitude - peak / sqrt(2)`` on either side (``brentq``), bracketed by the grid
+    (:func:`coleman.core.search.curve_peaks`).
 
     Parameters
     ----------
@@ -272,29 +272,11 @@ def response_peaks(shaft: Shaft, unbalances, speeds, station: int) -> list[Respo
     -------
     list of ResponsePeak
     """
-    from scipy.optimize import brentq, minimize_scalar
-
     speeds = np.asarray(speeds, dtype=float)
     if speeds.size < 3 or np.any(np.diff(speeds) <= 0):
         raise ParameterError("speeds", speeds.size, "must be at least 3 increasing speeds")
     if not 0 <= station < shaft.stations:
         raise ParameterError("station", station, f"must be a station 0 .. {shaft.stations - 1}")
     amp = lambda w: float(_major(*(v[station:station + 1] for v in response_at(shaft, unbalances, w)))[0])  # noqa: E731
-    a = np.array([amp(w) for w in speeds])
-    out = []
-    for k in range(1, speeds.size - 1):
-        if not (a[k] > a[k - 1] and a[k] >= a[k + 1]):
-            continue
-        opt = minimize_scalar(lambda w: -amp(w), bounds=(speeds[k - 1], speeds[k + 1]), method="bounded",
-                              options={"xatol": 1e-10 * speeds[k]})
-        wc, ac = float(opt.x), -float(opt.fun)
-        level = ac / math.sqrt(2.0)
-        lo = next((j for j in range(k, -1, -1) if speeds[j] < wc and a[j] < level), None)
-        hi = next((j for j in range(k, speeds.size) if speeds[j] > wc and a[j] < level), None)
-        if lo is None or hi is None:
-            out.append(ResponsePeak(wc, ac, None, None))
-            continue
-        n1 = brentq(lambda w: amp(w) - level, speeds[lo], wc, xtol=1e-12 * wc)
-        n2 = brentq(lambda w: amp(w) - level, wc, speeds[hi], xtol=1e-12 * wc)
-        out.append(ResponsePeak(wc, ac, (float(n1), float(n2)), float(wc / (n2 - n1))))
-    return out
+    found = curve_peaks(speeds, [amp(w) for w in speeds], amp, maximum_xrtol=1e-10)
+    return [ResponsePeak(p.speed, p.amplitude, p.half_power, p.amplification_factor, p.method) for p in found]
