@@ -66,6 +66,9 @@ MUTANTS: list[Mutant] = [
            "def crossing(f: Callable[[float], float], lo: float, hi: float, *, xtol: float = 1e-15,",
            "def crossing(f: Callable[[float], float], lo: float, hi: float, *, xtol: float = 1e-6,",
            (REF,), "range ends by Brent stopped at 1e-6 instead of rounding"),
+    Mutant("half-power-level", "coleman/core/search.py", "level = top / math.sqrt(2.0)", "level = top / 2.0",
+           ("tests/core/test_search.py",),
+           "eq. R11: the half-power speeds of a response peak at half the peak instead of 1/sqrt(2) of it"),
     # --- the Floquet individual-blade model ---
     Mutant("floquet-coupling-sign", "coleman/floquet/model.py", "        mat[..., 2:, :2] = blade[..., 2, :2]\n",
            "        mat[..., 2:, :2] = -blade[..., 2, :2]\n",
