@@ -2,11 +2,9 @@
 
 from __future__ import annotations
 
-import json
-
 from ..errors import ColemanError
 from .commands import HELP
-from .options import add_rotor_options, integer, number, rotor_from_options
+from .options import add_rotor_options, integer, number, rotor_from_options, write_then_print
 
 __all__ = ["add_design_parser"]
 
@@ -36,24 +34,24 @@ def _keep_out(args) -> int:
     res = keep_out(rotor, args.parameter, args.bounds, _range(args, cfg is not None), samples=args.samples,
                    shaft_critical=not args.ignore_shaft_critical)
     d = res.to_dict()
-    if args.json:
-        print(json.dumps(d, indent=2, allow_nan=False))
-        return 0
-    from ..io.text import speed_point_text, with_unit
 
-    num = lambda v: with_unit(v, digits=10) if isinstance(v, dict) else f"{v:.10g}"  # noqa: E731
-    lo, hi = d["operating_range"]
-    print(f"Keep-out query: {d['parameter']} in [{num(d['bounds'][0])}, {num(d['bounds'][1])}], operating range "
-          f"{speed_point_text(lo)} .. {speed_point_text(hi)}"
-          + ("" if d["shaft_critical_counted"] else " (shaft-critical speeds not counted)"))
-    if not d["feasible"]:
-        print("  no feasible value in the bounds")
-    for i in d["feasible"]:
-        a = num(i["lo"]) + ("" if i["lo_is_edge"] else " (bound)")
-        b = num(i["hi"]) + ("" if i["hi_is_edge"] else " (bound)")
-        m = with_unit(i["margin"], digits=4) if isinstance(i["margin"], dict) else f"{i['margin']:.4g} (per w_r)"
-        print(f"  feasible {a} .. {b}; largest margin {m} at {num(i['best'])}")
-    return 0
+    def text():
+        from ..io.text import speed_point_text, with_unit
+
+        num = lambda v: with_unit(v, digits=10) if isinstance(v, dict) else f"{v:.10g}"  # noqa: E731
+        lo, hi = d["operating_range"]
+        print(f"Keep-out query: {d['parameter']} in [{num(d['bounds'][0])}, {num(d['bounds'][1])}], operating range "
+              f"{speed_point_text(lo)} .. {speed_point_text(hi)}"
+              + ("" if d["shaft_critical_counted"] else " (shaft-critical speeds not counted)"))
+        if not d["feasible"]:
+            print("  no feasible value in the bounds")
+        for i in d["feasible"]:
+            a = num(i["lo"]) + ("" if i["lo_is_edge"] else " (bound)")
+            b = num(i["hi"]) + ("" if i["hi_is_edge"] else " (bound)")
+            m = with_unit(i["margin"], digits=4) if isinstance(i["margin"], dict) else f"{i['margin']:.4g} (per w_r)"
+            print(f"  feasible {a} .. {b}; largest margin {m} at {num(i['best'])}")
+
+    return write_then_print(d, args.json, text)
 
 
 def _file_unit(path: str, key: str) -> str | None:
@@ -102,8 +100,7 @@ def _min_damping(args) -> int:
 
     rotor, cfg = _rotor_from(args)
     d = min_damping(rotor, args.free, _range(args, cfg is not None), limit=args.limit).to_dict()
-    print(json.dumps(d, indent=2, allow_nan=False) if args.json else _min_damping_text(d, args, cfg))
-    return 0
+    return write_then_print(d, args.json, lambda: print(_min_damping_text(d, args, cfg)))
 
 
 def _common(p) -> None:

@@ -23,7 +23,8 @@ from ..io.files import plot_path as _plot_path
 from ..io.files import write_figure as _write_figure
 from ..rotor.speed import RAD_S_PER_RPM as _RPM
 from .commands import HELP
-from .options import add_example_option, add_speed_grid_options, integer, number, resolve_example, speed_grid_options
+from .options import (add_example_option, add_speed_grid_options, integer, number, resolve_example,
+                      speed_grid_options, write_then_print)
 
 __all__ = ["add_floquet_parsers", "MAX_POINTS", "DEFAULT_POINTS"]
 
@@ -124,44 +125,38 @@ def _floquet(args) -> int:
         "floquet": flo,
     }
     d["floquet"]["speeds_rpm"] = (speeds / _RPM).tolist()
-    if plot_path is not None:
-        from matplotlib.figure import Figure
 
-        fig = Figure(figsize=(8, 6.5), layout="constrained")
-        axes = fig.subplots(2, 1, sharex=True)
-        sweep.plot(axes, speed_scale=1 / _RPM, speed_label="rotor speed [rpm]",
+    def draw(fig):
+        sweep.plot(fig.subplots(2, 1, sharex=True), speed_scale=1 / _RPM, speed_label="rotor speed [rpm]",
                    frequency_label=r"frequency Im $\lambda / 2\pi$ [cycles/min]",
                    growth_label=r"growth rate Re $\lambda$ [1/s]")
-        _write_figure(fig, plot_path)
-        d["plot"] = str(plot_path)
-    if args.json:
-        print(json.dumps(d, indent=2, allow_nan=False))
-        return 0
-    print(f"Floquet analysis{' of ' + cfg.name if cfg.name else ''}: {rotor.n} blades"
-          + ("" if cfg.airframe is None else f" on {len(cfg.airframe.modes)} airframe modes")
-          + (f", overrides on blade {', '.join(str(o['index']) for o in cfg.blade_overrides)}"
-             if cfg.blade_overrides else ", equal blades"))
-    print(f"  speeds {speeds[0] / _RPM:g} .. {speeds[-1] / _RPM:g} rpm, {len(speeds)} points, method "
-          f"{', '.join(d['floquet']['method'])}")
-    print("Unstable ranges (ends by root-finding):")
-    if not sweep.unstable_ranges:
-        print("  none: stable over the speed range")
-    for r in d["unstable_ranges"]:
-        print("  " + range_text(r))
-    ls = d["least_stable"]
-    print(f"Least stable speed on the grid: {speed_point_text(ls['speed'])}, growth {ls['max_growth_per_s']:.4g} 1/s")
-    if est is not None:
-        print(f"Constant-coefficient estimate, lag damper spread over all blades "
-              f"(mean {with_unit(est['lag_damper'])}):")
-        if not est["unstable_ranges"]:
-            print("  stable over the speed range")
-        for r in est["unstable_ranges"]:
+
+    def text():
+        print(f"Floquet analysis{' of ' + cfg.name if cfg.name else ''}: {rotor.n} blades"
+              + ("" if cfg.airframe is None else f" on {len(cfg.airframe.modes)} airframe modes")
+              + (f", overrides on blade {', '.join(str(o['index']) for o in cfg.blade_overrides)}"
+                 if cfg.blade_overrides else ", equal blades"))
+        print(f"  speeds {speeds[0] / _RPM:g} .. {speeds[-1] / _RPM:g} rpm, {len(speeds)} points, method "
+              f"{', '.join(d['floquet']['method'])}")
+        print("Unstable ranges (ends by root-finding):")
+        if not sweep.unstable_ranges:
+            print("  none: stable over the speed range")
+        for r in d["unstable_ranges"]:
             print("  " + range_text(r))
-    elif note and cfg.blade_overrides:
-        print(f"Mean-damper estimate {note}")
-    if plot_path is not None:
-        print(f"Plot written to {plot_path}")
-    return 0
+        ls = d["least_stable"]
+        print(f"Least stable speed on the grid: {speed_point_text(ls['speed'])}, "
+              f"growth {ls['max_growth_per_s']:.4g} 1/s")
+        if est is not None:
+            print(f"Constant-coefficient estimate, lag damper spread over all blades "
+                  f"(mean {with_unit(est['lag_damper'])}):")
+            if not est["unstable_ranges"]:
+                print("  stable over the speed range")
+            for r in est["unstable_ranges"]:
+                print("  " + range_text(r))
+        elif note and cfg.blade_overrides:
+            print(f"Mean-damper estimate {note}")
+
+    return write_then_print(d, args.json, text, figures=[(plot_path, (8, 6.5), draw)])
 
 
 # ---------------------------------------------------------------- simulate

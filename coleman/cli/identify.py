@@ -20,13 +20,12 @@ Bad input raises :class:`~coleman.errors.ColemanError`, which ``coleman``'s
 from __future__ import annotations
 
 import argparse
-import json
 import math
 
 from ..errors import ColemanError, ConfigError
-from ..io.files import plot_path, write_figure
+from ..io.files import plot_path
 from .commands import HELP
-from .options import integer, number
+from .options import integer, number, write_then_print
 
 __all__ = ["add_identify_parser", "format_added_mass", "format_decay", "format_modal"]
 
@@ -157,21 +156,15 @@ def format_modal(fit) -> str:
     return "\n".join(lines)
 
 
-def _write_plot(fit, out: str, panels: int = 1) -> None:
-    path = plot_path(out)
-    from matplotlib.figure import Figure
+def _emit(fit, args, as_json: bool, text, extra: dict | None = None, panels: int = 1) -> int:
+    """The plot (written silently: not in the JSON), then the fit as JSON or ``text``."""
+    def draw(fig):
+        fit.plot(ax=fig.subplots() if panels == 1 else fig.subplots(panels, 1, sharex=True))
+        fig.tight_layout()
 
-    fig = Figure(figsize=(7, 5) if panels == 1 else (7, 6.5))
-    fit.plot(ax=fig.subplots() if panels == 1 else fig.subplots(panels, 1, sharex=True))
-    fig.tight_layout()
-    write_figure(fig, path, dpi=150)
-
-
-def _emit(fit, args, table: str, extra: dict | None = None) -> int:
-    if args.plot is not None:
-        _write_plot(fit, args.plot)
-    print(json.dumps({**fit.to_dict(), **(extra or {})}, indent=2, allow_nan=False) if args.json else table)
-    return 0
+    plot = None if args.plot is None else plot_path(args.plot)
+    return write_then_print({**fit.to_dict(), **(extra or {})}, as_json, text, plot_key=None, layout=None, dpi=150,
+                            figures=[(plot, (7, 5) if panels == 1 else (7, 6.5), draw)])
 
 
 def _added_mass(args) -> int:
@@ -181,7 +174,7 @@ def _added_mass(args) -> int:
     fit = _with_file(args.file, added_mass_fit, cols["added_mass"], cols["frequency"], frequency_unit=args.unit,
                      weighting=args.weighting, confidence=args.confidence)
     pylon = _pylon_mass(fit, args.blade_mass, args.blades)
-    return _emit(fit, args, format_added_mass(fit, pylon), {"pylon_mass_x": pylon})
+    return _emit(fit, args, args.json, format_added_mass(fit, pylon), {"pylon_mass_x": pylon})
 
 
 def _decay(args) -> int:
@@ -190,7 +183,7 @@ def _decay(args) -> int:
     cols = read_columns(args.file, DECAY_COLUMNS)
     fit = _with_file(args.file, decay_fit, cols["time"], cols["displacement"], mass=args.mass,
                      inertia=args.inertia, method=args.method, confidence=args.confidence)
-    return _emit(fit, args, format_decay(fit))
+    return _emit(fit, args, args.json, format_decay(fit))
 
 
 def _modal(args) -> int:
@@ -200,15 +193,9 @@ def _modal(args) -> int:
     fit = _with_file(args.file, modal_fit, cols["frequency"], cols["magnitude"], cols["phase"], modes=args.modes,
                      frequency_unit=args.unit, response=args.response, residuals=args.residuals,
                      confidence=args.confidence)
-    if args.plot is not None:
-        _write_plot(fit, args.plot, panels=2)
-    if args.toml:
-        print(fit.to_toml(source=args.file), end="")
-    elif args.json:
-        print(json.dumps(fit.to_dict(), indent=2, allow_nan=False))
-    else:
-        print(format_modal(fit))
-    return 0
+    if args.toml:  # --toml wins over --json
+        return _emit(fit, args, False, lambda: print(fit.to_toml(source=args.file), end=""), panels=2)
+    return _emit(fit, args, args.json, lambda: print(format_modal(fit)), panels=2)
 
 
 def _with_file(path: str, fn, *a, **kw):

@@ -11,15 +11,14 @@ speeds and :data:`MAX_AMPLITUDES` amplitudes.
 
 from __future__ import annotations
 
-import json
 import math
 import sys
 
 from ..errors import ColemanError
 from ..io.files import plot_path as _plot_path
-from ..io.files import write_figure as _write_figure
 from .commands import HELP
-from .options import add_example_option, add_speed_grid_options, integer, number, resolve_example, speed_grid_options
+from .options import (add_example_option, add_speed_grid_options, integer, number, resolve_example,
+                      speed_grid_options, write_then_print)
 
 __all__ = ["add_limit_cycle_parser", "DEFAULT_SPEEDS", "MAX_SPEEDS", "MAX_AMPLITUDES"]
 
@@ -109,21 +108,12 @@ def _limit_cycle(args) -> int:
     d = {"name": cfg.name, "rotor_file": args.rotor_file, "blades": cfg.rotor.blades,
          "linear_lag_damper": {"value": cfg.rotor.lag_damper, "unit": "N*m*s/rad"}}
     d.update(result.to_dict())
-    if plot_path is not None:
-        from matplotlib.figure import Figure
 
-        fig = Figure(figsize=(8, 5.5), layout="constrained")
+    def draw(fig):
         result.plot(fig.subplots(), title=f"limit cycles{': ' + cfg.name if cfg.name else ''} "
                     f"({cfg.lag_damper_law.kind} lag damper)")
-        _write_figure(fig, plot_path)
-        d["plot"] = str(plot_path)
-    if args.json:
-        print(json.dumps(d, indent=2, allow_nan=False))
-        return 0
-    print(_text(cfg, d))
-    if plot_path is not None:
-        print(f"Plot written to {plot_path}")
-    return 0
+
+    return write_then_print(d, args.json, lambda: print(_text(cfg, d)), figures=[(plot_path, (8, 5.5), draw)])
 
 
 def add_limit_cycle_parser(sub) -> None:

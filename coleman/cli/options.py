@@ -6,17 +6,21 @@ option may also declare bounds, checked here.  Values whose limits belong to
 the physics (``A3 < 1/2``, ``omega_max > 0``, ...) are passed on unchecked, so
 that the command line reports the API's own message.  Integers follow the
 same rule (:func:`integer`).
+
+One ending for every command (:func:`write_then_print`): its figures written
+atomically, then one JSON object (``--json``) or the readable text.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import math
 
 from ..errors import ColemanError
 
 __all__ = ["number", "integer", "add_rotor_options", "add_example_option", "resolve_example", "rotor_from_options",
-           "add_speed_grid_options", "speed_grid_options", "ROTOR_DEFAULTS", "NONDIMENSIONAL"]
+           "add_speed_grid_options", "speed_grid_options", "write_then_print", "ROTOR_DEFAULTS", "NONDIMENSIONAL"]
 
 #: Defaults of the nondimensional rotor options (``A1``-``A3`` have none).
 ROTOR_DEFAULTS = dict(s=1.0, mu=1.0, lambda_x=0.0, lambda_y=0.0, lambda_beta=0.0, lambda_a=0.0, blades=4)
@@ -244,3 +248,79 @@ def rotor_from_options(args, *, airframe: bool = False):
         w_r = parse_quantity("wr", args.wr, "angular_speed", plain_numbers=False)
     given = {k: (getattr(args, k) if getattr(args, k) is not None else v) for k, v in ROTOR_DEFAULTS.items()}
     return Rotor(A1=args.A1, A2=args.A2, A3=args.A3, w_r=w_r, **given), None
+
+
+def write_then_print(d: dict, as_json: bool, text, *, figures=(), plot_key: str | None = "plot", summary=None,
+                     layout: str | None = "constrained", dpi: int = 120) -> int:
+    """The ending of a command: its figures written, then ``d`` printed as one JSON object or as text.
+
+    In this order:
+
+    1. each ``(path, figsize, draw)`` of ``figures`` whose ``path`` is not ``None``: a
+       :class:`~matplotlib.figure.Figure` of ``figsize`` inches is drawn by ``draw(fig)`` and written to
+       ``path`` atomically (:func:`coleman.io.files.write_figure`: a temporary file, renamed), one figure
+       after the other;
+    2. with ``summary``, the JSON of ``d`` (and a newline) written to that file, atomically;
+    3. with ``as_json``, ``d`` printed as one JSON object (indent 2, NaN refused); otherwise ``text``,
+       followed by ``Plot written to PATH`` when ``plot_key`` is set and a figure was written.
+
+    A failure at any step raises (the command line prints one line and exits 2); a file
+    being written is never left half-written.
+
+    Parameters
+    ----------
+    d : dict
+        The command's result in the project's JSON vocabulary.
+    as_json : bool
+        ``--json``.
+    text : str or callable
+        The readable summary, or a function of no arguments that prints it (called only
+        without ``--json``).
+    figures : sequence of (Path or None, (float, float), callable)
+        Target (checked beforehand, e.g. by :func:`coleman.io.files.plot_path`; ``None``: not
+        asked for), size in inches and ``draw(fig)``.
+    plot_key : str or None
+        Record the path of the written figure (one ``--plot`` target) as ``d[plot_key]`` and
+        name it after the text; ``None`` for commands that list their files themselves or
+        write the plot silently.
+    summary : Path, optional
+        A file that receives the JSON too (``summary.json`` in an output folder).
+    layout : str or None
+        The figures' layout engine (``None``: none, e.g. when ``draw`` calls ``tight_layout``).
+    dpi : int
+        Resolution of raster figures.
+
+    Returns
+    -------
+    int
+        0, the exit status.
+    """
+    written = None
+    for path, figsize, draw in figures:
+        if path is None:
+            continue
+        from matplotlib.figure import Figure
+
+        from ..io.files import write_figure
+
+        fig = Figure(figsize=figsize, layout=layout)
+        draw(fig)
+        write_figure(fig, path, dpi=dpi)
+        written = path
+        if plot_key is not None:
+            d[plot_key] = str(path)
+    dumped = json.dumps(d, indent=2, allow_nan=False) if as_json or summary is not None else None
+    if summary is not None:
+        from ..io.files import atomic_write
+
+        atomic_write(summary, dumped + "\n")
+    if as_json:
+        print(dumped)
+        return 0
+    if callable(text):
+        text()
+    else:
+        print(text)
+    if plot_key is not None and written is not None:
+        print(f"Plot written to {written}")
+    return 0

@@ -10,17 +10,15 @@ peak with its amplification factor, and the self-excited ranges, where there is 
 
 from __future__ import annotations
 
-import json
 import math
 import re
 import sys
 
 from ..errors import ColemanError, ParameterError
 from ..io.files import plot_path as _plot_path
-from ..io.files import write_figure as _write_figure
 from ..rotor.speed import RAD_S_PER_RPM as _RPM
 from .commands import HELP
-from .options import add_example_option, add_speed_grid_options, resolve_example
+from .options import add_example_option, add_speed_grid_options, resolve_example, write_then_print
 
 __all__ = ["add_response_parser", "parse_blade_mass"]
 
@@ -108,65 +106,60 @@ def _response(args) -> int:
                              progress=not args.no_progress and sys.stderr.isatty())
     d = {"name": cfg.name, "rotor_file": args.rotor_file, "blades": rotor.n,
          "overrides": [dict(o) for o in cfg.blade_overrides], "blade_masses": added, **res.to_dict("m")}
-    if plot is not None:
-        from matplotlib.figure import Figure
 
-        fig = Figure(figsize=(8, 6.5), layout="constrained")
+    def draw(fig):
         res.plot(fig.subplots(2, 1, sharex=True), speed_scale=1 / _RPM, amplitude_scale=1e3,
                  speed_label="rotor speed [rpm]", amplitude_label="hub amplitude, 1/rev semi-major axis [mm]")
-        _write_figure(fig, plot)
-        d["plot"] = str(plot)
-    if args.json:
-        print(json.dumps(d, indent=2, allow_nan=False))
-        return 0
-    imb = d["imbalance"]
-    parts = []
-    if hub is not None:
-        parts.append(f"hub {hub.magnitude:.4g} kg*m at {math.degrees(hub.angle):.4g} deg")
-    if imb["blades"]["magnitude"]["value"]:
-        parts.append(f"blades {imb['blades']['magnitude']['value']:.4g} kg*m at "
-                     f"{imb['blades']['angle']['value']:.4g} deg")
-    print(f"Imbalance response{' of ' + cfg.name if cfg.name else ''}: {rotor.n} blades, {', '.join(parts)}")
-    print(f"  speeds {res.speeds[0] / _RPM:g} .. {res.speeds[-1] / _RPM:g} rpm, {res.speeds.size} points, "
-          f"method {res.method}; stability from {res.stability_source}")
-    print("Shaft-critical speeds (eq. 39) and their response (hub 1/rev semi-major axis):")
-    if not res.critical:
-        print("  none in the range" + ("" if cfg.rotor is not None else " (no equal-blade rotor to take them from)"))
-    for c, cd in zip(res.critical, d["shaft_critical"]):
-        if c.unstable:
-            print(f"  {speed_point_text(cd['speed'])}: inside a self-excited range, no steady response")
-            continue
-        text = (f"  {speed_point_text(cd['speed'])}: {_um(c.amplitude)} ({100 * c.relative:.3g} % of the largest), "
-                f"phase x {c.response.phase('x'):.1f}, y {c.response.phase('y'):.1f} deg")
-        if c.peak is None:
-            text += ", no peak of its own"
-        else:
-            af = "n/a" if c.peak.amplification_factor is None else f"{c.peak.amplification_factor:.4g}"
-            text += (f"; peak {_um(c.peak.amplitude)} at {c.peak.speed / _RPM:.2f} rpm, "
-                     f"amplification factor {af}")
-        print(text)
-    periodic = [(c.speed, c.response) for c in res.critical if c.response is not None and c.response.order > 2]
-    if periodic:
-        print("Harmonic content of the hub at the shaft-critical speeds (periodic coefficients):")
-        for w, r in periodic:
-            h = r.hub_harmonics
-            cells = ", ".join(f"{m}/rev {_um(float(v))}" for m, v in enumerate(h) if v > 1e-9 * h.max())
-            print(f"  {w / _RPM:.2f} rpm: {cells}")
-    paired = {id(c.peak) for c in res.critical if c.peak is not None}
-    others = [p for p in res.peaks if id(p) not in paired]
-    if others:
-        print("Other resonance peaks:")
-        for p in others:
-            af = "n/a" if p.amplification_factor is None else f"{p.amplification_factor:.4g}"
-            print(f"  {_um(p.amplitude)} at {p.speed / _RPM:.2f} rpm, amplification factor {af}")
-    print("No steady response (self-excited):")
-    if not res.unstable_ranges:
-        print("  none: stable over the speed range")
-    for r in res.unstable_ranges:
-        print("  " + range_text(r))
-    if plot is not None:
-        print(f"Plot written to {plot}")
-    return 0
+
+    def text():
+        imb = d["imbalance"]
+        parts = []
+        if hub is not None:
+            parts.append(f"hub {hub.magnitude:.4g} kg*m at {math.degrees(hub.angle):.4g} deg")
+        if imb["blades"]["magnitude"]["value"]:
+            parts.append(f"blades {imb['blades']['magnitude']['value']:.4g} kg*m at "
+                         f"{imb['blades']['angle']['value']:.4g} deg")
+        print(f"Imbalance response{' of ' + cfg.name if cfg.name else ''}: {rotor.n} blades, {', '.join(parts)}")
+        print(f"  speeds {res.speeds[0] / _RPM:g} .. {res.speeds[-1] / _RPM:g} rpm, {res.speeds.size} points, "
+              f"method {res.method}; stability from {res.stability_source}")
+        print("Shaft-critical speeds (eq. 39) and their response (hub 1/rev semi-major axis):")
+        if not res.critical:
+            print("  none in the range"
+                  + ("" if cfg.rotor is not None else " (no equal-blade rotor to take them from)"))
+        for c, cd in zip(res.critical, d["shaft_critical"]):
+            if c.unstable:
+                print(f"  {speed_point_text(cd['speed'])}: inside a self-excited range, no steady response")
+                continue
+            line = (f"  {speed_point_text(cd['speed'])}: {_um(c.amplitude)} ({100 * c.relative:.3g} % of the largest), "
+                    f"phase x {c.response.phase('x'):.1f}, y {c.response.phase('y'):.1f} deg")
+            if c.peak is None:
+                line += ", no peak of its own"
+            else:
+                af = "n/a" if c.peak.amplification_factor is None else f"{c.peak.amplification_factor:.4g}"
+                line += (f"; peak {_um(c.peak.amplitude)} at {c.peak.speed / _RPM:.2f} rpm, "
+                         f"amplification factor {af}")
+            print(line)
+        periodic = [(c.speed, c.response) for c in res.critical if c.response is not None and c.response.order > 2]
+        if periodic:
+            print("Harmonic content of the hub at the shaft-critical speeds (periodic coefficients):")
+            for w, r in periodic:
+                h = r.hub_harmonics
+                cells = ", ".join(f"{m}/rev {_um(float(v))}" for m, v in enumerate(h) if v > 1e-9 * h.max())
+                print(f"  {w / _RPM:.2f} rpm: {cells}")
+        paired = {id(c.peak) for c in res.critical if c.peak is not None}
+        others = [p for p in res.peaks if id(p) not in paired]
+        if others:
+            print("Other resonance peaks:")
+            for p in others:
+                af = "n/a" if p.amplification_factor is None else f"{p.amplification_factor:.4g}"
+                print(f"  {_um(p.amplitude)} at {p.speed / _RPM:.2f} rpm, amplification factor {af}")
+        print("No steady response (self-excited):")
+        if not res.unstable_ranges:
+            print("  none: stable over the speed range")
+        for r in res.unstable_ranges:
+            print("  " + range_text(r))
+
+    return write_then_print(d, args.json, text, figures=[(plot, (8, 6.5), draw)])
 
 
 def add_response_parser(sub) -> None:

@@ -4,13 +4,12 @@ speed map of a shaft on bearings (docs/shafts.md)."""
 
 from __future__ import annotations
 
-import json
 import sys
 
 from ..errors import ColemanError
 from ..io.files import plot_path as _plot_path
-from ..io.files import write_figure as _write_figure
 from .commands import HELP
+from .options import write_then_print
 
 __all__ = ["add_shaft_parser"]
 
@@ -40,23 +39,6 @@ def _load(args):
     return None if args.plot is None else _plot_path(args.plot), load_shaft(args.shaft_file)
 
 
-def _plot_then_json(d: dict, plot, figsize, draw, as_json: bool) -> bool:
-    """Draw ``draw(fig)`` into ``plot`` (its path goes into ``d``), then print ``d`` as JSON if asked.
-
-    Returns ``True`` when the JSON was printed (the command is done).
-    """
-    if plot is not None:
-        from matplotlib.figure import Figure
-
-        fig = Figure(figsize=figsize, layout="constrained")
-        draw(fig)
-        _write_figure(fig, plot)
-        d["plot"] = str(plot)
-    if as_json:
-        print(json.dumps(d, indent=2, allow_nan=False))
-    return as_json
-
-
 def _critical_speeds(args) -> int:
     from ..io.text import speed_point_text
     from ..rotor.speed import RAD_S_PER_RPM
@@ -70,25 +52,24 @@ def _critical_speeds(args) -> int:
     results = [critical_speeds(shaft, hi, omega_min=lo, plane=p, whirl=w) for p in planes for w in whirls]
     d = {"name": shaft.name, "stations": shaft.stations, "total_mass": {"value": shaft.total_mass, "unit": "kg"},
          "isotropic": shaft.isotropic, "cases": [r.to_dict() for r in results]}
+
     def draw(fig):
         for ax, r in zip(fig.subplots(len(results), 1, sharex=True, squeeze=False)[:, 0], results):
             r.plot(ax)
 
-    if _plot_then_json(d, plot, (8, 2.2 + 1.6 * len(results)), draw, args.json):
-        return 0
-    print(f"Critical speeds{' of ' + shaft.name if shaft.name else ''}: {shaft.stations} stations, "
-          f"total mass {shaft.total_mass:.4g} kg, Prohl's transfer matrices")
-    print(f"  speeds {lo / RAD_S_PER_RPM:g} .. {hi / RAD_S_PER_RPM:g} rpm"
-          + ("; isotropic bearings: the x and y planes are the same" if shaft.isotropic else ""))
-    for r, c in zip(results, d["cases"]):
-        print(f"{r.whirl} whirl, plane {r.plane}:" if not shaft.isotropic else f"{r.whirl} whirl:")
-        if not c["critical_speeds"]:
-            print("  none in the range")
-        for k, cs in enumerate(c["critical_speeds"], start=1):
-            print(f"  {k}: {speed_point_text(cs['speed'])}")
-    if plot is not None:
-        print(f"Plot written to {plot}")
-    return 0
+    def text():
+        print(f"Critical speeds{' of ' + shaft.name if shaft.name else ''}: {shaft.stations} stations, "
+              f"total mass {shaft.total_mass:.4g} kg, Prohl's transfer matrices")
+        print(f"  speeds {lo / RAD_S_PER_RPM:g} .. {hi / RAD_S_PER_RPM:g} rpm"
+              + ("; isotropic bearings: the x and y planes are the same" if shaft.isotropic else ""))
+        for r, c in zip(results, d["cases"]):
+            print(f"{r.whirl} whirl, plane {r.plane}:" if not shaft.isotropic else f"{r.whirl} whirl:")
+            if not c["critical_speeds"]:
+                print("  none in the range")
+            for k, cs in enumerate(c["critical_speeds"], start=1):
+                print(f"  {k}: {speed_point_text(cs['speed'])}")
+
+    return write_then_print(d, args.json, text, figures=[(plot, (8, 2.2 + 1.6 * len(results)), draw)])
 
 
 def _campbell(args) -> int:
@@ -109,26 +90,27 @@ def _campbell(args) -> int:
     if onset is not None:
         d["stability"] = onset.to_dict()
     d["method"] = result.modes[0].method
-    if _plot_then_json(d, plot, (8, 6.5),
-                       lambda fig: result.plot(fig.subplots(2, 1, sharex=True), critical, onset), args.json):
-        return 0
-    name = cfg.shaft.name
-    print(f"Damped natural frequencies{' of ' + name if name else ''} (Lund's transfer matrices), "
-          f"frequencies up to {hi / RAD_S_PER_RPM:g} cpm")
-    for m in result.modes:
-        cells = ", ".join(f"{z.imag / RAD_S_PER_RPM:.1f} cpm (log dec {ld if abs(ld) > 2e-8 else 0.0:.4g})"
-                          for z, ld in zip(m.eigenvalues, m.log_decrements)) or "none"
-        print(f"  {m.spin / RAD_S_PER_RPM:8.1f} rpm: {cells}")
-    if args.points >= 2:
-        print("Damped critical speeds (damped frequency = spin, by Brent's method):"
-              + ("" if critical else " none in the range"))
-        for c, row in zip(critical, d["damped_critical_speeds"]):
-            ld = c.log_decrement if abs(c.log_decrement) > 2e-8 else 0.0   # rounding of an undamped mode
-            print(f"  {speed_point_text(row['speed'])}, {c.whirl} whirl, log dec {ld:.4g}")
-        _threshold_text(onset)
-    if plot is not None:
-        print(f"Plot written to {plot}")
-    return 0
+
+    def draw(fig):
+        result.plot(fig.subplots(2, 1, sharex=True), critical, onset)
+
+    def text():
+        name = cfg.shaft.name
+        print(f"Damped natural frequencies{' of ' + name if name else ''} (Lund's transfer matrices), "
+              f"frequencies up to {hi / RAD_S_PER_RPM:g} cpm")
+        for m in result.modes:
+            cells = ", ".join(f"{z.imag / RAD_S_PER_RPM:.1f} cpm (log dec {ld if abs(ld) > 2e-8 else 0.0:.4g})"
+                              for z, ld in zip(m.eigenvalues, m.log_decrements)) or "none"
+            print(f"  {m.spin / RAD_S_PER_RPM:8.1f} rpm: {cells}")
+        if args.points >= 2:
+            print("Damped critical speeds (damped frequency = spin, by Brent's method):"
+                  + ("" if critical else " none in the range"))
+            for c, row in zip(critical, d["damped_critical_speeds"]):
+                ld = c.log_decrement if abs(c.log_decrement) > 2e-8 else 0.0   # rounding of an undamped mode
+                print(f"  {speed_point_text(row['speed'])}, {c.whirl} whirl, log dec {ld:.4g}")
+            _threshold_text(onset)
+
+    return write_then_print(d, args.json, text, figures=[(plot, (8, 6.5), draw)])
 
 
 def _threshold_text(onset) -> None:
@@ -159,16 +141,18 @@ def _threshold(args) -> int:
     onset = threshold_speed(cfg.shaft, (lo, hi), top, grid=grid)
     d = {"name": cfg.shaft.name, "stations": cfg.shaft.stations, **onset.to_dict(),
          "frequency_range": [speed_point(0.0), speed_point(top)], "points": args.points}
-    if _plot_then_json(d, plot, (8, 6.5), lambda fig: grid.plot(fig.subplots(2, 1, sharex=True), (), onset),
-                       args.json):
-        return 0
-    name = cfg.shaft.name
-    print(f"Stability threshold{' of ' + name if name else ''}: Lund's damped modes at {args.points} speeds "
-          f"{lo / RAD_S_PER_RPM:g} .. {hi / RAD_S_PER_RPM:g} rpm bracket the onset; Brent's method on the growth rate")
-    _threshold_text(onset)
-    if plot is not None:
-        print(f"Plot written to {plot}")
-    return 0
+
+    def draw(fig):
+        grid.plot(fig.subplots(2, 1, sharex=True), (), onset)
+
+    def text():
+        name = cfg.shaft.name
+        print(f"Stability threshold{' of ' + name if name else ''}: Lund's damped modes at {args.points} speeds "
+              f"{lo / RAD_S_PER_RPM:g} .. {hi / RAD_S_PER_RPM:g} rpm bracket the onset; Brent's method on the "
+              "growth rate")
+        _threshold_text(onset)
+
+    return write_then_print(d, args.json, text, figures=[(plot, (8, 6.5), draw)])
 
 
 def _unbalance(args) -> int:
@@ -207,30 +191,29 @@ def _unbalance(args) -> int:
          "response": resp.to_dict(station), "peaks": rows,
          "method": "transfer matrices at s = i Omega with the unbalance forces (docs/shafts.md, eq. S6); peaks by "
                    "Brent's method, half-power speeds by brentq (API 684 amplification factor)"}
+
     def draw(fig):
         from ..plotting.shaft import _unbalance_axes
 
         resp.plot(station, _unbalance_axes(fig), peaks)
 
-    if _plot_then_json(d, plot, (11, 6), draw, args.json):
-        return 0
-    print(f"Unbalance response{' of ' + cfg.shaft.name if cfg.shaft.name else ''} at station {station}, "
-          f"{len(speeds)} speeds {speeds[0] / RAD_S_PER_RPM:g} .. {hi / RAD_S_PER_RPM:g} rpm")
-    if not peaks:
-        print("  no peak inside the speed range")
-    for p, row in zip(peaks, rows):
-        af = "n/a (no half-power points in the range)" if p.amplification_factor is None \
-            else f"{p.amplification_factor:.4g}"
-        text = f"  peak at {speed_point_text(row['speed'])}: {p.amplitude * 1e6:.4g} um, amplification factor {af}"
-        if "separation_margin" in row:
-            sm = row["separation_margin"]
-            need = "n/a" if sm["required"] is None else f"{100 * sm['required']:.1f} %"
-            text += (" (inside the operating range)" if sm["inside_operating_range"] else
-                     f", separation margin {100 * sm['value']:.1f} % (API 684 asks {need})")
-        print(text)
-    if plot is not None:
-        print(f"Plot written to {plot}")
-    return 0
+    def text():
+        print(f"Unbalance response{' of ' + cfg.shaft.name if cfg.shaft.name else ''} at station {station}, "
+              f"{len(speeds)} speeds {speeds[0] / RAD_S_PER_RPM:g} .. {hi / RAD_S_PER_RPM:g} rpm")
+        if not peaks:
+            print("  no peak inside the speed range")
+        for p, row in zip(peaks, rows):
+            af = "n/a (no half-power points in the range)" if p.amplification_factor is None \
+                else f"{p.amplification_factor:.4g}"
+            line = f"  peak at {speed_point_text(row['speed'])}: {p.amplitude * 1e6:.4g} um, amplification factor {af}"
+            if "separation_margin" in row:
+                sm = row["separation_margin"]
+                need = "n/a" if sm["required"] is None else f"{100 * sm['required']:.1f} %"
+                line += (" (inside the operating range)" if sm["inside_operating_range"] else
+                         f", separation margin {100 * sm['value']:.1f} % (API 684 asks {need})")
+            print(line)
+
+    return write_then_print(d, args.json, text, figures=[(plot, (11, 6), draw)])
 
 
 def _map(args) -> int:
@@ -247,18 +230,17 @@ def _map(args) -> int:
     m = critical_speed_map(cfg.shaft, k, hi, modes=args.modes)
     d = {"name": cfg.shaft.name, **m.to_dict(),
          "method": "Prohl's transfer matrices at each bearing stiffness (every bearing the same, both planes)"}
-    if _plot_then_json(d, plot, (7.5, 5.5), lambda fig: m.plot(fig.subplots()), args.json):
-        return 0
-    rpm = lambda v: ", ".join(f"{w / RAD_S_PER_RPM:.1f}" for w in v) or "none"  # noqa: E731
-    print(f"Critical speed map{' of ' + cfg.shaft.name if cfg.shaft.name else ''}: {args.points} bearing "
-          f"stiffnesses {args.k_min:g} .. {args.k_max:g} N/m, critical speeds up to {hi / RAD_S_PER_RPM:g} rpm")
-    print(f"  free-free asymptotes [rpm]: {rpm(m.free_free)}")
-    print(f"  rigid-bearing asymptotes [rpm]: {rpm(m.rigid)}")
-    for ki, row in zip(m.stiffness, m.speeds):
-        print(f"  k = {ki:10.4g} N/m: {rpm(row[np.isfinite(row)])} rpm")
-    if plot is not None:
-        print(f"Plot written to {plot}")
-    return 0
+
+    def text():
+        rpm = lambda v: ", ".join(f"{w / RAD_S_PER_RPM:.1f}" for w in v) or "none"  # noqa: E731
+        print(f"Critical speed map{' of ' + cfg.shaft.name if cfg.shaft.name else ''}: {args.points} bearing "
+              f"stiffnesses {args.k_min:g} .. {args.k_max:g} N/m, critical speeds up to {hi / RAD_S_PER_RPM:g} rpm")
+        print(f"  free-free asymptotes [rpm]: {rpm(m.free_free)}")
+        print(f"  rigid-bearing asymptotes [rpm]: {rpm(m.rigid)}")
+        for ki, row in zip(m.stiffness, m.speeds):
+            print(f"  k = {ki:10.4g} N/m: {rpm(row[np.isfinite(row)])} rpm")
+
+    return write_then_print(d, args.json, text, figures=[(plot, (7.5, 5.5), lambda fig: m.plot(fig.subplots()))])
 
 
 def _common(p, file_help: str, plot_help: str, *, rpm_max: str = "highest speed [rpm] (default: the file's)",

@@ -2,13 +2,10 @@
 
 from __future__ import annotations
 
-import json
-
 from ..errors import ColemanError
 from ..io.files import plot_path as _plot_path
-from ..io.files import write_figure as _write_figure
 from .commands import HELP
-from .options import add_rotor_options, integer, number, rotor_from_options
+from .options import add_rotor_options, integer, number, rotor_from_options, write_then_print
 
 __all__ = ["add_stability_parser", "DEFAULT_OMEGA_MAX", "DEFAULT_POINTS"]
 
@@ -43,17 +40,8 @@ def _stability(args) -> int:
                                ("lag_damper", "interblade_damper", "interblade2_damper", "equivalent_lag_damper")},
                             "note": "lambda_beta = equivalent_lag_damper / (I w_r): the hub damper that acts on the "
                                     "whirling lag modes as all the lag dampers do (docs/theory.md, eq. D2)"}
-    if plot_path is not None:
-        from matplotlib.figure import Figure
-
-        fig = Figure(figsize=(7.5, 5.5), layout="constrained")
-        res.plot(ax=fig.subplots())
-        _write_figure(fig, plot_path)
-        d["plot"] = str(plot_path)
-    print(json.dumps(d, indent=2, allow_nan=False) if args.json else stability_text(d))
-    if plot_path is not None and not args.json:
-        print(f"Plot written to {plot_path}")
-    return 0
+    return write_then_print(d, args.json, lambda: print(stability_text(d)),
+                            figures=[(plot_path, (7.5, 5.5), lambda fig: res.plot(ax=fig.subplots()))])
 
 
 def add_stability_parser(sub) -> None:
