@@ -11,13 +11,13 @@ Every file is written to a temporary name and renamed.
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import replace
 from pathlib import Path
 
 from ..errors import ColemanError, ParameterError
 from .commands import HELP
+from .options import write_then_print
 
 __all__ = ["add_drillstring_parser", "parse_grid"]
 
@@ -78,17 +78,8 @@ def _load(args):
     return cfg, settings, ensure_dir(Path(args.out))
 
 
-def _write_json(out: Path, d: dict, as_json: bool) -> str:
-    from ..io.files import atomic_write
-
-    text = json.dumps(d, indent=2, allow_nan=False)
-    atomic_write(out / "summary.json", text + "\n")
-    return text
-
-
 def _simulate(args) -> int:
     from ..drillstring import simulate
-    from ..io.files import write_figure
     from ..rotor.speed import RAD_S_PER_RPM
 
     cfg, settings, out = _load(args)
@@ -100,47 +91,40 @@ def _simulate(args) -> int:
     if friction is not None and friction < 0:
         raise ParameterError("friction", friction, "must be >= 0")
     sim = simulate(cfg.model, speed, pull, friction, settings=settings)
-    files = []
-    if args.plots:
-        from matplotlib.figure import Figure
 
-        fig = Figure(figsize=(5.5, 5.5), layout="constrained")
-        sim.plot(fig.subplots())
-        write_figure(fig, out / "orbit.png")
+    def draw_history(fig):
         from ..plotting.drillstring import plot_history
 
-        fig = Figure(figsize=(7.5, 5), layout="constrained")
         plot_history(sim, fig.subplots(2, 1, sharex=True))
-        write_figure(fig, out / "history.png")
-        files += ["orbit.png", "history.png"]
-    files.append("summary.json")
+
+    figures = [(out / "orbit.png", (5.5, 5.5), lambda fig: sim.plot(fig.subplots())),
+               (out / "history.png", (7.5, 5), draw_history)] if args.plots else []
+    files = [f[0].name for f in figures] + ["summary.json"]
     d = {"case": str(args.case), **sim.to_dict(), "out": str(out), "files": files,
          "method": "Dormand-Prince 5(4), a step per run, error control on the dynamics and the energy integrals "
                    "(docs/drillstring.md)"}
-    text = _write_json(out, d, args.json)
-    if args.json:
-        print(text)
-        return 0
-    r = d["run"]
-    print(f"Drillstring{' ' + cfg.model.name if cfg.model.name else ''}: {r['speed']['rpm']:.1f} rpm "
-          f"(speed ratio {r['speed_ratio']:.4g} of the natural frequency "
-          f"{cfg.model.natural_frequency / RAD_S_PER_RPM:.1f} rpm), pull-out {pull:g} m/s, "
-          f"stabilizer friction {r['stabilizer_friction']:g}")
-    print(f"  whirl: {r['whirl']}; wall contact {100 * r['wall_contact_fraction']:.1f} % of the window, "
-          f"stabilizers {100 * r['stabilizer_contact_fraction']:.1f} %")
-    print(f"  RMS acceleration {r['acceleration_rms']['value']:.4g} omega^2 c_o, impulse {r['impulse']['value']:.4g}, "
-          f"largest deflection {r['max_radius']['value']:.4g} c_o")
-    e = r["energy"]
-    print(f"  energy: input {e['input']:.6g} k c_o^2, closure {e['closure']:.2e}")
-    print(f"Files in {out}: {', '.join(files)}")
-    return 0
+
+    def text():
+        r = d["run"]
+        print(f"Drillstring{' ' + cfg.model.name if cfg.model.name else ''}: {r['speed']['rpm']:.1f} rpm "
+              f"(speed ratio {r['speed_ratio']:.4g} of the natural frequency "
+              f"{cfg.model.natural_frequency / RAD_S_PER_RPM:.1f} rpm), pull-out {pull:g} m/s, "
+              f"stabilizer friction {r['stabilizer_friction']:g}")
+        print(f"  whirl: {r['whirl']}; wall contact {100 * r['wall_contact_fraction']:.1f} % of the window, "
+              f"stabilizers {100 * r['stabilizer_contact_fraction']:.1f} %")
+        print(f"  RMS acceleration {r['acceleration_rms']['value']:.4g} omega^2 c_o, "
+              f"impulse {r['impulse']['value']:.4g}, largest deflection {r['max_radius']['value']:.4g} c_o")
+        e = r["energy"]
+        print(f"  energy: input {e['input']:.6g} k c_o^2, closure {e['closure']:.2e}")
+        print(f"Files in {out}: {', '.join(files)}")
+
+    return write_then_print(d, args.json, text, figures=figures, plot_key=None, summary=out / "summary.json")
 
 
 def _map(args) -> int:
     import numpy as np
 
     from ..drillstring.map import assemble, map_chunk, map_points
-    from ..io.files import write_figure
     from ..rotor.speed import RAD_S_PER_RPM
     from ..uncertainty.executors import ResultsFile, fingerprint, run_chunks
 
@@ -166,34 +150,27 @@ def _map(args) -> int:
         res = run_chunks(map_chunk, task_args, executor="serial" if args.workers == 1 else None,
                          workers=args.workers, **kw)
     m = assemble(res, (len(rpm), len(pull), len(fr)), speeds, pull, fr, cfg.model, settings)
-    files = ["results.npz"]
-    if args.plots:
-        from matplotlib.figure import Figure
-
-        for q, name in (("acceleration_rms", "acceleration.png"), ("impulse", "impulse.png"),
-                        ("whirl", "whirl.png")):
-            fig = Figure(figsize=(7.5, 4.8), layout="constrained")
-            m.plot(q, fig.subplots())
-            write_figure(fig, out / name)
-            files.append(name)
-    files.append("summary.json")
+    figures = [(out / name, (7.5, 4.8), lambda fig, q=q: m.plot(q, fig.subplots()))
+               for q, name in (("acceleration_rms", "acceleration.png"), ("impulse", "impulse.png"),
+                               ("whirl", "whirl.png"))] if args.plots else []
+    files = ["results.npz", *(f[0].name for f in figures), "summary.json"]
     d = {"case": str(args.case), "model": cfg.model.to_dict(), **m.to_dict(), "out": str(out), "files": files}
-    text = _write_json(out, d, args.json)
-    if args.json:
-        print(text)
-        return 0
-    a = m.grid("acceleration_rms")
-    i = np.unravel_index(int(np.argmax(a)), a.shape)
-    print(f"Drillstring map{' of ' + cfg.model.name if cfg.model.name else ''}: {len(rpm)} speeds "
-          f"{rpm[0]:g}..{rpm[-1]:g} rpm x {len(pull)} pull-out speeds {pull[0]:g}..{pull[-1]:g} m/s x "
-          f"{len(fr)} stabilizer frictions = {len(pts)} runs; critical speed "
-          f"{cfg.model.critical_speed / RAD_S_PER_RPM:.1f} rpm")
-    print("  whirl: " + ", ".join(f"{k} {v}" for k, v in d["whirl_counts"].items() if v))
-    print(f"  largest RMS acceleration {a[i]:.4g} omega^2 c_o at {rpm[i[0]]:g} rpm, {pull[i[1]]:g} m/s, "
-          f"friction {fr[i[2]]:g}")
-    print(f"  largest impulse {np.max(m.grid('impulse')):.4g}; energy closure at most {d['energy_closure_max']:.1e}")
-    print(f"Files in {out}: {', '.join(files)}")
-    return 0
+
+    def text():
+        a = m.grid("acceleration_rms")
+        i = np.unravel_index(int(np.argmax(a)), a.shape)
+        print(f"Drillstring map{' of ' + cfg.model.name if cfg.model.name else ''}: {len(rpm)} speeds "
+              f"{rpm[0]:g}..{rpm[-1]:g} rpm x {len(pull)} pull-out speeds {pull[0]:g}..{pull[-1]:g} m/s x "
+              f"{len(fr)} stabilizer frictions = {len(pts)} runs; critical speed "
+              f"{cfg.model.critical_speed / RAD_S_PER_RPM:.1f} rpm")
+        print("  whirl: " + ", ".join(f"{k} {v}" for k, v in d["whirl_counts"].items() if v))
+        print(f"  largest RMS acceleration {a[i]:.4g} omega^2 c_o at {rpm[i[0]]:g} rpm, {pull[i[1]]:g} m/s, "
+              f"friction {fr[i[2]]:g}")
+        print(f"  largest impulse {np.max(m.grid('impulse')):.4g}; energy closure at most "
+              f"{d['energy_closure_max']:.1e}")
+        print(f"Files in {out}: {', '.join(files)}")
+
+    return write_then_print(d, args.json, text, figures=figures, plot_key=None, summary=out / "summary.json")
 
 
 def add_drillstring_parser(sub) -> None:
