@@ -18,7 +18,6 @@ and "Frames and sign conventions".
 from __future__ import annotations
 
 import math
-import sys
 
 import numpy as np
 
@@ -33,8 +32,9 @@ from .rotor_batch import RotorBatch
 __all__ = ["METHODS", "CHUNK_POINTS", "COMPILED_POINTS", "growth_rates", "eig_points"]
 
 COMPILED_POINTS = 1_000_000
-"""Points from which ``engine="auto"`` runs the compiled march (numba's start-up, about 0.8 s a process, is
-then repaid; a process that has loaded the kernel uses it for any size): :mod:`coleman.core.engine`."""
+"""Points of one call from which ``engine="auto"`` runs the compiled march: numba's start-up, about 0.8 s a
+process, is then repaid (:mod:`coleman.core.engine`).  The choice depends on the call alone, never on what
+the process ran before, so that a sweep gives the same bits serially and on any executor."""
 
 CHUNK_POINTS = 16_384
 """Rotor-speed points evaluated together (bounds the temporaries to a few tens of MB)."""
@@ -76,7 +76,7 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
     engine : {"auto", "numba", "numpy"}, optional
         Who runs the Bairstow march (:func:`coleman.core.engine.resolve_engine`; ``None`` reads
         ``COLEMAN_ROOTS_ENGINE``, unset: ``"auto"``, numba when installed, the ``fast`` extra, for at least
-        :data:`COMPILED_POINTS` points or once the kernel is loaded).  Both take the same steps with the
+        :data:`COMPILED_POINTS` points in the call).  Both take the same steps with the
         same tests (:mod:`coleman.core._batch_kernel`); numpy is the reference.
 
     Returns
@@ -95,7 +95,7 @@ def growth_rates(batch: RotorBatch, omega: np.ndarray, *, method: str = "bairsto
         return out
     if np.any(paths(batch) == FLOQUET):
         raise FloquetRequired("growth_rates handles constant-coefficient rotors only")
-    worth_it = R * S >= COMPILED_POINTS or "coleman.core._batch_kernel" in sys.modules
+    worth_it = R * S >= COMPILED_POINTS
     march = _march_compiled if resolve_engine(engine, "COLEMAN_ROOTS_ENGINE", worth_it=worth_it) == "numba" else _march
     real = ~batch.damped
     params = parameters(batch)

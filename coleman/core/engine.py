@@ -6,9 +6,9 @@ Two paths have a numba kernel beside their numpy reference: the Bairstow march o
 ``COLEMAN_DRILLSTRING_ENGINE``.  :func:`resolve_engine` is the one rule for both.  Numba costs each process
 about 0.3 s to import and 0.5 s to load the compiled code from its cache (a first compilation, once per
 installation, about 6 s), so ``"auto"`` takes it only for work that repays that: every drillstring run, and
-a batch of at least :data:`coleman.core.batch_growth.COMPILED_POINTS` points or one in a process that has
-loaded the kernel already.  Finding numba does
-not import it (``import coleman`` stays light): that happens on a kernel's first use.
+a batch call of at least :data:`coleman.core.batch_growth.COMPILED_POINTS` points (decided by the call, not
+by what the process ran before, so that results do not depend on where they are computed).  Finding numba
+does not import it (``import coleman`` stays light): that happens on a kernel's first use.
 """
 
 from __future__ import annotations

@@ -251,6 +251,18 @@ def test_auto_engine_loads_numba_only_for_work_that_repays_it():
     assert resolve_engine("numpy", "COLEMAN_ROOTS_ENGINE") == "numpy"
 
 
+def test_auto_engine_does_not_depend_on_what_the_process_ran(engine, monkeypatch):
+    # a process that has run the kernel (here: the engine fixture's call) chooses as a fresh one would, so
+    # that a sweep gives the same bits serially and in the workers of a pool or a dask cluster
+    monkeypatch.delenv("COLEMAN_ROOTS_ENGINE", raising=False)
+    rotors = [worked_example().replace(s=0.7, lambda_x=0.02, lambda_y=0.03, lambda_beta=0.01)] * 20
+    om = np.linspace(0.0, 3.0, 40)
+    stability(rotors, om, engine=engine)
+    auto, plain = stability(rotors, om), stability(rotors, om, engine="numpy")
+    assert auto.solved_by == plain.solved_by
+    assert np.array_equal(auto.growth, plain.growth)
+
+
 def test_bad_speeds_are_named():
     with pytest.raises(ParameterError, match="speeds"):
         stability(worked_example(), [1.0, -0.5])
