@@ -150,11 +150,11 @@ def _state_matrix(r: Rotor, om: float) -> np.ndarray:
     return np.block([[np.zeros((4, 4)), np.eye(4)], [-Mi @ K, -Mi @ C]])
 
 
-def test_batch_matches_independent_state_space_model():
+def test_batch_matches_independent_state_space_model(engine):
     rng = np.random.default_rng(5)
     rotors = [r for r in _random_rotors(rng, 60) if r.blades >= 3 and math.isfinite(r.s) and r.s > 0 and r.damped]
     om = np.linspace(0.1, 3.0, 15)
-    res = stability(rotors, om)
+    res = stability(rotors, om, engine=engine)
     for i, r in enumerate(rotors):
         ref = [np.max(np.linalg.eigvals(_state_matrix(r, w)).real) for w in om]
         np.testing.assert_allclose(res.growth[i], ref, rtol=0, atol=1e-9, err_msg=str(r))
