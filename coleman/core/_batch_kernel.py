@@ -35,6 +35,20 @@ _FIRST_STEPS = 60  # Aberth's steps from the circle start at a lane's first spee
 
 
 @njit(cache=True, error_model="numpy")
+def _monic(TL, y, m, a):
+    """Lane ``m``'s coefficients ``a`` from the tables ``TL`` at ``y`` by Horner's scheme, made monic."""
+    K, n, _ = TL.shape
+    for i in range(n):
+        c = TL[K - 1, i, m]
+        for k in range(K - 2, -1, -1):
+            c = c * y + TL[k, i, m]
+        a[i] = c
+    a0 = a[0]
+    for i in range(n):
+        a[i] /= a0
+
+
+@njit(cache=True, error_model="numpy")
 def _refine(a, u, v, t, odd, du, dv):
     """One Bairstow step on every quadratic factor and a Newton step on the linear one; returns ``dt``.
 
@@ -306,7 +320,7 @@ def march_step(TL, x, y, xs, Uh, Vh, Th, nh, odd, first, iterations, step_tol, s
         :data:`EIGENVALUES` per point (``(M,)``).  For the last, the factors are the predicted ones and ``g``
         is not set: the caller solves those points by eigenvalues and matches their factors to these.
     """
-    K, n, M = TL.shape
+    _, n, M = TL.shape
     d = n - 1
     F = u.shape[0]
     a = np.empty(n)
@@ -316,14 +330,7 @@ def march_step(TL, x, y, xs, Uh, Vh, Th, nh, odd, first, iterations, step_tol, s
     z = np.empty(d, dtype=np.complex128)
     w = np.empty(3)
     for m in range(M):
-        for i in range(n):  # coefficients by Horner's scheme in y, made monic
-            c = TL[K - 1, i, m]
-            for k in range(K - 2, -1, -1):
-                c = c * y[m] + TL[k, i, m]
-            a[i] = c
-        a0 = a[0]
-        for i in range(n):
-            a[i] /= a0
+        _monic(TL, y[m], m, a)
         bad = False  # Lagrange weights of the history at x (repeated speeds: the last factors)
         for i in range(nh):
             w[i] = 1.0
@@ -387,21 +394,14 @@ def march_first(TL, y, step_tol, sep_tol, u, v, t, g, status):
     accepts (``real=True``).  Arguments as for :func:`march_step`; ``status`` is :data:`ABERTH` or
     :data:`EIGENVALUES` (the factors then unset: the caller solves those points).
     """
-    K, n, M = TL.shape
+    _, n, M = TL.shape
     d = n - 1
     a = np.empty(n)
     z = np.empty(d, dtype=np.complex128)
     uu, vv, tt = np.empty(u.shape[0]), np.empty(u.shape[0]), np.empty(1)
     odd = d % 2 == 1
     for m in range(M):
-        for i in range(n):
-            c = TL[K - 1, i, m]
-            for k in range(K - 2, -1, -1):
-                c = c * y[m] + TL[k, i, m]
-            a[i] = c
-        a0 = a[0]
-        for i in range(n):
-            a[i] /= a0
+        _monic(TL, y[m], m, a)
         r = abs(a[d]) ** (1.0 / d) if d else 1.0  # the roots' geometric mean modulus
         r = r if r > 0 and math.isfinite(r) else 1.0
         for j in range(d):
