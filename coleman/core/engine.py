@@ -47,9 +47,9 @@ def resolve_engine(engine: str | None, variable: str, *, worth_it: bool = True) 
         name, engine = variable, os.environ.get(variable, "auto") or "auto"
     if engine not in ENGINES:
         raise ParameterError(name, engine, f"must be one of {', '.join(ENGINES)}")
+    if engine == "numpy" or (engine == "auto" and not worth_it):
+        return "numpy"   # without looking for numba (about 60 us: the batch path asks on every call)
     found = importlib.util.find_spec("numba") is not None
     if engine == "numba" and not found:
         raise ParameterError(name, engine, "numba is not installed (pip install 'coleman[fast]')")
-    if engine == "auto":
-        return "numba" if found and worth_it else "numpy"
-    return engine
+    return "numba" if found else "numpy"
