@@ -19,13 +19,23 @@ from .polynomial import CharacteristicPolynomial
 __all__ = ["real_roots_in", "shaft_critical_speeds", "point_e_speeds"]
 
 
+def _horner(c: list[float], x: float) -> float:
+    # np.polyval's arithmetic on Python floats (the same IEEE operations, without its per-call overhead)
+    y = 0.0
+    for a in c:
+        y = y * x + a
+    return y
+
+
 def _newton_poly(c: np.ndarray, x: float) -> float:
-    dc = np.polyder(c)
+    dc = np.polyder(c).tolist()
+    c = c.tolist()
+    x = float(x)
     for _ in range(60):
-        d = np.polyval(dc, x)
+        d = _horner(dc, x)
         if d == 0:
             break
-        step = np.polyval(c, x) / d
+        step = _horner(c, x) / d
         x -= step
         if abs(step) <= 1e-16 * max(1.0, abs(x)):
             break

@@ -127,13 +127,16 @@ def _anchored_roots(c: np.ndarray) -> np.ndarray:
     """:func:`batched_roots` of the rows of ``c`` (shape ``(N, d + 1)``, neighbouring speeds of one rotor).
 
     Every :data:`_ANCHOR_STEP`-th row (and the last) is solved by companion
-    eigenvalues; each other row by :func:`coleman.core.polyroots.aberth`,
-    started at the roots of its nearest solved row, and accepted only when all
+    eigenvalues; each other row by Newton's method on every root
+    (:func:`coleman.core.polyroots.newton`), started at the linear
+    interpolation of the two solved rows around it, and accepted only when all
     ``d`` roots converged and are distinct (so they are all the roots); the
-    rows not accepted are solved by eigenvalues.  The roots come in the same
-    exact pairs as :func:`batched_roots` gives them.
+    rows not accepted go to the Aberth-Ehrlich method from the same starts
+    (:func:`coleman.core.polyroots.aberth`, same acceptance), and those left
+    to eigenvalues.  The roots come in the same exact pairs as
+    :func:`batched_roots` gives them.
     """
-    from .polyroots import aberth
+    from .polyroots import aberth, newton
 
     a, turn = _real_form(np.asarray(c))
     N = a.shape[0]
@@ -148,10 +151,16 @@ def _anchored_roots(c: np.ndarray) -> np.ndarray:
     # the next anchor's roots in the order of the previous one's (nearest neighbours: only a start)
     hi = np.take_along_axis(hi, np.argmin(np.abs(lo[:, :, None] - hi[:, None, :]), axis=2), axis=1)
     t = ((rest - anchors[pos - 1]) / (anchors[pos] - anchors[pos - 1]))[:, None]
-    z, ok = aberth(a[rest], lo[pos - 1] + t * (hi[pos - 1] - lo[pos - 1]), real=not np.iscomplexobj(a))
+    start = lo[pos - 1] + t * (hi[pos - 1] - lo[pos - 1])
+    real = not np.iscomplexobj(a)
+    z, ok = newton(a[rest], start, real=real)
     out[rest[ok]] = z[ok]
     if not ok.all():
-        out[rest[~ok]] = companion_roots(a[rest[~ok]])
+        rest, start = rest[~ok], start[~ok]
+        z, ok = aberth(a[rest], start, real=real)
+        out[rest[ok]] = z[ok]
+        if not ok.all():
+            out[rest[~ok]] = companion_roots(a[rest[~ok]])
     return out if turn == 1 else 1j * out
 
 

@@ -30,14 +30,17 @@ odd ``d``, one linear factor ``lambda + t``.
   approximations (the Aberth-Ehrlich method), with the same kind of
   acceptance test; :mod:`coleman.core.batch` rescues with it the points
   where the factors are not accepted, before eigenvalues.
+* :func:`newton` does the same by Newton's method on each root, from starts
+  already close (the speeds between solved ones on one rotor's grid,
+  :mod:`coleman.core.polynomial`), with the same acceptance.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["companion_roots", "aberth", "factors_from_roots", "refine", "converge", "match_factors", "accepted",
-           "converged", "separated", "max_real_part",
+__all__ = ["companion_roots", "aberth", "newton", "factors_from_roots", "refine", "converge", "match_factors",
+           "accepted", "converged", "separated", "max_real_part",
            "STEP_TOL", "SEPARATION_TOL"]
 
 STEP_TOL = 1e-13
@@ -109,7 +112,6 @@ def aberth(c: np.ndarray, z: np.ndarray, iterations: int = 12, *, real: bool = F
     c = (c / c[:, :1])[:, :, None]
     dc = c[:, :-1] * np.arange(d, 0, -1)[:, None]
     z = np.array(z, dtype=complex)
-    off = ~np.eye(d, dtype=bool)
     ok = np.zeros(N, dtype=bool)
     if not d:
         return z, ~ok
@@ -141,15 +143,86 @@ def aberth(c: np.ndarray, z: np.ndarray, iterations: int = 12, *, real: bool = F
                 if not todo.size:
                     break
                 zt, ct, dct = zt[keep], ct[keep], dct[keep]
+    return _distinct(z, ok, real)
+
+
+def _distinct(z: np.ndarray, ok: np.ndarray, real: bool) -> tuple[np.ndarray, np.ndarray]:
+    """The acceptance of :func:`aberth` and :func:`newton` after their steps: converged rows ``ok`` keep
+    only finite roots no two closer than :data:`SEPARATION_TOL` of their scale (then they are ``d``
+    distinct roots, all the roots); with ``real``, roots paired with their conjugates and made exact pairs."""
+    N, d = z.shape
+    with np.errstate(all="ignore"):
         scale = 1.0 + np.abs(z)
-        sep = np.min(np.abs(z[:, :, None] - z[:, None, :])[:, off].reshape(N, d, d - 1), axis=2) if d > 1 \
-            else np.full((N, 1), np.inf)
-        ok &= np.all(np.isfinite(z), axis=1) & np.all(sep > SEPARATION_TOL * scale, axis=1)
+        dist = np.abs(z[:, :, None] - z[:, None, :])
+        dist[:, np.arange(d), np.arange(d)] = np.inf
+        ok &= np.all(np.isfinite(z), axis=1) & np.all(np.min(dist, axis=2) > SEPARATION_TOL * scale, axis=1)
         if real:
             partner = np.argmin(np.abs(z[:, :, None] - np.conj(z)[:, None, :]), axis=2)
             ok &= np.all(np.take_along_axis(partner, partner, axis=1) == np.arange(d), axis=1)
             z = 0.5 * (z + np.conj(np.take_along_axis(z, partner, axis=1)))
     return z, ok
+
+
+def newton(c: np.ndarray, z: np.ndarray, iterations: int = 12, *, real: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """All roots of many polynomials polished together from close approximations, each by Newton's method.
+
+    The cheap sibling of :func:`aberth` (no ``d x d`` repulsion term, about a third of its work), for
+    starts already near the roots (the roots at neighbouring speeds of a fine grid): each root moves by
+    ``p(z_j) / p'(z_j)`` until every step of the polynomial is below :data:`STEP_TOL` of the root's scale
+    ``1 + |z_j|``.  Two starts that fall to the same root, or a start between two close roots, fail the
+    same acceptance as :func:`aberth` (distinct roots, conjugate pairs with ``real``): an accepted row is
+    all the roots.
+
+    Parameters
+    ----------
+    c : ndarray, shape (N, d + 1), complex or real
+        Coefficients, highest power first, nonzero leading coefficient.
+    z : ndarray, shape (N, d), complex
+        Approximate roots, in any order.
+    iterations : int
+        Most steps taken.
+    real : bool
+        As for :func:`aberth`.
+
+    Returns
+    -------
+    roots : ndarray, shape (N, d), complex
+        In the order of ``z``.
+    ok : ndarray of bool, shape (N,)
+        Accepted polynomials.
+    """
+    N, d = z.shape
+    c = np.asarray(c)
+    z = np.array(z, dtype=complex)
+    ok = np.zeros(N, dtype=bool)
+    if not d:
+        return z, ~ok
+    ct = (c[:, 1:] / c[:, :1]).T[:, :, None]  # (d, N, 1): each coefficient a column over the rows
+    dct = ct[:-1] * np.arange(d - 1, 0, -1)[:, None, None]
+    todo = np.arange(N)
+    zt = z
+    with np.errstate(all="ignore"):
+        for _ in range(iterations):
+            p = zt + ct[0]
+            dp = np.full_like(zt, d)
+            for k in range(1, d):
+                dp *= zt
+                dp += dct[k - 1]
+                p *= zt
+                p += ct[k]
+            step = p / dp
+            step[p == 0] = 0.0
+            zt = zt - step
+            z[todo] = zt
+            done = np.all(np.abs(step) <= STEP_TOL * (1.0 + np.abs(zt)), axis=1)
+            if done.any():
+                ok[todo[done]] = True
+                keep = ~done
+                todo = todo[keep]
+                if not todo.size:
+                    break
+                zt, ct, dct = zt[keep], ct[:, keep], dct[:, keep]
+    return _distinct(z, ok, real)
 
 
 def factors_from_roots(r: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:

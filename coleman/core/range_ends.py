@@ -264,10 +264,13 @@ def refine_boundary(poly: CharacteristicPolynomial, om_stable: float, om_unstabl
     return Boundary(float(om_b), float(w_b.real), "bisection")
 
 
-def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: float) -> tuple[float, float, complex]:
+def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: float, *,
+                    samples: tuple[np.ndarray, np.ndarray] | None = None) -> tuple[float, float, complex]:
     """Largest growth rate over ``[lo, hi]``, searched over the whole interval.
 
-    The growth is sampled at 33 speeds across ``[lo, hi]`` and at ``seed``;
+    The growth is sampled at 33 speeds across ``[lo, hi]`` and at ``seed``
+    (or, where the caller has at least as many inside, at its ``samples``
+    and at ``lo`` and ``hi``);
     the three best local maxima of the samples are each polished by bounded
     Brent maximisation between their neighbouring samples
     (:func:`coleman.core.search.polish_maximum`), on the growth of the root
@@ -285,6 +288,10 @@ def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: 
     seed : float
         A speed known to have a large growth rate (the best grid point); one
         of the starts.
+    samples : (ndarray, ndarray), optional
+        Increasing speeds inside ``(lo, hi)`` and the growth rate there (a
+        grid the caller has solved), used instead of the 33 uniform samples
+        when there are at least 31 of them.
 
     Returns
     -------
@@ -296,8 +303,13 @@ def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: 
         The worst root there, in the polynomial's own frame (:func:`worst_root`).
     """
     seed = float(min(max(seed, lo), hi))
-    xs = np.union1d(np.linspace(lo, hi, 33), [seed])
-    gs = growth_rate(poly, xs)
+    if samples is not None and len(samples[0]) >= 31:
+        xs = np.concatenate([[lo], samples[0], [hi]])
+        gs = np.concatenate([[0.0], samples[1], [0.0]])
+        gs[[0, -1]] = growth_rate(poly, xs[[0, -1]])
+    else:
+        xs = np.union1d(np.linspace(lo, hi, 33), [seed])
+        gs = growth_rate(poly, xs)
     f = lambda om: _growth_scalar(poly, om)  # noqa: E731
     if getattr(poly, "_coefficients_one", None) is not None:
         # each peak polished on the growth of the root that is the worst at its sample, followed by

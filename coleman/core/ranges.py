@@ -159,7 +159,9 @@ def unstable_ranges_on_grid(poly: CharacteristicPolynomial, om: np.ndarray, g: n
         lo = start.omega if start else om[i]
         hi = end.omega if end else om[j]
         if best is None:
-            om_w, gmax, root = maximise_growth(poly, lo, hi, om[i + int(np.argmax(g[i:j + 1]))])
+            inner = (om[i:j + 1] > lo) & (om[i:j + 1] < hi)
+            om_w, gmax, root = maximise_growth(poly, lo, hi, om[i + int(np.argmax(g[i:j + 1]))],
+                                               samples=(om[i:j + 1][inner], g[i:j + 1][inner]))
         else:
             (om_w, gmax), root = best, worst_root(poly, best[0])
         if (gmax <= growth_tolerance(rotor.damped) and (start is not None or end is not None)

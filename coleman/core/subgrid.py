@@ -15,8 +15,8 @@ grid already has, the roots ``w_j`` and their speed derivatives
   ``D_jk`` whatever the width of the range.  Pairs that, extrapolated
   linearly, close in by half within an interval are examined.
 * **Smooth humps.**  A simple root whose growth rate ``-Im w_j`` rises just
-  above zero between two grid points (as just below a least-stabilising
-  damping).  A cubic Hermite interpolant of ``-Im w_j`` (values and
+  above zero between two grid points where it is negative (as just below a
+  least-stabilising damping).  A cubic Hermite interpolant of ``-Im w_j`` (values and
   derivatives at both ends, roots matched across the interval) predicts the
   peak; where it reaches at least half-way from the lower end to zero, the
   growth is maximised on that interval by Brent's method.
@@ -349,6 +349,10 @@ def subgrid_speeds(poly: CharacteristicPolynomial, om: np.ndarray, *, own: np.nd
     hump = ok & (yp > np.maximum(y0, y1)) & (2 * yp >= np.minimum(y0, y1)) & (tp > 0) & (tp < 1)
     if not poly.mirrored:  # the mirror root -conj(w) has the same hump
         hump &= w0.real >= 0
+    if poly.rotor.damped:
+        # a damped root that grows at an end of its interval makes that grid speed not stable: the hump's
+        # peak would only join the range that speed is in already, so only humps stable at both ends count
+        hump &= ~(np.maximum(y0, y1) > 0)
     ih, jh = np.nonzero(hump)
     if ih.size > max_features:  # the highest predicted peaks first
         keep = np.argsort(-yp[ih, jh])[:max_features]

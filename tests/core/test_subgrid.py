@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from coleman import Rotor
+from coleman import Rotor, stability
 from coleman.core.verdict import growth_rate, verdict_growth
 from coleman.core.polynomial import CharacteristicPolynomial
 from coleman.core.subgrid import match_roots, root_velocities, subgrid_speeds
@@ -39,13 +39,20 @@ def test_a_range_narrower_than_the_grid_gets_a_speed_inside_it(a3):
 
 
 def test_a_smooth_growth_hump_between_grid_points_is_maximised():
-    """Damped worked example (lambda_x = 0.02, lambda_beta = 0.05): the growth peak of the self-excited
-    range lies between grid points; the hump speed returned has at least the growth of a dense search."""
-    p = poly(lambda_x=0.02, lambda_y=0.02, lambda_beta=0.05)
+    """Damped worked example just below its least-stabilising lag damping (lambda_x = 0.3, lambda_beta =
+    0.523): the growth rises above zero (3.4e-5) only over 0.021 w_r near omega = 1.613, between two
+    stable points of a grid of spacing 0.1; the hump speed returned has the growth of a dense search, and
+    the range is found."""
+    p = poly(lambda_x=0.3, lambda_y=0.3, lambda_beta=0.523)
     grid = np.linspace(0.0, 3.0, 31)
+    assert np.all(verdict_growth(p, grid) < 0)
     extra = subgrid_speeds(p, grid)
-    dense = np.linspace(1.5, 2.0, 5001)
-    assert growth_rate(p, extra).max() >= growth_rate(p, dense).max() - 1e-9
+    dense = np.linspace(1.5, 1.7, 20001)
+    peak = growth_rate(p, dense).max()
+    assert 3e-5 < peak < 4e-5
+    assert growth_rate(p, extra).max() >= peak - 1e-12
+    (r,) = stability(p.rotor, points=31).unstable_ranges
+    assert 1.60 < r.start.omega < 1.613 < r.end.omega < 1.625
 
 
 def test_a_stable_rotor_gets_no_unstable_speed():
