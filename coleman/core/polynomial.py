@@ -118,7 +118,7 @@ def _roots_one(c: np.ndarray) -> np.ndarray:
 
 _ANCHOR_STEP = 8
 """On a speed array of at least :data:`_ANCHORED_POINTS` speeds, every ``_ANCHOR_STEP``-th speed is solved
-by companion eigenvalues and the others by the Aberth-Ehrlich method from the nearest such speed's roots."""
+by companion eigenvalues and the others by Newton's method from the interpolated roots of such speeds."""
 
 _ANCHORED_POINTS = 64
 
@@ -128,15 +128,13 @@ def _anchored_roots(c: np.ndarray) -> np.ndarray:
 
     Every :data:`_ANCHOR_STEP`-th row (and the last) is solved by companion
     eigenvalues; each other row by Newton's method on every root
-    (:func:`coleman.core.polyroots.newton`), started at the linear
-    interpolation of the two solved rows around it, and accepted only when all
-    ``d`` roots converged and are distinct (so they are all the roots); the
-    rows not accepted go to the Aberth-Ehrlich method from the same starts
-    (:func:`coleman.core.polyroots.aberth`, same acceptance), and those left
-    to eigenvalues.  The roots come in the same exact pairs as
-    :func:`batched_roots` gives them.
+    (:func:`coleman.core.polyroots.newton`, at most :data:`_NEWTON_STEPS`
+    steps), started at the quadratic interpolation of the solved rows around
+    it, and accepted only when all ``d`` roots converged and are distinct (so
+    they are all the roots); the rows not accepted are solved by eigenvalues.
+    The roots come in the same exact pairs as :func:`batched_roots` gives them.
     """
-    from .polyroots import aberth, newton
+    from .polyroots import newton
 
     a, turn = _real_form(np.asarray(c))
     N = a.shape[0]
@@ -147,22 +145,32 @@ def _anchored_roots(c: np.ndarray) -> np.ndarray:
     out[anchors] = companion_roots(a[anchors])
     rest = np.setdiff1d(np.arange(N), anchors, assume_unique=True)
     pos = np.searchsorted(anchors, rest)  # anchors[pos - 1] < rest < anchors[pos]
-    lo, hi = out[anchors[:-1]], out[anchors[1:]]
-    # the next anchor's roots in the order of the previous one's (nearest neighbours: only a start)
-    hi = np.take_along_axis(hi, np.argmin(np.abs(lo[:, :, None] - hi[:, None, :]), axis=2), axis=1)
-    t = ((rest - anchors[pos - 1]) / (anchors[pos] - anchors[pos - 1]))[:, None]
-    start = lo[pos - 1] + t * (hi[pos - 1] - lo[pos - 1])
-    real = not np.iscomplexobj(a)
-    z, ok = newton(a[rest], start, real=real)
+    # each anchor's roots in the order of the one before it (nearest neighbours: only a start)
+    near = lambda x, y: np.take_along_axis(y, np.argmin(np.abs(x[:, :, None] - y[:, None, :]), axis=2), axis=1)  # noqa: E731
+    lo, hi = out[anchors[:-1]], near(out[anchors[:-1]], out[anchors[1:]])
+    before = np.concatenate([lo[:1], near(lo[1:], out[anchors[:-2]])])  # the anchor before lo (lo itself first)
+    x, x0, x1 = rest[:, None], anchors[pos - 1][:, None], anchors[pos][:, None]
+    xp = np.concatenate([[anchors[0] - 1], anchors[:-2]])[pos - 1][:, None]  # a dummy where there is none
+    P, L, H = before[pos - 1], lo[pos - 1], hi[pos - 1]
+    quad = pos > 1  # Lagrange through three anchors; linear in the first interval
+    lin = L + (x - x0) / (x1 - x0) * (H - L)
+    start = np.where(quad[:, None], P * ((x - x0) * (x - x1)) / ((xp - x0) * (xp - x1))
+                     + L * ((x - xp) * (x - x1)) / ((x0 - xp) * (x0 - x1))
+                     + H * ((x - xp) * (x - x0)) / ((x1 - xp) * (x1 - x0)), lin)
+    z, ok = newton(a[rest], start, _NEWTON_STEPS, real=not np.iscomplexobj(a))
     out[rest[ok]] = z[ok]
     if not ok.all():
-        rest, start = rest[~ok], start[~ok]
-        z, ok = aberth(a[rest], start, real=real)
-        out[rest[ok]] = z[ok]
-        if not ok.all():
-            out[rest[~ok]] = companion_roots(a[rest[~ok]])
+        out[rest[~ok]] = companion_roots(a[rest[~ok]])
     return out if turn == 1 else 1j * out
 
+
+_NEWTON_STEPS = 5
+"""Newton steps tried on a row of :func:`_anchored_roots` before its eigenvalues are taken (the few rows
+that need more, near fast-moving roots, cost less by eigenvalues than further steps on every row)."""
+
+
+_ONE_SPEED_MEMO = 256
+"""Most single speeds whose roots one :class:`CharacteristicPolynomial` remembers (then it forgets them all)."""
 
 _SCALAR_POINTS = 16
 """Up to this many speeds, the generated coefficients are evaluated point by point on Python numbers
@@ -438,11 +446,23 @@ class CharacteristicPolynomial(_DeflatedRoots):
         if omega.shape != (1,):
             c = self.reduced_coefficients(omega)
             return _anchored_roots(c) if omega.ndim == 1 and omega.size >= _ANCHORED_POINTS else batched_roots(c)
+        # one speed is often asked again (a range end's bracket, its certificate, its crossing root)
+        key = float(omega[0])
+        seen = self._memo.setdefault("own_roots", {})
+        hit = seen.get(key)
+        if hit is None:
+            if len(seen) >= _ONE_SPEED_MEMO:
+                seen.clear()
+            hit = seen[key] = self._own_roots_one(key)
+            hit.setflags(write=False)
+        return hit.copy()
+
+    def _own_roots_one(self, omega: float) -> np.ndarray:
         fn, kind, s = self._one_point
         try:
-            parts = fn(float(omega[0]), *self._scalar_rest)
+            parts = fn(omega, *self._scalar_rest)
         except OverflowError:
-            return batched_roots(self.reduced_coefficients(omega))
+            return batched_roots(self.reduced_coefficients(np.array([omega])))
         if len(parts) == 1:
             c = np.array(parts[0], dtype=complex)
         elif kind == S_INF:

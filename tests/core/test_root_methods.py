@@ -3,7 +3,9 @@
 * the ``*_scalar`` twins of the generated coefficient functions equal the array functions to rounding;
 * eq. 31 solved in its real form (``lambda = i w``) equals complex companion eigenvalues written out here;
 * :func:`coleman.core.polyroots.aberth` finds every root of polynomials built from known roots, keeps
-  conjugate pairs exact for real coefficients, and refuses a double root;
+  conjugate pairs exact for real coefficients, and refuses a double root; :func:`~coleman.core.polyroots.newton`
+  does too from close starts, and refuses starts that fall to one root;
+* one rotor's grid roots (eigenvalues at every 8th speed, Newton between) equal eigenvalues at every speed;
 * the batch path counts how each point was solved, and the Aberth rescue leaves few fallbacks;
 * :func:`coleman.theory.damping.least_stabilising_damping` equals the plain scan and Brent's method on
   the full largest growth rate.
@@ -19,8 +21,8 @@ import pytest
 
 from coleman._generated import polynomials as gen
 from coleman.core.batch import stability as batch_stability
-from coleman.core.polynomial import CharacteristicPolynomial, batched_roots
-from coleman.core.polyroots import aberth
+from coleman.core.polynomial import CharacteristicPolynomial, _anchored_roots, batched_roots
+from coleman.core.polyroots import aberth, newton
 from coleman.core.search import least_zero
 from coleman.models import worked_example
 from coleman.theory.damping import least_stabilising_damping, max_growth_over_speed
@@ -93,6 +95,45 @@ def test_aberth_finds_known_roots_from_rough_starts():
         assert np.max(np.min(np.abs(a[:, None] - b[None, :]), axis=1)) <= 1e-10 * (1 + np.abs(b).max())
         assert set(np.round(a, 12)) == set(np.round(np.conj(a), 12))  # closed under conjugation
         assert np.array_equal(np.sort_complex(a), np.sort_complex(np.conj(a)))  # exactly
+
+
+def test_newton_finds_known_roots_from_close_starts_and_refuses_starts_that_meet():
+    rng = np.random.default_rng(4)
+    N, F = 200, 4
+    re, im = rng.uniform(-3, 3, (N, F)), rng.uniform(0.05, 2, (N, F))
+    roots = np.concatenate([re + 1j * im, re - 1j * im], axis=1)
+    c = np.array([np.poly(r).real for r in roots])
+    start = roots + rng.normal(scale=1e-3, size=roots.shape) * (1 + np.abs(roots))
+    z, ok = newton(c, start, real=True)
+    assert ok.mean() > 0.95
+    for a, b in zip(z[ok], roots[ok]):
+        # each start polished to the root it started next to, in its order
+        assert np.max(np.abs(a - b)) <= 1e-10 * (1 + np.abs(b).max())
+        assert np.array_equal(np.sort_complex(a), np.sort_complex(np.conj(a)))
+    # two starts next to the same root converge to it: not all the roots, refused
+    bad = start[:1].copy()
+    bad[0, 1] = bad[0, 0] * (1 + 1e-6)
+    assert not newton(c[:1], bad, real=True)[1][0]
+    # a start that does not converge in the steps allowed is refused, not returned as a root
+    assert not newton(c[:1], roots[:1] + 0.5, iterations=2)[1][0]
+
+
+@pytest.mark.parametrize("kw", [dict(s=0.5, lambda_x=0.04, lambda_y=0.04, lambda_beta=0.02),
+                                dict(s=math.inf, lambda_x=0.03, lambda_beta=0.03), dict(s=0.5), dict()])
+def test_grid_roots_between_anchors_equal_eigenvalues_at_every_speed(kw):
+    """The grid path (eigenvalues at every 8th speed, Newton's method from their quadratic interpolation
+    between, eigenvalues where Newton is refused) against companion eigenvalues at every speed, on a
+    uniform grid and on one with speeds inserted (unequal spacing, a short last interval)."""
+    poly = CharacteristicPolynomial(worked_example(blades=3).replace(**kw))
+    for om in (np.linspace(0.0, 3.0, 401), np.union1d(np.linspace(0.0, 3.0, 77), [0.1234, 0.48637, 2.5, 2.99])):
+        c = poly.reduced_coefficients(om)
+        ours = _anchored_roots(c)
+        ref = batched_roots(c)
+        assert ours.shape == ref.shape
+        for a, b in zip(ours, ref, strict=True):
+            gap = np.abs(a[:, None] - b[None, :])
+            assert np.max(np.min(gap, axis=1)) <= 1e-12 * (1 + np.abs(b).max())  # every root found is a root
+            assert np.max(np.min(gap, axis=0)) <= 1e-12 * (1 + np.abs(b).max())  # and every root is found
 
 
 def test_aberth_refuses_a_double_root():
