@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -186,8 +187,11 @@ def stability(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, p
     on an isotropic pylon, of the rotating-frame determinant (eqs. 33, 38).
     The lag modes that do not move the blades' common centre of mass
     (``zeta_0`` and, for ``n >= 4``, the differential modes) are not in eq. 31:
-    they are damped by the lag damper alone and never unstable.  The roots
-    are tracked once; the range ends are then inserted into the branches.
+    they are damped by the lag damper alone and never unstable.  The ranges
+    are found on the uniform grid with the shaft-critical speeds and point E
+    in it (:func:`~coleman.core.ranges.unstable_ranges_on_grid`); the branches
+    (``result.whirl``) are tracked from the same roots when first asked for,
+    and the range ends are inserted into them.
 
     Examples
     --------
@@ -201,11 +205,34 @@ def stability(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, p
     poly = characteristic_polynomial(rotor)
     sc = [w for w in shaft_critical_speeds(poly, omega_max) if w >= omega_min]
     pe = [w for w in point_e_speeds(poly, omega_max) if w >= omega_min]
+    # the ranges from the uniform grid with the critical speeds in it (the sub-grid search brackets what
+    # lies between its speeds); the branches, tracked on the same grid's roots, only when asked for
+    om = np.union1d(np.linspace(omega_min, omega_max, points), sc + pe)
+    own = poly.own_roots(om)
+    ranges = unstable_ranges_on_grid(poly, om, np.max(-own.imag, axis=1), own=own, tolerance=tolerance, xtol=xtol)
     most = max(20_000, 4 * points) if tolerance == "exact" else 2 * points + len(sc) + len(pe)
-    om, roots = track_roots(poly, omega_min, omega_max, points=points, extra=sc + pe, max_points=most)
-    # the tracked roots are the own roots, reordered, unless mirror roots were appended
-    ranges = unstable_ranges_on_grid(poly, om, np.max(-roots.imag, axis=1), own=None if poly.mirrored else roots,
-                                     tolerance=tolerance, xtol=xtol)
-    om, roots = _insert_speeds(poly, om, roots, [b.omega for r in ranges for b in (r.start, r.end) if b is not None])
-    whirl = WhirlSpeeds(om, _to_fixed(poly, roots, om), rotor, growth_tolerance(rotor.damped))
+    ends = [b.omega for r in ranges for b in (r.start, r.end) if b is not None]
+    raw = np.concatenate([own, -np.conj(own)], axis=-1) if poly.mirrored else own
+    whirl = _TrackedBranches(poly, float(omega_min), float(omega_max), points, sc + pe, most, raw, ends)
     return StabilityResult(rotor, (float(omega_min), float(omega_max)), sc, pe, ranges, whirl)
+
+
+@dataclass(frozen=True)
+class _TrackedBranches:
+    """The branches of :func:`stability`'s result, tracked when first asked for (a picklable recipe)."""
+
+    poly: CharacteristicPolynomial | ModalPolynomial
+    omega_min: float
+    omega_max: float
+    points: int
+    extra: list[float]
+    max_points: int
+    roots: np.ndarray  # all the roots at the uniform grid with ``extra`` in it
+    ends: list[float]  # the range ends, inserted into the branches
+
+    def __call__(self) -> WhirlSpeeds:
+        om, roots = track_roots(self.poly, self.omega_min, self.omega_max, points=self.points, extra=self.extra,
+                                max_points=self.max_points, roots=self.roots)
+        om, roots = _insert_speeds(self.poly, om, roots, self.ends)
+        rotor = self.poly.rotor
+        return WhirlSpeeds(om, _to_fixed(self.poly, roots, om), rotor, growth_tolerance(rotor.damped))

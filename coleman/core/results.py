@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 
@@ -190,6 +191,10 @@ class StabilityResult:
         Speeds at which ``w_f = 0`` is a root (Fig. 2, point E).
     unstable_ranges : list of UnstableRange
     whirl : WhirlSpeeds
+        The tracked branches with the range ends in them (Figs. 2, 3).  They
+        may be given as a function that computes them: they are then
+        computed on first use (the critical speeds and ranges do not need
+        them) and kept.
     """
 
     rotor: Rotor
@@ -197,7 +202,16 @@ class StabilityResult:
     shaft_critical: list[float]
     point_e: list[float]
     unstable_ranges: list[UnstableRange]
-    whirl: WhirlSpeeds = field(repr=False)
+    _whirl: WhirlSpeeds | Callable[[], WhirlSpeeds] = field(repr=False, compare=False)
+
+    @property
+    def whirl(self) -> WhirlSpeeds:
+        """The whirl-speed branches (computed on first use when given as a function)."""
+        w = self._whirl
+        if not isinstance(w, WhirlSpeeds):
+            w = w()
+            object.__setattr__(self, "_whirl", w)  # frozen: the one value it stands for, kept
+        return w
 
     @property
     def stable(self) -> bool:

@@ -21,6 +21,15 @@ grid already has, the roots ``w_j`` and their speed derivatives
   peak; where it reaches at least half-way from the lower end to zero, the
   growth is maximised on that interval by Brent's method.
 
+* **Fast-moving roots.**  Where a root moves more than the tracking's
+  ``max_step`` (relative) between two grid points, has no finite derivative
+  there, or lands further than a quarter of it from its velocity
+  prediction, neither model can be trusted (three roots meeting, as at the
+  narrow stable window of the undamped ``s = 0.5`` worked example near
+  ``omega^2 = 2.2113``); such an interval is bisected as the branch tracking
+  does (:func:`coleman.core.tracking.track_roots` on that interval alone),
+  down to its folds, and every speed of the bisection is added.
+
 The speeds found are inserted into the grid that brackets the ranges
 (:func:`coleman.core.ranges.unstable_ranges_on_grid`); the range ends are then
 refined by :func:`coleman.core.range_ends.refine_boundary` as usual.
@@ -35,11 +44,13 @@ from __future__ import annotations
 import numpy as np
 
 from .polynomial import CharacteristicPolynomial, batched_roots, deflate, polyder, polyval
-from .tracking import match_roots
+from .tracking import match_roots, track_roots
 
 __all__ = ["root_velocities", "match_roots", "subgrid_speeds"]
 
 _SECANT_STEPS = 12
+_MAX_STEP = 0.02  # the tracking's default largest relative move between speeds
+_BISECTED_POINTS = 64  # most speeds of one fast interval's bisection
 _HUMP_STEPS = 16
 _PROBES = 2.0 ** -np.arange(0, 34, 1.5)  # relative offsets probed around a closest approach
 
@@ -263,8 +274,8 @@ def subgrid_speeds(poly: CharacteristicPolynomial, om: np.ndarray, *, own: np.nd
         :meth:`CharacteristicPolynomial.own_roots` at ``om``, when the caller
         has them (computed otherwise).
     max_features : int
-        Bound on the near-double-root pairs and on the humps examined (the
-        work of one call).
+        Bound on the near-double-root pairs, the humps and the fast intervals
+        examined (the work of one call).
 
     Returns
     -------
@@ -303,6 +314,18 @@ def subgrid_speeds(poly: CharacteristicPolynomial, om: np.ndarray, *, own: np.nd
     perm = match_roots(own[1:], pred)
     w1, v1 = np.take_along_axis(own[1:], perm, axis=1), np.take_along_axis(vel[1:], perm, axis=1)
     found: list[np.ndarray] = []
+
+    # --- fast-moving roots: bisected as the tracking does ------------------------------------------
+    with np.errstate(invalid="ignore", over="ignore"):
+        step = np.max(np.abs(w1 - w0) / (1.0 + np.abs(w0)), axis=1)
+        miss = np.max(np.abs(w1 - pred) / (1.0 + np.abs(pred)), axis=1)
+    fast = ~(step <= _MAX_STEP) | ~(miss <= 0.25 * _MAX_STEP) | ~np.all(np.isfinite(v0) & np.isfinite(v1), axis=1)
+    fi = np.flatnonzero(fast & (h > 1e-9 * (1.0 + np.abs(om[1:]))))
+    if fi.size > max_features:  # the worst predicted first
+        fi = np.sort(fi[np.argsort(-np.nan_to_num(miss[fi], nan=np.inf))[:max_features]])
+    for i in fi:
+        found.append(track_roots(poly, float(om[i]), float(om[i + 1]), points=2, max_step=_MAX_STEP,
+                                 max_points=_BISECTED_POINTS)[0][1:-1])
 
     # --- near-double roots: pairs that close in by half within an interval ---------------------
     m = own.shape[1]

@@ -156,6 +156,7 @@ def track_roots(
     extra: np.ndarray | None = None,
     max_step: float = 0.02,
     max_points: int = 20000,
+    roots: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Continuous whirl-speed branches over ``[omega_min, omega_max]``.
 
@@ -174,6 +175,9 @@ def track_roots(
         the interval is bisected.
     max_points : int
         Upper bound on the refined grid.
+    roots : ndarray, shape (M, d), optional
+        :meth:`CharacteristicPolynomial.roots` (any order) at the initial grid, the uniform
+        grid with ``extra`` in it, when the caller has them.
 
     Returns
     -------
@@ -184,7 +188,12 @@ def track_roots(
     grid = np.linspace(omega_min, omega_max, points)
     if extra is not None and len(extra):
         grid = np.union1d(grid, np.asarray(extra, dtype=float))
-    raw = poly.roots(grid)
+    if roots is None:
+        raw = poly.roots(grid)
+    elif len(roots) != grid.size:
+        raise ValueError(f"roots at {len(roots)} speeds given for a grid of {grid.size}")
+    else:
+        raw = roots
     first = raw[0][np.lexsort((raw[0].imag, raw[0].real))]
     om = [grid[0]]
     out = [first]

@@ -238,3 +238,28 @@ def test_json_round_trip_has_no_nan():
     d = json.loads(res.to_json(include_whirl=True))
     assert d["parameters"]["s"] == "inf"
     assert len(d["whirl"]["omega"]) == len(d["whirl"]["real"])
+
+
+@pytest.mark.parametrize("rotor", [worked_example(lambda_x=0.02, lambda_y=0.02, lambda_beta=0.05),
+                                   worked_example(blades=3, s=0.5), worked_example(blades=2)])
+def test_branches_are_tracked_when_first_asked_for_and_carry_the_range_ends(rotor):
+    """The ranges come from the uniform grid; the branches (``result.whirl``) are tracked on first use,
+    once, from the same roots, and hold every range end as one of their speeds, where the worst branch
+    is neutral.  A result pickles before and after (a dask sweep sends results between processes)."""
+    import pickle
+
+    res = cm.stability(rotor, omega_max=3.0)
+    again = pickle.loads(pickle.dumps(res))
+    w = res.whirl
+    assert res.whirl is w  # kept
+    ends = [b.omega for r in res.unstable_ranges for b in (r.start, r.end) if b is not None]
+    assert ends and set(ends) <= set(w.omega.tolist())
+    grid = np.union1d(np.linspace(0.0, 3.0, 401), res.shaft_critical + res.point_e)
+    assert set(grid.tolist()) <= set(w.omega.tolist())  # the tracking grid holds the ranges' grid
+    for om in ends:
+        k = int(np.flatnonzero(w.omega == om)[0])
+        assert abs(np.max(-w.roots[k].imag)) <= 1e-6
+    w2 = again.whirl
+    assert np.array_equal(w2.omega, w.omega) and np.array_equal(w2.roots, w.roots)
+    assert again.unstable_ranges == res.unstable_ranges
+    assert pickle.loads(pickle.dumps(res)).whirl.omega.size == w.omega.size

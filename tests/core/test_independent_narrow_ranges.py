@@ -23,6 +23,7 @@ from __future__ import annotations
 import pytest
 
 import coleman as cm
+from coleman.core.analysis import critical_speeds
 from coleman.models import worked_example
 from reference import multiblade_model as mb
 
@@ -52,3 +53,23 @@ def test_narrow_range_anywhere_on_the_grid_matches_reference(a3, where):
         assert b.omega == pytest.approx(e, rel=0, abs=1e-12 if b.method == "double-root" else 1e-10), b
     ref_max, _ = mb.max_growth_in(lambda w: mb.growth_nd(w, **p), ends[0], ends[1])
     assert r.max_growth == pytest.approx(ref_max, rel=0, abs=1e-12)
+
+
+@pytest.mark.parametrize("path", ["stability", "critical_speeds"])
+def test_a_stable_window_where_three_roots_meet_matches_reference(path):
+    """Undamped three-blade worked example at s = 0.5: inside its self-excited range a complex pair
+    becomes real at omega = 1.48704 and one of the two real roots pairs off with a third at 1.48811
+    (omega^2 = 2.2113 .. 2.2145), a stable window 1.07e-3 wide between two points of the default grid
+    (spacing 0.0075).  The pair models of the sub-grid search cannot follow three roots; the interval is
+    bisected as the tracking does, for stability() and for the design queries' critical_speeds alike.
+    Reference: the state-space model's sign changes of its growth rate (threshold 1e-9, see
+    multiblade_model.range_end): the ends agree within the square-root onset (g ~ 0.03 sqrt(d):
+    (1e-9 / 0.03)^2 ~ 1e-15; 1e-9 allowed)."""
+    p = dict(n=3, s=0.5, A1=0.07, A2=0.22, A3=0.1)
+    ends = mb.sign_changes_nd(1.0, 2.2, step=2.5e-4, **p)  # source: reference model
+    assert len(ends) == 4 and ends[2] - ends[1] < 1.1e-3, ends
+    rotor = worked_example(blades=3, s=0.5)
+    ranges = (cm.stability(rotor, omega_max=3.0).unstable_ranges if path == "stability"
+              else critical_speeds(rotor, 3.0)[1])
+    found = [b.omega for r in ranges for b in (r.start, r.end)]
+    assert found == pytest.approx(ends, rel=0, abs=1e-9), (found, ends)

@@ -96,6 +96,8 @@ MUTANTS: list[Mutant] = [
            "_closest_approaches(poly, om[ii], om[ii + 1], d0[ii, pp]",
            "_closest_approaches(poly, om[ii + 1], om[np.minimum(ii + 2, om.size - 1)], d0[ii, pp]",
            ("tests/core/test_subgrid.py", NARROW), "the secant interval shifted by one grid step"),
+    Mutant("subgrid-fast-step", "coleman/core/subgrid.py", "_MAX_STEP = 0.02 ", "_MAX_STEP = 0.2 ",
+           (NARROW,), "the fast-moving roots' largest step ten times too loose (three roots meeting not bisected)"),
     # --- branch tracking ---
     Mutant("tracking-no-extrapolation", "coleman/core/tracking.py",
            "    return prev + (prev - before) * fac\n",
