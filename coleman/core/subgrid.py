@@ -349,9 +349,10 @@ def subgrid_speeds(poly: CharacteristicPolynomial, om: np.ndarray, *, own: np.nd
             close0 = np.abs(e0 + t0 * hc * f0) <= 0.5 * a0[ic, pc]
             close1 = np.abs(e1 - t1 * hc * f1) <= 0.5 * a1[ic, pc]
         close[ic, pc] = (close0 | close1 | ~np.isfinite(f0) | ~np.isfinite(f1)) & (a0[ic, pc] + a1[ic, pc] > 0)
-    if not poly.mirrored:  # eq. 31's roots pair as w, -conj(w) with equal growth: one pair of each mirror image
-        close &= np.real(w0[:, J] + w0[:, K]) >= 0
     ii, pp = np.nonzero(close)
+    if not poly.mirrored:  # eq. 31's roots pair as w, -conj(w) with equal growth: one pair of each mirror image
+        keep = np.real(w0[ii, J[pp]] + w0[ii, K[pp]]) >= 0
+        ii, pp = ii[keep], pp[keep]
     if ii.size > max_features:  # the nearest approaches first
         keep = np.argsort(np.minimum(np.abs(d0), np.abs(d1))[ii, pp])[:max_features]
         ii, pp = ii[keep], pp[keep]
