@@ -20,7 +20,10 @@ Cases (the table of issue 13), all ``worked_example(blades=3)`` with
 
 Both run in this process, after a warm-up, ``--repeats`` times each,
 alternating; the medians of ``time.perf_counter`` are printed with their
-ratio ``coleman / peer`` (below 1: coleman is faster).  The answers are
+ratio ``coleman / peer`` (below 1: coleman is faster).  ``+whirl`` times
+``stability(...).whirl`` too: the whirl-speed branches, which a result tracks
+on first use (plots, ``--json`` with them), and which the peer does not
+compute.  The answers are
 compared end by end: where both find a range end (the start or the end of
 an unstable range) the two must agree to ``--tol`` (default 1e-8); ends that
 only coleman finds are listed as missed by the peer (a missed stable window
@@ -159,12 +162,14 @@ def main() -> int:
     args = ap.parse_args()
     print(f"load average {' '.join(f'{x:.2f}' for x in os.getloadavg())}; medians of {args.repeats} runs "
           f"(perf_counter, after a warm-up); peer: 301-point eigvals scan + brentq")
-    print(f"{'case':16s} {'coleman':>9s} {'peer':>9s} {'ratio':>6s} {'max |d end|':>11s}  ranges")
+    print(f"{'case':16s} {'coleman':>9s} {'peer':>9s} {'ratio':>6s} {'+whirl':>9s} {'ratio':>6s} "
+          f"{'max |d end|':>11s}  ranges")
     bad = False
     for name, changes in CASES.items():
         rotor = worked_example(blades=3, **changes)
         p = {**WORKED, **changes}
-        t_c, t_p = medians([lambda: coleman_ranges(rotor), lambda: peer(p)], args.repeats)
+        t_c, t_p, t_w = medians([lambda: coleman_ranges(rotor), lambda: peer(p),
+                                 lambda: stability(rotor, omega_max=3.0).whirl], args.repeats)
         ours, theirs = coleman_ranges(rotor), peer(p)
         worst, missed, extra = compare(ours, theirs)
         note = f"{len(ours)} coleman, {len(theirs)} peer"
@@ -175,9 +180,11 @@ def main() -> int:
         if extra or worst > args.tol:
             bad = True
             note += " DISAGREE"
-        print(f"{name:16s} {t_c * 1e3:7.2f}ms {t_p * 1e3:7.2f}ms {t_c / t_p:6.2f} {worst:11.1e}  {note}")
-    print("ratio = coleman / peer (below 1: coleman faster); max |d end|: largest difference of the range ends "
-          "(omega/w_r) over the ends both find")
+        print(f"{name:16s} {t_c * 1e3:7.2f}ms {t_p * 1e3:7.2f}ms {t_c / t_p:6.2f} {t_w * 1e3:7.2f}ms "
+              f"{t_w / t_p:6.2f} {worst:11.1e}  {note}")
+    print("ratio = coleman / peer (below 1: coleman faster); +whirl: stability() with its whirl-speed branches "
+          "(tracked on first use, for plots; the peer has none); max |d end|: largest difference of the range "
+          "ends (omega/w_r) over the ends both find")
     return 1 if bad else 0
 
 
