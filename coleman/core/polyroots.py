@@ -107,43 +107,7 @@ def aberth(c: np.ndarray, z: np.ndarray, iterations: int = 12, *, real: bool = F
     ok : ndarray of bool, shape (N,)
         Accepted polynomials.
     """
-    N, d = z.shape
-    c = np.asarray(c)
-    c = (c / c[:, :1])[:, :, None]
-    dc = c[:, :-1] * np.arange(d, 0, -1)[:, None]
-    z = np.array(z, dtype=complex)
-    ok = np.zeros(N, dtype=bool)
-    if not d:
-        return z, ~ok
-    todo = np.arange(N)
-    diag = np.arange(d)
-    zt, ct, dct = z, c[:, 1:], dc[:, 1:]
-    with np.errstate(all="ignore"):
-        for _ in range(iterations):
-            p = zt + ct[:, 0]
-            for k in range(1, d):
-                p *= zt
-                p += ct[:, k]
-            dp = np.full_like(zt, d)
-            for k in range(d - 1):
-                dp *= zt
-                dp += dct[:, k]
-            diff = zt[:, :, None] - zt[:, None, :]
-            diff[:, diag, diag] = np.inf
-            newton = p / dp
-            step = newton / (1.0 - newton * np.sum(1.0 / diff, axis=2))
-            step[p == 0] = 0.0
-            zt -= step
-            done = np.all(np.abs(step) <= STEP_TOL * (1.0 + np.abs(zt)), axis=1)
-            z[todo] = zt
-            if done.any():
-                ok[todo[done]] = True
-                keep = ~done
-                todo = todo[keep]
-                if not todo.size:
-                    break
-                zt, ct, dct = zt[keep], ct[keep], dct[keep]
-    return _distinct(z, ok, real)
+    return _polish(c, z, iterations, real, repel=True)
 
 
 def _distinct(z: np.ndarray, ok: np.ndarray, real: bool) -> tuple[np.ndarray, np.ndarray]:
@@ -191,6 +155,12 @@ def newton(c: np.ndarray, z: np.ndarray, iterations: int = 12, *, real: bool = F
     ok : ndarray of bool, shape (N,)
         Accepted polynomials.
     """
+    return _polish(c, z, iterations, real, repel=False)
+
+
+def _polish(c: np.ndarray, z: np.ndarray, iterations: int, real: bool, repel: bool) -> tuple[np.ndarray, np.ndarray]:
+    """The steps of :func:`aberth` (``repel``) or :func:`newton` on every root of every row, each row
+    dropped at its first step below :data:`STEP_TOL`, then :func:`_distinct`."""
     N, d = z.shape
     c = np.asarray(c)
     z = np.array(z, dtype=complex)
@@ -199,6 +169,7 @@ def newton(c: np.ndarray, z: np.ndarray, iterations: int = 12, *, real: bool = F
         return z, ~ok
     ct = (c[:, 1:] / c[:, :1]).T[:, :, None]  # (d, N, 1): each coefficient a column over the rows
     dct = ct[:-1] * np.arange(d - 1, 0, -1)[:, None, None]
+    diag = np.arange(d)
     todo = np.arange(N)
     zt = z
     with np.errstate(all="ignore"):
@@ -211,6 +182,10 @@ def newton(c: np.ndarray, z: np.ndarray, iterations: int = 12, *, real: bool = F
                 p *= zt
                 p += ct[k]
             step = p / dp
+            if repel:
+                diff = zt[:, :, None] - zt[:, None, :]
+                diff[:, diag, diag] = np.inf
+                step = step / (1.0 - step * np.sum(1.0 / diff, axis=2))
             step[p == 0] = 0.0
             zt = zt - step
             z[todo] = zt
