@@ -3,7 +3,8 @@
 A speed grid can step over an unstable range of any width below its spacing.
 Two mechanisms make such narrow ranges, and each is detected from data the
 grid already has, the roots ``w_j`` and their speed derivatives
-``w_j' = -P_omega / P_w`` (implicit differentiation of ``P(w, omega) = 0``):
+``w_j' = -P_omega / P_w`` (implicit differentiation of ``P(w, omega) = 0``);
+where those data cannot be trusted, the interval is bisected:
 
 * **Near-double roots.**  A narrow range of an undamped rotor lies between two
   folds B and D (Fig. 2) where a pair of real roots merges, and a damped one
@@ -16,11 +17,10 @@ grid already has, the roots ``w_j`` and their speed derivatives
   linearly, close in by half within an interval are examined.
 * **Smooth humps.**  A simple root whose growth rate ``-Im w_j`` rises just
   above zero between two grid points where it is negative (as just below a
-  least-stabilising damping).  A cubic Hermite interpolant of ``-Im w_j`` (values and
-  derivatives at both ends, roots matched across the interval) predicts the
-  peak; where it reaches at least half-way from the lower end to zero, the
-  growth is maximised on that interval by Brent's method.
-
+  least-stabilising damping).  A cubic Hermite interpolant of ``-Im w_j``
+  (values and derivatives at both ends, roots matched across the interval)
+  predicts the peak; where it reaches at least half-way from the lower end to
+  zero, the growth is maximised on that interval by Brent's method.
 * **Fast-moving roots.**  Where a root moves more than the tracking's
   ``max_step`` (relative) between two grid points, has no finite derivative
   there, or lands further than a quarter of it from its velocity
@@ -35,8 +35,9 @@ The speeds found are inserted into the grid that brackets the ranges
 refined by :func:`coleman.core.range_ends.refine_boundary` as usual.
 
 Limits: the local models assume that only one pair of roots is close within
-an interval; three roots meeting at one point, or two narrow features in the
-same interval of the same pair, may still be missed.
+an interval; three roots meeting at one point where none of them moves fast
+between the grid points, or two narrow features in the same interval of the
+same pair, may still be missed.
 """
 
 from __future__ import annotations
@@ -44,12 +45,11 @@ from __future__ import annotations
 import numpy as np
 
 from .polynomial import CharacteristicPolynomial, batched_roots, deflate, polyder, polyval
-from .tracking import match_roots, track_roots
+from .tracking import MAX_STEP, match_roots, track_roots
 
 __all__ = ["root_velocities", "match_roots", "subgrid_speeds"]
 
 _SECANT_STEPS = 12
-_MAX_STEP = 0.02  # the tracking's default largest relative move between speeds
 _BISECTED_POINTS = 64  # most speeds of one fast interval's bisection
 _HUMP_STEPS = 16
 _PROBES = 2.0 ** -np.arange(0, 34, 1.5)  # relative offsets probed around a closest approach
@@ -319,12 +319,12 @@ def subgrid_speeds(poly: CharacteristicPolynomial, om: np.ndarray, *, own: np.nd
     with np.errstate(invalid="ignore", over="ignore"):
         step = np.max(np.abs(w1 - w0) / (1.0 + np.abs(w0)), axis=1)
         miss = np.max(np.abs(w1 - pred) / (1.0 + np.abs(pred)), axis=1)
-    fast = ~(step <= _MAX_STEP) | ~(miss <= 0.25 * _MAX_STEP) | ~np.all(np.isfinite(v0) & np.isfinite(v1), axis=1)
+    fast = ~(step <= MAX_STEP) | ~(miss <= 0.25 * MAX_STEP) | ~np.all(np.isfinite(v0) & np.isfinite(v1), axis=1)
     fi = np.flatnonzero(fast & (h > 1e-9 * (1.0 + np.abs(om[1:]))))
     if fi.size > max_features:  # the worst predicted first
         fi = np.sort(fi[np.argsort(-np.nan_to_num(miss[fi], nan=np.inf))[:max_features]])
     for i in fi:
-        found.append(track_roots(poly, float(om[i]), float(om[i + 1]), points=2, max_step=_MAX_STEP,
+        found.append(track_roots(poly, float(om[i]), float(om[i + 1]), points=2, max_step=MAX_STEP,
                                  max_points=_BISECTED_POINTS)[0][1:-1])
 
     # --- near-double roots: pairs that close in by half within an interval ---------------------

@@ -71,6 +71,10 @@ def _extrapolate(prev: np.ndarray, before: np.ndarray, fac) -> np.ndarray:
     return prev + (prev - before) * fac
 
 
+MAX_STEP = 0.02
+"""Largest relative move of a root between neighbouring speeds before :func:`track_roots` bisects (and the
+sub-grid search, :mod:`coleman.core.subgrid`, calls an interval fast)."""
+
 _RUN = 1024  # at most this many speeds matched together by _accepted_run
 
 
@@ -154,7 +158,7 @@ def track_roots(
     *,
     points: int = 401,
     extra: np.ndarray | None = None,
-    max_step: float = 0.02,
+    max_step: float = MAX_STEP,
     max_points: int = 20000,
     roots: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:

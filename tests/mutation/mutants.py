@@ -96,8 +96,9 @@ MUTANTS: list[Mutant] = [
            "_closest_approaches(poly, om[ii], om[ii + 1], d0[ii, pp]",
            "_closest_approaches(poly, om[ii + 1], om[np.minimum(ii + 2, om.size - 1)], d0[ii, pp]",
            ("tests/core/test_subgrid.py", NARROW), "the secant interval shifted by one grid step"),
-    Mutant("subgrid-fast-step", "coleman/core/subgrid.py", "_MAX_STEP = 0.02 ", "_MAX_STEP = 0.2 ",
-           (NARROW,), "the fast-moving roots' largest step ten times too loose (three roots meeting not bisected)"),
+    Mutant("subgrid-fast-step", "coleman/core/subgrid.py", "~(step <= MAX_STEP)", "~(step <= 10 * MAX_STEP)",
+           (NARROW,), "the fast-moving roots' largest step ten times too loose (three roots meeting not bisected)",
+           extra=(("~(miss <= 0.25 * MAX_STEP)", "~(miss <= 2.5 * MAX_STEP)"),)),
     # --- branch tracking ---
     Mutant("tracking-no-extrapolation", "coleman/core/tracking.py",
            "    return prev + (prev - before) * fac\n",
