@@ -82,15 +82,16 @@ def real_roots_in(coeffs: np.ndarray, lo: float, hi: float) -> list[float]:
         else:
             clusters.append([r])
     out: list[float] = []
+    terms, scale = c.tolist(), 1e-8 * float(np.sum(np.abs(c)))
     for cl in clusters:
-        centre = complex(np.mean(cl))
+        centre = complex(cl[0] if len(cl) == 1 else np.mean(cl))
         if abs(centre.imag) > 1e-7 * (1 + abs(centre)):
             continue
         cm = c
         for _ in range(len(cl) - 1):
             cm = np.polyder(cm)
         x = _newton_poly(cm, centre.real)
-        if lo < x <= hi and abs(np.polyval(c, x)) <= 1e-8 * np.sum(np.abs(c)) * max(1.0, abs(x)) ** (c.size - 1):
+        if lo < x <= hi and abs(_horner(terms, x)) <= scale * max(1.0, abs(x)) ** (c.size - 1):
             out.append(x)
     return sorted(out)
 
