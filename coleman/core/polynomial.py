@@ -49,6 +49,14 @@ def polyval(c: np.ndarray, w: np.ndarray) -> np.ndarray:
     return out
 
 
+def _horner(c: list, w: complex) -> complex:
+    """:func:`polyval` of one polynomial at one point on Python numbers (the same operations)."""
+    out = 0j
+    for a in c:
+        out = out * w + a
+    return out
+
+
 def polyder(c: np.ndarray) -> np.ndarray:
     """Coefficients of the ``w``-derivative, same layout."""
     d = c.shape[-1] - 1
@@ -416,23 +424,31 @@ class CharacteristicPolynomial(_DeflatedRoots):
     def _one_point(self):
         return getattr(gen, self._generated_name + "_scalar"), self._s_kind, float(self.rotor.s)
 
+    def _scalar_coefficients(self, omega: float, suffix: str = "") -> list | None:
+        """:meth:`coefficients` (``suffix=""``) or :meth:`coefficients_domega` (``"_domega"``) at one speed as
+        Python numbers, by the ``*_scalar`` twins and :func:`combine_s`'s arithmetic; ``None`` where a power
+        overflows (a diverging Newton step: the array path gives its inf and nan)."""
+        fn = getattr(gen, self._generated_name + suffix + "_scalar")
+        try:
+            parts = fn(omega, *self._scalar_rest)
+        except OverflowError:
+            return None
+        kind, s = self._s_kind, float(self.rotor.s)
+        if len(parts) == 1 or kind == S_ZERO:
+            return list(parts[0])
+        if kind == S_INF:
+            return list(parts[1])
+        c0, c1 = list(parts[0]), list(parts[1])
+        n = max(len(c0), len(c1))
+        c0, c1 = [0.0] * (n - len(c0)) + c0, [0.0] * (n - len(c1)) + c1
+        return [b + a / s for a, b in zip(c0, c1)] if kind == S_ABOVE_1 else [a + s * b for a, b in zip(c0, c1)]
+
     def _coefficients_one(self, omega: float) -> list:
         """:meth:`reduced_coefficients` at one speed as Python numbers (to rounding; Newton steps that
         follow one root)."""
-        fn, kind, s = self._one_point
-        try:
-            parts = fn(omega, *self._scalar_rest)
-        except OverflowError:  # a diverging Newton step: the array path's inf and nan
+        c = self._scalar_coefficients(omega)
+        if c is None:
             return [complex(v) for v in self.reduced_coefficients(np.array([omega]))[0]]
-        if len(parts) == 1 or kind == S_ZERO:
-            c = list(parts[0])
-        elif kind == S_INF:
-            c = list(parts[1])
-        else:
-            c0, c1 = list(parts[0]), list(parts[1])
-            n = max(len(c0), len(c1))
-            c0, c1 = [0.0] * (n - len(c0)) + c0, [0.0] * (n - len(c1)) + c1
-            c = [b + a / s for a, b in zip(c0, c1)] if kind == S_ABOVE_1 else [a + s * b for a, b in zip(c0, c1)]
         k = self.deflation
         if k:
             c = c[: len(c) - k]
@@ -556,6 +572,18 @@ class CharacteristicPolynomial(_DeflatedRoots):
         """``P``, ``P_w``, ``P_ww``, ``P_omega``, ``P_w omega`` at one point (the Newton steps of the range
         ends): :meth:`evaluate`'s arithmetic, the coefficients computed once (``P_ww``, ``P_w omega``
         are ``None`` unless ``second``)."""
+        if np.ndim(w) == 0 and np.ndim(omega) == 0:  # one point: the same arithmetic on Python numbers
+            c = self._scalar_coefficients(float(omega))
+            dc = self._scalar_coefficients(float(omega), "_domega")
+            if c is not None and dc is not None:
+                w = complex(w)
+                d = len(c) - 1
+                cw = [a * (d - k) for k, a in enumerate(c[:-1])]
+                dcw = [a * (len(dc) - 1 - k) for k, a in enumerate(dc[:-1])]
+                if not second:
+                    return _horner(c, w), _horner(cw, w), None, _horner(dc, w), None
+                cww = [a * (d - 1 - k) for k, a in enumerate(cw[:-1])]
+                return _horner(c, w), _horner(cw, w), _horner(cww, w), _horner(dc, w), _horner(dcw, w)
         c = self.coefficients(omega)
         dc = self.coefficients_domega(omega)
         cw = polyder(c)
