@@ -14,17 +14,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from .polynomial import CharacteristicPolynomial
+from .polynomial import CharacteristicPolynomial, _horner
 
 __all__ = ["real_roots_in", "shaft_critical_speeds", "point_e_speeds"]
-
-
-def _horner(c: list[float], x: float) -> float:
-    # np.polyval's arithmetic on Python floats (the same IEEE operations, without its per-call overhead)
-    y = 0.0
-    for a in c:
-        y = y * x + a
-    return y
 
 
 def _newton_poly(c: np.ndarray, x: float) -> float:

@@ -49,9 +49,11 @@ def polyval(c: np.ndarray, w: np.ndarray) -> np.ndarray:
     return out
 
 
-def _horner(c: list, w: complex) -> complex:
-    """:func:`polyval` of one polynomial at one point on Python numbers (the same operations)."""
-    out = 0j
+def _horner(c, w):
+    """:func:`polyval` of one polynomial (coefficients ``c``, highest first, a sequence of Python numbers)
+    at one point ``w`` on Python numbers: the same operations without numpy's per-call overhead (a float
+    for real ``c`` and ``w``)."""
+    out = 0.0
     for a in c:
         out = out * w + a
     return out
