@@ -422,10 +422,6 @@ class CharacteristicPolynomial(_DeflatedRoots):
                 parts = getattr(gen, self._generated_name + suffix)(*self._args(omega))
         return self.combine_s(parts) if len(parts) == 2 else parts[0]
 
-    @cached_property
-    def _one_point(self):
-        return getattr(gen, self._generated_name + "_scalar"), self._s_kind, float(self.rotor.s)
-
     def _scalar_coefficients(self, omega: float, suffix: str = "") -> list | None:
         """:meth:`coefficients` (``suffix=""``) or :meth:`coefficients_domega` (``"_domega"``) at one speed as
         Python numbers, by the ``*_scalar`` twins and :func:`combine_s`'s arithmetic; ``None`` where a power
@@ -476,22 +472,7 @@ class CharacteristicPolynomial(_DeflatedRoots):
         return hit.copy()
 
     def _own_roots_one(self, omega: float) -> np.ndarray:
-        fn, kind, s = self._one_point
-        try:
-            parts = fn(omega, *self._scalar_rest)
-        except OverflowError:
-            return batched_roots(self.reduced_coefficients(np.array([omega])))
-        if len(parts) == 1:
-            c = np.array(parts[0], dtype=complex)
-        elif kind == S_INF:
-            c = np.array(parts[1], dtype=complex)
-        elif kind == S_ZERO:
-            c = np.array(parts[0], dtype=complex)
-        else:
-            c0, c1 = np.array(parts[0], dtype=complex), np.array(parts[1], dtype=complex)
-            if c0.size != c1.size:
-                c0, c1 = pad_degree(c0, max(c0.size, c1.size) - 1), pad_degree(c1, max(c0.size, c1.size) - 1)
-            c = c1 + c0 / s if kind == S_ABOVE_1 else c0 + s * c1
+        c = self._generated_array(np.array([omega]), "")[0]  # the scalar twins, or the arrays' inf on overflow
         k = self.deflation
         if k:
             c = c[: c.size - k]

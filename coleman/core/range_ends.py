@@ -304,9 +304,9 @@ def maximise_growth(poly: CharacteristicPolynomial, lo: float, hi: float, seed: 
     """
     seed = float(min(max(seed, lo), hi))
     if samples is not None and len(samples[0]) >= 31:
+        ends = growth_rate(poly, np.array([lo, hi]))
         xs = np.concatenate([[lo], samples[0], [hi]])
-        gs = np.concatenate([[0.0], samples[1], [0.0]])
-        gs[[0, -1]] = growth_rate(poly, xs[[0, -1]])
+        gs = np.concatenate([ends[:1], samples[1], ends[1:]])
     else:
         xs = np.union1d(np.linspace(lo, hi, 33), [seed])
         gs = growth_rate(poly, xs)
