@@ -6,8 +6,9 @@ the arithmetic of :mod:`coleman.core.polyroots` (the reference): the coefficient
 tables by Horner's scheme, the factors predicted by Lagrange extrapolation of the last three speeds'
 factors, Bairstow's steps until :func:`~coleman.core.polyroots.converged` (at most the march's
 ``iterations``), the :func:`~coleman.core.polyroots.separated` test, and where that fails the Aberth-Ehrlich
-rescue from the predicted factors' roots (:func:`~coleman.core.polyroots.aberth` with ``real=True``, then
-:func:`~coleman.core.polyroots.factors_from_roots` and :func:`~coleman.core.polyroots.match_factors`).  The
+rescue from the predicted factors' roots, moved apart (:func:`~coleman.core.polyroots.aberth` with
+``real=True``, then :func:`~coleman.core.polyroots.factors_from_roots` and
+:func:`~coleman.core.polyroots.match_factors`).  The
 points that fail both are left to the caller's companion eigenvalues, as in the numpy march.  Each lane's
 first speed, which the numpy march solves by eigenvalues, is found by Aberth's method from a circle
 (:func:`march_first`), eigenvalues only where that fails.  Theory: ``docs/theory.md``, "The characteristic
@@ -151,9 +152,9 @@ def _max_real_part(u, v, t, odd):
 
 
 @njit(cache=True, error_model="numpy")
-def _aberth(a, z, steps, step_tol, sep_tol):
-    """Roots ``z`` (in place) of the monic real ``a`` from approximations, at most ``steps`` steps; accepted
-    (as :func:`coleman.core.polyroots.aberth` with ``real=True``)."""
+def _aberth(a, z, steps, step_tol, sep_tol, real=True):
+    """Roots ``z`` (in place) of the monic ``a`` from approximations, at most ``steps`` steps; accepted
+    (as :func:`coleman.core.polyroots.aberth`; with ``real``, ``a`` is real and the roots are paired)."""
     d = z.size
     step = np.empty(d, dtype=np.complex128)
     done = False
@@ -204,6 +205,8 @@ def _aberth(a, z, steps, step_tol, sep_tol):
                 sep = min(sep, abs(z[j] - z[k]))
         if not sep > sep_tol * (1.0 + abs(z[j])):
             return False
+    if not real:
+        return True
     partner = np.empty(d, dtype=np.int64)
     for j in range(d):
         best, arg = np.inf, 0
@@ -290,7 +293,8 @@ def _match_factors(u, v, u_ref, v_ref):
 
 
 @njit(cache=True, error_model="numpy")
-def march_step(TL, x, y, xs, Uh, Vh, Th, nh, odd, first, iterations, step_tol, sep_tol, u, v, t, g, status):
+def march_step(TL, x, y, xs, Uh, Vh, Th, nh, odd, first, iterations, step_tol, sep_tol, offsets, u, v, t, g,
+               status):
     """One speed of every lane: growth rates, factors and status (module notes).
 
     Parameters
@@ -315,6 +319,9 @@ def march_step(TL, x, y, xs, Uh, Vh, Th, nh, odd, first, iterations, step_tol, s
     step_tol, sep_tol : float
         :data:`~coleman.core.polyroots.STEP_TOL` and :data:`~coleman.core.polyroots.SEPARATION_TOL` (passed
         in, not read as globals: numba would freeze them into the cached machine code).
+    offsets : ndarray, shape (d,), complex
+        :func:`coleman.core.batch_growth.start_offsets`: the moves of the Aberth starts (as
+        ``_aberth_starts`` there).
     u, v, t, g, status
         Out: factors ``(F, M)``, ``(M,)``; growth rate ``(M,)``; :data:`BAIRSTOW`, :data:`ABERTH` or
         :data:`EIGENVALUES` per point (``(M,)``).  For the last, the factors are the predicted ones and ``g``
@@ -360,13 +367,15 @@ def march_step(TL, x, y, xs, Uh, Vh, Th, nh, odd, first, iterations, step_tol, s
                 break
         ok = ok and _separated(uu, vv, tt, odd, sep_tol)
         state = BAIRSTOW
-        if not ok:  # Aberth-Ehrlich from the predicted factors' roots, in the order of _factor_roots
+        if not ok:  # Aberth-Ehrlich from the predicted factors' roots moved apart, as _aberth_starts
             for f in range(F):
                 sq = np.sqrt(complex(up[f] * up[f] - 4.0 * vp[f]))
                 z[f] = 0.5 * (-up[f] + sq)
                 z[F + f] = 0.5 * (-up[f] - sq)
             if odd:
                 z[d - 1] = -tp[0]
+            for j in range(d):
+                z[j] += (1.0 + abs(z[j])) * offsets[j]
             ok = _aberth(a, z, _ABERTH_STEPS, step_tol, sep_tol)
             if ok:
                 _factors_from_roots(z, odd, uu, vv, tt)
@@ -386,33 +395,67 @@ def march_step(TL, x, y, xs, Uh, Vh, Th, nh, odd, first, iterations, step_tol, s
 
 
 @njit(cache=True, error_model="numpy")
-def march_first(TL, y, step_tol, sep_tol, u, v, t, g, status):
+def _circle_start(a, z):
+    """``d`` points on the circle of the roots' geometric mean modulus ``|a_d|**(1/d)`` (monic ``a``), turned
+    off the real axis."""
+    d = z.size
+    r = abs(a[d]) ** (1.0 / d) if d else 1.0
+    r = r if r > 0 and math.isfinite(r) else 1.0
+    for j in range(d):
+        z[j] = r * np.exp(1j * (2.0 * np.pi * j / d + 0.4))
+
+
+@njit(cache=True, error_model="numpy")
+def march_first(TL, QL, y, step_tol, sep_tol, u, v, t, g, status):
     """The first speed of every lane: all roots by Aberth's method from a circle (eigenvalues where it fails).
 
-    The start is ``d`` points on the circle of the roots' geometric mean modulus ``|a_d|**(1/d)``, turned
-    off the real axis; at most 60 steps, accepted as :func:`coleman.core.polyroots.aberth`
-    accepts (``real=True``).  Arguments as for :func:`march_step`; ``status`` is :data:`ABERTH` or
-    :data:`EIGENVALUES` (the factors then unset: the caller solves those points).
+    The start is :func:`_circle_start`; at most 60 steps, accepted as
+    :func:`coleman.core.polyroots.aberth` accepts (``real=True``).  On an isotropic pylon (``QL`` of
+    shape ``(K, d/2 + 1, M)``, the complex table of eq. 32 ``q``, whose product with its conjugate the
+    real polynomial is; otherwise shape ``(0, 0, 0)``), the roots ``rho`` of ``q`` instead, each paired
+    with its conjugate (as :func:`coleman.core.batch_growth.eig_points`): the product's roots are all
+    double at ``omega = 0``, where no method accepts them.  Other arguments as for :func:`march_step`;
+    ``status`` is :data:`ABERTH` or :data:`EIGENVALUES` (the factors then unset: the caller solves
+    those points).
     """
     _, n, M = TL.shape
     d = n - 1
+    F = u.shape[0]
     a = np.empty(n)
     z = np.empty(d, dtype=np.complex128)
-    uu, vv, tt = np.empty(u.shape[0]), np.empty(u.shape[0]), np.empty(1)
+    uu, vv, tt = np.empty(F), np.empty(F), np.empty(1)
     odd = d % 2 == 1
+    K, nq = QL.shape[0], QL.shape[1]
+    qa = np.empty(nq, dtype=np.complex128)
+    rho = np.empty(max(nq - 1, 0), dtype=np.complex128)
     for m in range(M):
-        _monic(TL, y[m], m, a)
-        r = abs(a[d]) ** (1.0 / d) if d else 1.0  # the roots' geometric mean modulus
-        r = r if r > 0 and math.isfinite(r) else 1.0
-        for j in range(d):
-            z[j] = r * np.exp(1j * (2.0 * np.pi * j / d + 0.4))
-        if d and _aberth(a, z, _FIRST_STEPS, step_tol, sep_tol):
-            _factors_from_roots(z, odd, uu, vv, tt)
-            g[m] = _max_real_part(uu, vv, tt, odd)
-            for f in range(u.shape[0]):
-                u[f, m], v[f, m] = uu[f], vv[f]
-            t[m] = tt[0]
-            status[m] = ABERTH
+        if nq:
+            for i in range(nq):  # q's coefficients at y by Horner's scheme, made monic
+                c = QL[K - 1, i, m]
+                for k in range(K - 2, -1, -1):
+                    c = c * y[m] + QL[k, i, m]
+                qa[i] = c
+            q0 = qa[0]
+            for i in range(nq):
+                qa[i] /= q0
+            _circle_start(qa, rho)
+            ok = rho.size > 0 and _aberth(qa, rho, _FIRST_STEPS, step_tol, sep_tol, False)
+            if ok:
+                big = -np.inf
+                for f in range(F):
+                    u[f, m], v[f, m] = -2.0 * rho[f].real, rho[f].real ** 2 + rho[f].imag ** 2
+                    big = max(big, rho[f].real)
+                g[m] = big
+                t[m] = 0.0
         else:
-            status[m] = EIGENVALUES
+            _monic(TL, y[m], m, a)
+            _circle_start(a, z)
+            ok = d > 0 and _aberth(a, z, _FIRST_STEPS, step_tol, sep_tol)
+            if ok:
+                _factors_from_roots(z, odd, uu, vv, tt)
+                g[m] = _max_real_part(uu, vv, tt, odd)
+                for f in range(F):
+                    u[f, m], v[f, m] = uu[f], vv[f]
+                t[m] = tt[0]
+        status[m] = ABERTH if ok else EIGENVALUES
 

@@ -207,6 +207,28 @@ def _factor_roots(u: np.ndarray, v: np.ndarray, t: np.ndarray | None) -> np.ndar
     return np.concatenate(r, axis=0).T
 
 
+_SPREAD = 1e-3  # how far the Aberth starts are moved apart, relative to each root's scale
+
+
+def start_offsets(d: int) -> np.ndarray:
+    """``_SPREAD e^{2 pi i (j + 0.3) / d}``, ``j < d``: the moves of :func:`_aberth_starts` (also the kernel's)."""
+    return _SPREAD * np.exp(2j * np.pi * (np.arange(d) + 0.3) / d)
+
+
+def _aberth_starts(u: np.ndarray, v: np.ndarray, t: np.ndarray | None) -> np.ndarray:
+    """Aberth's starts from predicted factors: their roots (:func:`_factor_roots`), root ``j`` moved by
+    ``(1 + |z_j|)`` times :func:`start_offsets` ``[j]``, a direction of its own off both axes.
+
+    The roots of the factors alone keep symmetries that Aberth's steps keep too, so the steps could never
+    reach the roots: an undamped rotor's predicted roots lie on the imaginary axis (``lambda = i w``), and
+    from there the steps never leave it for the quartet ``+-a +- ib`` inside an unstable range; an
+    isotropic pylon's are double at ``omega = 0`` (eq. 32 and its conjugate coincide), and coincident
+    starts never part.
+    """
+    z = _factor_roots(u, v, t)
+    return z + (1.0 + np.abs(z)) * start_offsets(z.shape[1])
+
+
 def _march(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool, counts: dict) -> np.ndarray:
     """Growth rates along the speeds ``om`` (shape ``(M, L)``, increasing along each lane); ``counts`` as for
     :func:`growth_rates`."""
@@ -228,8 +250,8 @@ def _march(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even: bool, co
                 t = None if t_p is None else t_p.copy()
                 bad = np.flatnonzero(~converge(a, u, v, t, _ITERATIONS, _FIRST))
                 if bad.size:  # Aberth-Ehrlich from the predicted factors' roots
-                    z, ok = aberth(a[:, bad].T, _factor_roots(u_p[:, bad], v_p[:, bad],
-                                                              None if t_p is None else t_p[bad]), real=True)
+                    z, ok = aberth(a[:, bad].T, _aberth_starts(u_p[:, bad], v_p[:, bad],
+                                                               None if t_p is None else t_p[bad]), real=True)
                     if ok.any():
                         good = bad[ok]
                         ug, vg, tg = factors_from_roots(z[ok])
@@ -269,15 +291,17 @@ def _march_compiled(TL: np.ndarray, QL: np.ndarray | None, om: np.ndarray, even:
     Uh, Vh = np.zeros((3, F, M)), np.zeros((3, F, M))
     u, v, t = np.empty((F, M)), np.empty((F, M)), np.zeros(M)
     status = np.empty(M, dtype=np.int64)
+    offsets = start_offsets(d)
     nh = 0
     with np.errstate(all="ignore"):
         for j in range(L):
             x = np.ascontiguousarray(om[:, j])
             y = x * x if even else x
             if j == 0:
-                march_first(TL, y, STEP_TOL, SEPARATION_TOL, u, v, t, g[:, 0], status)
+                march_first(TL, np.zeros((0, 0, 0), dtype=complex) if QL is None else QL, y, STEP_TOL,
+                            SEPARATION_TOL, u, v, t, g[:, 0], status)
             else:  # the convergence test after every step (cheap here; numpy tests from step _FIRST on)
-                march_step(TL, x, y, xs, Uh, Vh, Th, nh, odd, 1, _ITERATIONS, STEP_TOL, SEPARATION_TOL,
+                march_step(TL, x, y, xs, Uh, Vh, Th, nh, odd, 1, _ITERATIONS, STEP_TOL, SEPARATION_TOL, offsets,
                            u, v, t, g[:, j], status)
             counts["aberth"] += int(np.count_nonzero(status == ABERTH))
             bad = np.flatnonzero(status == EIGENVALUES)

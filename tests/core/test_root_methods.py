@@ -142,12 +142,21 @@ def test_aberth_refuses_a_double_root():
     assert not ok[0]
 
 
-def test_batch_counts_how_each_point_was_solved_and_rarely_falls_back(engine):
+@pytest.mark.parametrize("case", ["aniso-damped", "aniso-undamped", "iso-damped"])
+def test_batch_counts_how_each_point_was_solved_and_rarely_falls_back(engine, case):
+    # undamped: inside an unstable range the roots are a quartet off the imaginary axis, and Aberth's steps
+    # from the predicted roots on the axis would never leave it; isotropic: every root is double at
+    # omega = 0, and so is every start at the next speed (the starts are moved apart for both)
     rng = np.random.default_rng(0)
     R, S = 300, 30
     p = {"A1": rng.uniform(0, 0.3, R), "A2": rng.uniform(0, 1, R), "A3": rng.uniform(0.01, 0.2, R),
-         "blades": np.full(R, 4), "s": rng.uniform(0.3, 3, R), "mu": rng.uniform(0.8, 1.6, R),
-         "lambda_x": rng.uniform(0, 0.1, R), "lambda_y": rng.uniform(0, 0.1, R), "lambda_beta": rng.uniform(0, 0.1, R)}
+         "blades": np.full(R, 4)}
+    if case.startswith("aniso"):
+        p.update(s=rng.uniform(0.3, 3, R), mu=rng.uniform(0.8, 1.6, R))
+    if case.endswith("-damped"):
+        lx = rng.uniform(0, 0.1, R)
+        p.update(lambda_x=lx, lambda_y=lx if case.startswith("iso") else rng.uniform(0, 0.1, R),
+                 lambda_beta=rng.uniform(0, 0.1, R))
     om = np.linspace(0.0, 3.0, S)
     res = batch_stability(p, om, engine=engine)
     n = res.solved_by
@@ -156,7 +165,7 @@ def test_batch_counts_how_each_point_was_solved_and_rarely_falls_back(engine):
     if engine == "numpy":
         assert n["eigenvalues"] >= R and n["aberth"] > 0  # each first speed; speeds after omega = 0 need the rescue
         assert n["eigenvalues"] - R <= 0.01 * R * (S - 1)
-    else:  # the kernel starts each rotor by Aberth's method from a circle: few points need eigenvalues
+    else:  # the kernel starts each rotor by Aberth's method from a circle (on eq. 32 for an isotropic pylon)
         assert n["aberth"] >= 0.9 * R and n["eigenvalues"] <= 0.01 * R * S
     ref = batch_stability(p, om, method="eigvals")
     assert ref.solved_by["eigenvalues"] == R * S
