@@ -10,7 +10,8 @@ free end, ``D(s) = det[M_x, V_x, M_y, V_y] = 0`` at each eigenvalue.
 Every root in the search rectangle ``0 < omega_d <= omega_max``, ``|sigma| <= omega_max`` (all modes below
 ``omega_max`` with a damping ratio below 0.707, and every growing one) is counted by the argument
 principle: the winding number of ``D`` around the rectangle.  The columns are carried orthonormalised with
-positive triangular factors, which changes the modulus of ``D`` but not its argument, so the count is exact
+positive triangular factors (again wherever an entry has grown past ``_GROWN``, at pinned stations and at the
+far end), which changes the modulus of ``D`` but not its argument, so the count is exact
 when the contour is sampled finely enough (each step is refined until ``D`` turns by less than ``pi / 4``).
 The rectangle is split until each piece holds one root, which Muller's method then finds on ``D`` itself.
 A pinned support (zero deflection, eq. S10) is met exactly by a change of the unknowns (:func:`_pin`):
@@ -37,12 +38,29 @@ _ARG_STEP = math.pi / 4
 ROUNDING = 1e-9
 _EDGE_POINTS = 64
 _MAX_SPLIT = 40
+_GROWN = 4.0  # largest entry of the carried columns (orthonormal: at most 1) before they are orthonormalised again
 _SPLIT = 0.4871  # where a rectangle is cut (off-centre: no cut through a root on a symmetric grid)
+
+
+_SETUPS: dict = {}  # (id(shaft), spin) -> (shaft, its _setup): a root search evaluates D thousands of times
+_MAX_SETUPS = 64
 
 
 def _setup(shaft: Shaft, spin: float):
     """Balancing scales, per station (mass, ``I_d``, ``I_p Omega``, the bearing at ``spin`` or ``None``, pinned)
-    and the sections' field data."""
+    and the sections' field matrices on ``[x, theta_x, M_x, V_x, y, theta_y, M_y, V_y]``; remembered for the
+    last few (frozen) shafts and speeds."""
+    key = (id(shaft), float(spin))
+    hit = _SETUPS.get(key)
+    if hit is not None and hit[0] is shaft:
+        return hit[1]
+    if len(_SETUPS) >= _MAX_SETUPS:
+        _SETUPS.clear()
+    out = _SETUPS[key] = (shaft, _fresh_setup(shaft, spin))
+    return out[1]
+
+
+def _fresh_setup(shaft: Shaft, spin: float):
     ell = sum(s.length for s in shaft.sections) / len(shaft.sections)
     ei0 = max(s.bending_stiffness for s in shaft.sections)
     m = shaft.station_masses()
@@ -52,16 +70,39 @@ def _setup(shaft: Shaft, spin: float):
         b = shaft.bearing_at(i)
         pinned = b is not None and b.rigid
         st.append((m[i], idm[i], ip[i] * spin, None if b is None or pinned else b.at(spin), pinned))
-    fields = balanced_fields(shaft.sections, ell, ei0)
+    fields = []  # each section's field matrix (eq. S1) in both planes, from carry's arithmetic
+    for L, f, h in balanced_fields(shaft.sections, ell, ei0):
+        F = np.eye(4)
+        F[:3] = carry(*np.eye(4), L, f, h)
+        fields.append(np.kron(np.eye(2), F))
     return ell, ei0, st, fields
 
 
-def _impedance(bearing, s):
-    """``zxx, zxy, zyx, zyy`` of a station's bearing at ``s`` (eq. S12; zeros without one)."""
-    if bearing is None:
-        z = np.zeros(np.shape(s), dtype=complex)
-        return z, z, z, z
-    return bearing.dynamic_stiffness(s)
+_MOTION, _FORCES = [0, 1, 4, 5], [2, 3, 6, 7]  # rows x, theta_x, y, theta_y and M_x, V_x, M_y, V_y
+
+
+def _point_couplings(ell: float, ei0: float, stations, s: np.ndarray) -> np.ndarray:
+    """Every station's point matrix (eq. S5) at every ``s``, balanced: the jumps of ``[M_x, V_x, M_y, V_y]``
+    as ``G @ [x, theta_x, y, theta_y]``, shape ``(stations,) + s.shape + (4, 4)`` (the disc's diametral
+    inertia and gyroscopic couple in the moments; the mass and the bearing's dynamic stiffness, eq. S12,
+    in the shears)."""
+    m, Id, gyro = (np.array([st[k] for st in stations], dtype=float).reshape((-1,) + (1,) * s.ndim)
+                   for k in range(3))
+    fv, fm = ell**3 / ei0, ell / ei0
+    s2 = s * s
+    G = np.zeros((len(stations),) + s.shape + (4, 4), dtype=complex)
+    G[..., 0, 1] = G[..., 2, 3] = fm * Id * s2
+    G[..., 0, 3] = fm * gyro * s
+    G[..., 2, 1] = -G[..., 0, 3]
+    G[..., 1, 0] = G[..., 3, 2] = -fv * m * s2
+    for i, (_, _, _, brg, _) in enumerate(stations):
+        if brg is not None:
+            zxx, zxy, zyx, zyy = brg.dynamic_stiffness(s)
+            G[i, ..., 1, 0] -= fv * zxx
+            G[i, ..., 1, 2] = -fv * zxy
+            G[i, ..., 3, 0] = -fv * zyx
+            G[i, ..., 3, 2] -= fv * zyy
+    return G
 
 
 def _pin(A: np.ndarray):
@@ -119,26 +160,16 @@ def determinant(shaft: Shaft, s, spin: float = 0.0, *, record: list | None = Non
     """
     s = np.atleast_1d(np.asarray(s, dtype=complex))
     ell, ei0, stations, fields = _setup(shaft, spin)
+    G = _point_couplings(ell, ei0, stations, s)
     A = np.zeros(s.shape + (8, 4), dtype=complex)
-    for j, row in enumerate((0, 1, 4, 5)):
-        A[..., row, j] = 1.0
+    A[..., _MOTION, :] = np.eye(4)
     log_scale = np.zeros(s.shape)
-    s2 = s * s
-    fv, fm = ell**3 / ei0, ell / ei0
     poles = np.ones(s.shape, dtype=complex)
-    for i, (m, Id, gyro, brg, pinned) in enumerate(stations):
-        x, tx, y, ty = A[..., 0, :], A[..., 1, :], A[..., 4, :], A[..., 5, :]
-        zxx, zxy, zyx, zyy = _impedance(brg, s)
+    last = len(stations) - 1
+    for i, (_, _, _, brg, pinned) in enumerate(stations):
         if brg is not None and brg.has_pedestal:
             poles = poles * brg.pedestal_determinant(s)
-        dvx = -((m * s2 + zxx)[..., None] * x + zxy[..., None] * y) * fv
-        dvy = -(zyx[..., None] * x + (m * s2 + zyy)[..., None] * y) * fv
-        dmx = ((Id * s2)[..., None] * tx + (gyro * s)[..., None] * ty) * fm
-        dmy = ((Id * s2)[..., None] * ty - (gyro * s)[..., None] * tx) * fm
-        A[..., 3, :] += dvx
-        A[..., 7, :] += dvy
-        A[..., 2, :] += dmx
-        A[..., 6, :] += dmy
+        A[..., _FORCES, :] += G[i] @ A[..., _MOTION, :]   # the station's point matrix (eq. S5)
         before = None
         if pinned:
             changed, det_l, _, _ = _pin(A)
@@ -148,20 +179,22 @@ def determinant(shaft: Shaft, s, spin: float = 0.0, *, record: list | None = Non
             poles = poles * det_l
         elif record is not None:
             before = A.copy()
-        # modified Gram-Schmidt: positive real diagonal, so D keeps its argument
-        for j in range(4):
-            for k in range(j):
-                A[..., :, j] -= np.sum(np.conj(A[..., :, k]) * A[..., :, j], axis=-1)[..., None] * A[..., :, k]
-            r = np.sqrt(np.sum(np.abs(A[..., :, j]) ** 2, axis=-1))
-            r = np.where(r > 0, r, 1.0)
-            A[..., :, j] /= r[..., None]
-            log_scale += np.log(r)
+        # modified Gram-Schmidt (column operations: a row of small entries keeps its relative precision,
+        # which Householder's reflections would not) with a positive real diagonal, so D keeps its argument:
+        # where an entry has grown past _GROWN since the last time, and at the end
+        if pinned or i == last or np.max(np.abs(A)) > _GROWN:
+            for j in range(4):
+                for k in range(j):
+                    A[..., :, j] -= np.sum(np.conj(A[..., :, k]) * A[..., :, j], axis=-1)[..., None] * A[..., :, k]
+                r = np.sqrt(np.sum(np.abs(A[..., :, j]) ** 2, axis=-1))
+                r = np.where(r > 0, r, 1.0)
+                A[..., :, j] /= r[..., None]
+                log_scale += np.log(r)
         if record is not None:
             record.append((before, A.copy(), pinned))
         if i < len(fields):
-            for o in (0, 4):
-                A[..., o:o + 3, :] = np.stack(carry(*(A[..., o + q, :] for q in range(4)), *fields[i]), axis=-2)
-    D = np.linalg.det(A[..., [2, 3, 6, 7], :]) * poles
+            A = fields[i] @ A
+    D = np.linalg.det(A[..., _FORCES, :]) * poles
     if record is not None:
         record.append((None, A, False))
     return D, log_scale

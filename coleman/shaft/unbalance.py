@@ -22,8 +22,7 @@ import numpy as np
 from ..core.search import CurvePeak, curve_peaks
 from ..errors import ParameterError, check_real
 from ..rotor.speed import speed_point
-from .field import carry
-from .lund import _impedance, _pin, _setup
+from .lund import _pin, _setup
 from .model import Shaft
 
 __all__ = ["Unbalance", "UnbalanceResponse", "unbalance_response", "response_at", "ResponsePeak", "response_peaks"]
@@ -49,6 +48,14 @@ class Unbalance:
     def __post_init__(self) -> None:
         object.__setattr__(self, "magnitude", check_real("magnitude", self.magnitude, positive=True))
         object.__setattr__(self, "angle", check_real("angle", self.angle, signed=True))
+
+
+def _impedance(bearing, s):
+    """``zxx, zxy, zyx, zyy`` of a station's bearing at ``s`` (eq. S12; zeros without one)."""
+    if bearing is None:
+        z = np.zeros(np.shape(s), dtype=complex)
+        return z, z, z, z
+    return bearing.dynamic_stiffness(s)
 
 
 def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.ndarray]:
@@ -103,8 +110,7 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
         A = np.column_stack([Q, A[:, -1] - Q @ c])
         record.append((A.copy(), R, c, change))
         if i < len(fields):
-            for o in (0, 4):
-                A[o:o + 3] = carry(*A[o:o + 4], *fields[i])
+            A = fields[i] @ A
     ends = [2, 3, 6, 7]
     u = np.linalg.solve(A[ends, :-1], -A[ends, -1])   # far end: M = V = 0
     X, Y = np.zeros(shaft.stations, dtype=complex), np.zeros(shaft.stations, dtype=complex)
