@@ -105,11 +105,10 @@ def whirl_speeds(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0
 
 def critical_speeds(rotor: Rotor, omega_max: float, *, omega_min: float = 0.0, points: int = 401,
                     tolerance: str = "exact") -> tuple[list[float], list[UnstableRange]]:
-    """Shaft-critical speeds and unstable ranges without tracking the branches (fast path).
+    """Shaft-critical speeds and unstable ranges: :func:`stability`'s, without its result object.
 
-    The same root-finding as :func:`stability`, bracketed on a uniform speed
-    grid of ``points`` (vectorised growth rates) instead of the adaptive
-    tracking grid.  Used by the design queries, which call it many times.
+    Used by the design margin (:func:`coleman.design.margin.margin`), which needs nothing else
+    (the branches are never tracked either way).
 
     Parameters
     ----------
@@ -129,12 +128,8 @@ def critical_speeds(rotor: Rotor, omega_max: float, *, omega_min: float = 0.0, p
     ranges : list of UnstableRange
         As in :attr:`StabilityResult.unstable_ranges`.
     """
-    check_speed_range(omega_min, omega_max, points)
-    check_tolerance(tolerance)
-    poly = characteristic_polynomial(rotor)
-    sc = [w for w in shaft_critical_speeds(poly, omega_max) if w >= omega_min]
-    om = np.union1d(np.linspace(omega_min, omega_max, points), [w for w in sc if w > omega_min])
-    return sc, unstable_ranges_on_grid(poly, om, tolerance=tolerance)
+    res = stability(rotor, omega_max, omega_min=omega_min, points=points, tolerance=tolerance)
+    return res.shaft_critical, res.unstable_ranges
 
 
 def _insert_speeds(poly: CharacteristicPolynomial, om: np.ndarray, roots: np.ndarray,
