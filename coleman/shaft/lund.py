@@ -13,7 +13,9 @@ principle: the winding number of ``D`` around the rectangle.  The columns are ca
 positive triangular factors (again wherever an entry has grown past ``_GROWN``, at pinned stations and at the
 far end), which changes the modulus of ``D`` but not its argument, so the count is exact
 when the contour is sampled finely enough (each step is refined until ``D`` turns by less than ``pi / 4``).
-The rectangle is split until each piece holds one root, which Muller's method then finds on ``D`` itself.
+The rectangle is split until each piece holds one root, which Muller's method then finds on ``D`` itself,
+started at the sum of the piece's roots from its contour (Delves and Lyness); a small piece that still holds
+several (a cluster: the two planes' modes at low spin) is solved by Muller's method with deflation.
 A pinned support (zero deflection, eq. S10) is met exactly by a change of the unknowns (:func:`_pin`):
 two combinations satisfy ``x = y = 0`` there and are carried on, the station's two reactions join them,
 and ``D`` stays an entire function with the same zeros.
@@ -39,6 +41,7 @@ ROUNDING = 1e-9
 _EDGE_POINTS = 64
 _MAX_SPLIT = 40
 _GROWN = 4.0  # largest entry of the carried columns (orthonormal: at most 1) before they are orthonormalised again
+_CLUSTER = 0.01  # a piece this small (relative to its centre) with several roots: a cluster, deflated
 _SPLIT = 0.4871  # where a rectangle is cut (off-centre: no cut through a root on a symmetric grid)
 
 
@@ -237,42 +240,53 @@ def damped_mode_shape(shaft: Shaft, s: complex, spin: float = 0.0) -> tuple[np.n
     return X / big, Y / big
 
 
-def _arg_steps(shaft, spin, path: np.ndarray) -> float:
-    """Total change of ``arg D`` along the polyline ``path``, refining any step that turns by over pi/4."""
-    D, _ = determinant(shaft, path, spin)
-    total = 0.0
+def _arg_steps(shaft, spin, path: np.ndarray) -> tuple[float, complex]:
+    """Along the closed polyline ``path``, refining any step where ``D`` turns by over pi/4: the total change
+    of ``arg D`` and the moment ``sum s_mid Delta log D`` (``s_mid`` the step's midpoint; the contour
+    integral of ``s D'/D``, by the midpoint rule)."""
+    D, L = determinant(shaft, path, spin)
     for _ in range(12):
         step = np.angle(D[1:] / D[:-1])
         bad = np.flatnonzero(np.abs(step) > _ARG_STEP)
         if bad.size == 0:
-            return float(np.sum(step))
+            break
         mid = 0.5 * (path[bad] + path[bad + 1])
-        Dm, _ = determinant(shaft, mid, spin)
+        Dm, Lm = determinant(shaft, mid, spin)
         path = np.insert(path, bad + 1, mid)
         D = np.insert(D, bad + 1, Dm)
+        L = np.insert(L, bad + 1, Lm)
     step = np.angle(D[1:] / D[:-1])
-    total = float(np.sum(step))
-    return total
+    dlog = np.log(np.abs(D[1:] / D[:-1])) + np.diff(L) + 1j * step
+    return float(np.sum(step)), complex(np.sum(0.5 * (path[1:] + path[:-1]) * dlog))
 
 
-def _count(shaft, spin, lo: complex, hi: complex) -> int:
-    """Zeros of ``D`` inside the rectangle with corners ``lo``, ``hi`` (argument principle)."""
+def _count(shaft, spin, lo: complex, hi: complex) -> tuple[int, complex]:
+    """Zeros of ``D`` inside the rectangle with corners ``lo``, ``hi`` (argument principle), and their sum
+    (Delves and Lyness: ``(1 / 2 pi i)`` times the contour integral of ``s D'/D``; a start for Muller's
+    method where there is one zero)."""
     corners = [lo, complex(hi.real, lo.imag), hi, complex(lo.real, hi.imag), lo]
     t = np.linspace(0.0, 1.0, _EDGE_POINTS + 1)
     path = np.concatenate([a + (b - a) * t[:-1] for a, b in zip(corners[:-1], corners[1:])] + [np.array([lo])])
-    return int(round(_arg_steps(shaft, spin, path) / (2 * math.pi)))
+    turn, moment = _arg_steps(shaft, spin, path)
+    return int(round(turn / (2 * math.pi))), moment / (2j * math.pi)
 
 
-def _muller(shaft, spin, z0: complex, scale: float, tol: float = 1e-13) -> complex | None:
-    """Muller's method on ``D`` (with its scale restored) from three points around ``z0``."""
+def _muller(shaft, spin, z0: complex, scale: float, tol: float = 1e-13, known=()) -> complex | None:
+    """Muller's method on ``D`` (with its scale restored) from three points around ``z0``; with ``known``
+    roots, on ``D / prod(s - z_k)`` (deflated: a simple known root is not found again, a multiple one is)."""
+    def deflated(z, D):
+        for k in known:
+            D = D / (z - k)
+        return D
+
     def f(z):
         D, L = determinant(shaft, np.array([z]), spin)
-        return D[0], L[0]
+        return deflated(z, D[0]), L[0]
 
     pts = [z0 - 0.01 * scale, z0 + 0.01 * scale, z0 + 0.01j * scale]
-    vals = [f(p) for p in pts]
-    ref = vals[0][1]
-    F = [v * math.exp(L - ref) for v, L in vals]
+    D3, L3 = determinant(shaft, np.array(pts), spin)   # the three starts in one evaluation
+    ref = L3[0]
+    F = [deflated(p, v) * math.exp(L - ref) for p, v, L in zip(pts, D3, L3)]
     for _ in range(100):
         x0, x1, x2 = pts
         f0, f1, f2 = F
@@ -364,12 +378,27 @@ def damped_modes(shaft: Shaft, omega_max: float, spin: float = 0.0) -> DampedMod
     lo, hi = complex(-omega_max, 1e-6 * omega_max), complex(0.93 * omega_max, omega_max)
     roots: list[complex] = []
 
-    def search(a: complex, b: complex, n: int, depth: int) -> None:
+    def search(a: complex, b: complex, n: int, total: complex, depth: int) -> None:
+        # total: the sum of the n zeros inside (_count's moment; for one zero, a start near it)
         if n <= 0:
             return
         w, h = b.real - a.real, b.imag - a.imag
+        if n >= 2 and max(w, h) <= _CLUSTER * abs(0.5 * (a + b)):
+            # a cluster (the x and y modes of an isotropic shaft at rest coincide, and stay close at low
+            # spin): its n roots by Muller's method, each deflated by those found, all inside or none
+            found: list[complex] = []
+            for _ in range(n):
+                z = _muller(shaft, spin, total / n, 1e-3 * max(w, h), known=found)
+                if z is None or not (a.real <= z.real <= b.real and a.imag <= z.imag <= b.imag):
+                    break
+                found.append(z)
+            if len(found) == n:
+                roots.extend(found)
+                return
         if n == 1 or depth >= _MAX_SPLIT:
-            z = _muller(shaft, spin, 0.5 * (a + b), max(w, h))
+            inside = a.real <= total.real / n <= b.real and a.imag <= total.imag / n <= b.imag
+            start, scale = (total / n, 1e-3 * max(w, h)) if inside else (0.5 * (a + b), max(w, h))
+            z = _muller(shaft, spin, start, scale)
             if z is not None and a.real <= z.real <= b.real and a.imag <= z.imag <= b.imag:
                 roots.extend([z] * (n if depth >= _MAX_SPLIT else 1))   # coincident roots: their multiplicity
                 return
@@ -378,16 +407,13 @@ def damped_modes(shaft: Shaft, omega_max: float, spin: float = 0.0) -> DampedMod
                 return
         if w >= h:
             m1, m2 = complex(a.real + _SPLIT * w, b.imag), complex(a.real + _SPLIT * w, a.imag)
-            na = _count(shaft, spin, a, m1)
-            search(a, m1, na, depth + 1)
-            search(m2, b, n - na, depth + 1)
         else:
             m1, m2 = complex(b.real, a.imag + _SPLIT * h), complex(a.real, a.imag + _SPLIT * h)
-            na = _count(shaft, spin, a, m1)
-            search(a, m1, na, depth + 1)
-            search(m2, b, n - na, depth + 1)
+        na, sa = _count(shaft, spin, a, m1)
+        search(a, m1, na, sa, depth + 1)
+        search(m2, b, n - na, total - sa, depth + 1)
 
-    search(lo, hi, _count(shaft, spin, lo, hi), 0)
+    search(lo, hi, *_count(shaft, spin, lo, hi), 0)
     ev = np.array(sorted(roots, key=lambda z: z.imag), dtype=complex)
     return DampedModes(float(spin), ev)
 
