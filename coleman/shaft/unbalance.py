@@ -258,13 +258,51 @@ class ResponsePeak(CurvePeak):
                 "amplification_factor": self.amplification_factor}
 
 
+_DISTINCT = 1e-6  # critical speeds closer than this (relative) to each other or to the grid are one speed
+
+
+def _peak_grid(shaft: Shaft, speeds: np.ndarray) -> np.ndarray:
+    """``speeds`` with the undamped critical speeds inside them (Prohl, :func:`coleman.shaft.prohl.critical_speeds`:
+    both planes, forward and backward whirl) and the midpoint of every interval next to one of those.
+
+    A lightly damped peak is narrower than any grid, and the x and y resonances of anisotropic bearings can
+    lie closer together than its spacing, so that the grid would show one peak or none; each lies near a
+    critical speed, and a midpoint between two neighbouring critical speeds separates their peaks.  (A shaft
+    whose roots Prohl's count cannot take, free with gyroscopic discs, keeps the grid alone.)
+    """
+    from .prohl import critical_speeds
+
+    lo, hi = float(speeds[0]), float(speeds[-1])
+    crit: list[float] = []
+    for plane in ("x", "y"):
+        for whirl in ("forward", "backward"):
+            try:
+                crit.extend(critical_speeds(shaft, hi, omega_min=lo, plane=plane, whirl=whirl).speeds)
+            except ParameterError:
+                pass
+    # one speed for critical speeds that coincide (forward and backward whirl without gyroscopic couples)
+    # or fall on the grid: two speeds a rounding apart could make a false peak of the rounding
+    kept: list[float] = []
+    for w in sorted(w for w in crit if lo < w < hi):
+        near_grid = np.min(np.abs(speeds - w)) <= _DISTINCT * w
+        if not near_grid and (not kept or w - kept[-1] > _DISTINCT * w):
+            kept.append(w)
+    if not kept:
+        return speeds
+    crit = np.array(kept)
+    grid = np.union1d(speeds, crit)
+    near = np.isin(grid[:-1], crit) | np.isin(grid[1:], crit)
+    return np.union1d(grid, 0.5 * (grid[:-1] + grid[1:])[near])
+
+
 def response_peaks(shaft: Shaft, unbalances, speeds, station: int) -> list[ResponsePeak]:
     """Every peak of the amplitude at ``station`` over the grid ``speeds``, refined on the exact response.
 
-    A grid point higher than both neighbours brackets a peak; its speed is the maximum found by
-    Brent's method (``scipy.optimize.minimize_scalar``, bounded) and the half-power speeds the roots of
-    ``amplitude - peak / sqrt(2)`` on either side (``brentq``), bracketed by the grid
-    (:func:`coleman.core.search.curve_peaks`).
+    The grid is first completed near the undamped critical speeds (:func:`_peak_grid`), so that a peak
+    narrower than its spacing is bracketed too.  A grid point higher than both neighbours brackets a peak;
+    its speed is the maximum found by Brent's method (``scipy.optimize.minimize_scalar``, bounded) and the
+    half-power speeds the roots of ``amplitude - peak / sqrt(2)`` on either side (``brentq``), bracketed by
+    the grid (:func:`coleman.core.search.curve_peaks`).
 
     Parameters
     ----------
@@ -284,5 +322,6 @@ def response_peaks(shaft: Shaft, unbalances, speeds, station: int) -> list[Respo
     if not 0 <= station < shaft.stations:
         raise ParameterError("station", station, f"must be a station 0 .. {shaft.stations - 1}")
     amp = lambda w: float(_major(*(v[station:station + 1] for v in response_at(shaft, unbalances, w)))[0])  # noqa: E731
-    found = curve_peaks(speeds, [amp(w) for w in speeds], amp, maximum_xrtol=1e-10)
+    grid = _peak_grid(shaft, speeds)
+    found = curve_peaks(grid, [amp(w) for w in grid], amp, maximum_xrtol=1e-10)
     return [ResponsePeak(p.speed, p.amplitude, p.half_power, p.amplification_factor, p.method) for p in found]

@@ -66,6 +66,34 @@ def test_peak_and_amplification_factor_against_the_closed_form():
     assert p.required_margin(above=False) == pytest.approx(0.17 * (1 - 1 / (p.amplification_factor - 1.5)))
 
 
+def test_close_narrow_peaks_of_anisotropic_bearings_between_grid_points():
+    """Light damping and bearings 5 % stiffer in y: the x and y resonances 0.6 % apart, each narrower than
+    a thousandth of the speed, both between two points of a 30-point grid (closed form per plane)."""
+    L, m, kx, ky, c, U = 1.0, 50.0, 2e6, 2.1e6, 150.0, 1e-3
+    secs = [Section(L / 2, 0.04, 0.0, E, 0.0)] * 2
+    shaft = Shaft(secs, discs=(Disc(1, m),),
+                  bearings=(Bearing(0, kx, ky, cxx=c, cyy=c), Bearing(2, kx, ky, cxx=c, cyy=c)))
+    k = 48 * secs[0].bending_stiffness / L**3
+
+    def major(W):   # the orbit's semi-major axis from each plane's Jeffcott response
+        X = U * W * W / (1 / (1 / k + 1 / (2 * (kx + 1j * W * c))) - m * W * W)
+        Y = -1j * U * W * W / (1 / (1 / k + 1 / (2 * (ky + 1j * W * c))) - m * W * W)
+        return (abs(X + 1j * Y) + abs(X - 1j * Y)) / 2
+
+    wx, wy = (math.sqrt(1 / (1 / k + 1 / (2 * kb)) / m) for kb in (kx, ky))
+    ws = np.linspace(0.9 * wx, 1.1 * wy, 20001)
+    a = np.array([major(w) for w in ws])
+    tops = [i for i in range(1, ws.size - 1) if a[i] > a[i - 1] and a[i] >= a[i + 1]]
+    exact = [minimize_scalar(lambda w: -major(w), bounds=(ws[i - 1], ws[i + 1]), method="bounded",
+                             options={"xatol": 1e-12 * wx}).x for i in tops]
+    assert len(exact) == 2
+    grid = np.linspace(0.2 * wx, 3 * wx, 30)
+    assert np.count_nonzero((grid > 0.99 * wx) & (grid < 1.01 * wy)) == 0
+    peaks = response_peaks(shaft, [Unbalance(1, U)], grid, 1)
+    assert [p.speed for p in peaks] == pytest.approx(exact, rel=1e-8)
+    assert all(p.amplification_factor > 300 for p in peaks)
+
+
 def test_dense_frequency_response_of_the_same_model():
     secs = [Section(0.1, 0.06 if 5 <= i < 25 else 0.04, 0.01, E, RHO) for i in range(30)]
     shaft = Shaft(secs, discs=(Disc(10, 20.0, 0.4, 0.25), Disc(20, 35.0, 0.9, 0.5)),
