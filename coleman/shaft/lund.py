@@ -15,7 +15,9 @@ far end), which changes the modulus of ``D`` but not its argument, so the count 
 when the contour is sampled finely enough (each step is refined until ``D`` turns by less than ``pi / 4``).
 The rectangle is split until each piece holds one root, which Muller's method then finds on ``D`` itself,
 started at the sum of the piece's roots from its contour (Delves and Lyness); a small piece that still holds
-several (a cluster: the two planes' modes at low spin) is solved by Muller's method with deflation.
+several (a cluster: the two planes' modes at low spin) is solved by Muller's method with deflation.  The values
+of ``D`` on the contours are kept (:class:`_Contour`): a piece shares three edges with the rectangle it was cut
+from.
 A pinned support (zero deflection, eq. S10) is met exactly by a change of the unknowns (:func:`_pin`):
 two combinations satisfy ``x = y = 0`` there and are carried on, the station's two reactions join them,
 and ``D`` stays an entire function with the same zeros.
@@ -240,18 +242,57 @@ def damped_mode_shape(shaft: Shaft, s: complex, spin: float = 0.0) -> tuple[np.n
     return X / big, Y / big
 
 
-def _arg_steps(shaft, spin, path: np.ndarray) -> tuple[float, complex]:
+class _Contour:
+    """The values of ``D`` on the contours of one search (:func:`damped_modes`), kept by point: a piece cut from
+    a rectangle shares three edges' points with it, and only its cut is new.  Every contour point lies on an
+    axis-parallel line, so the points are also kept by line."""
+
+    def __init__(self, shaft, spin: float):
+        self.shaft, self.spin = shaft, spin
+        self.values: dict[complex, tuple[complex, float]] = {}   # s -> (D_scaled, log_scale)
+        self.rows: dict[float, list[complex]] = {}   # Im s -> the points on that horizontal line
+        self.cols: dict[float, list[complex]] = {}   # Re s -> the points on that vertical line
+
+    def at(self, path: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``D`` and its scale at ``path``, evaluated (in one call) where not kept."""
+        new = np.array([z for z in dict.fromkeys(path.tolist()) if z not in self.values], dtype=complex)
+        if new.size:
+            D, L = determinant(self.shaft, new, self.spin)
+            for z, d, lg in zip(new.tolist(), D.tolist(), L.tolist()):
+                self.values[z] = (d, lg)
+                self.rows.setdefault(z.imag, []).append(z)
+                self.cols.setdefault(z.real, []).append(z)
+        DL = [self.values[z] for z in path.tolist()]
+        return np.array([d for d, _ in DL], dtype=complex), np.array([lg for _, lg in DL])
+
+    def edge(self, a: complex, b: complex) -> np.ndarray:
+        """Points from ``a`` towards ``b`` (an axis-parallel edge, ``b`` left out): the kept ones on it, and a
+        uniform sampling where fewer than a quarter of :data:`_EDGE_POINTS` are kept."""
+        if a.imag == b.imag:
+            lo, hi = sorted((a.real, b.real))
+            kept = [z for z in self.rows.get(a.imag, ()) if lo < z.real < hi]
+        else:
+            lo, hi = sorted((a.imag, b.imag))
+            kept = [z for z in self.cols.get(a.real, ()) if lo < z.imag < hi]
+        if len(kept) < _EDGE_POINTS // 4:
+            t = np.linspace(0.0, 1.0, _EDGE_POINTS + 1)[1:-1]
+            kept = kept + (a + (b - a) * t).tolist()
+        pts = np.array(sorted(set(kept), key=lambda z: abs(z - a)), dtype=complex)
+        return np.concatenate([[a], pts])
+
+
+def _arg_steps(contour: _Contour, path: np.ndarray) -> tuple[float, complex]:
     """Along the closed polyline ``path``, refining any step where ``D`` turns by over pi/4: the total change
     of ``arg D`` and the moment ``sum s_mid Delta log D`` (``s_mid`` the step's midpoint; the contour
     integral of ``s D'/D``, by the midpoint rule)."""
-    D, L = determinant(shaft, path, spin)
+    D, L = contour.at(path)
     for _ in range(12):
         step = np.angle(D[1:] / D[:-1])
         bad = np.flatnonzero(np.abs(step) > _ARG_STEP)
         if bad.size == 0:
             break
         mid = 0.5 * (path[bad] + path[bad + 1])
-        Dm, Lm = determinant(shaft, mid, spin)
+        Dm, Lm = contour.at(mid)
         path = np.insert(path, bad + 1, mid)
         D = np.insert(D, bad + 1, Dm)
         L = np.insert(L, bad + 1, Lm)
@@ -260,14 +301,13 @@ def _arg_steps(shaft, spin, path: np.ndarray) -> tuple[float, complex]:
     return float(np.sum(step)), complex(np.sum(0.5 * (path[1:] + path[:-1]) * dlog))
 
 
-def _count(shaft, spin, lo: complex, hi: complex) -> tuple[int, complex]:
+def _count(contour: _Contour, lo: complex, hi: complex) -> tuple[int, complex]:
     """Zeros of ``D`` inside the rectangle with corners ``lo``, ``hi`` (argument principle), and their sum
     (Delves and Lyness: ``(1 / 2 pi i)`` times the contour integral of ``s D'/D``; a start for Muller's
     method where there is one zero)."""
     corners = [lo, complex(hi.real, lo.imag), hi, complex(lo.real, hi.imag), lo]
-    t = np.linspace(0.0, 1.0, _EDGE_POINTS + 1)
-    path = np.concatenate([a + (b - a) * t[:-1] for a, b in zip(corners[:-1], corners[1:])] + [np.array([lo])])
-    turn, moment = _arg_steps(shaft, spin, path)
+    path = np.concatenate([contour.edge(a, b) for a, b in zip(corners[:-1], corners[1:])] + [np.array([lo])])
+    turn, moment = _arg_steps(contour, path)
     return int(round(turn / (2 * math.pi))), moment / (2j * math.pi)
 
 
@@ -377,6 +417,7 @@ def damped_modes(shaft: Shaft, omega_max: float, spin: float = 0.0) -> DampedMod
     # an asymmetric rectangle split off-centre, so that no edge runs along sigma = 0 (undamped roots)
     lo, hi = complex(-omega_max, 1e-6 * omega_max), complex(0.93 * omega_max, omega_max)
     roots: list[complex] = []
+    contour = _Contour(shaft, spin)
 
     def search(a: complex, b: complex, n: int, total: complex, depth: int) -> None:
         # total: the sum of the n zeros inside (_count's moment; for one zero, a start near it)
@@ -409,11 +450,11 @@ def damped_modes(shaft: Shaft, omega_max: float, spin: float = 0.0) -> DampedMod
             m1, m2 = complex(a.real + _SPLIT * w, b.imag), complex(a.real + _SPLIT * w, a.imag)
         else:
             m1, m2 = complex(b.real, a.imag + _SPLIT * h), complex(a.real, a.imag + _SPLIT * h)
-        na, sa = _count(shaft, spin, a, m1)
+        na, sa = _count(contour, a, m1)
         search(a, m1, na, sa, depth + 1)
         search(m2, b, n - na, total - sa, depth + 1)
 
-    search(lo, hi, *_count(shaft, spin, lo, hi), 0)
+    search(lo, hi, *_count(contour, lo, hi), 0)
     ev = np.array(sorted(roots, key=lambda z: z.imag), dtype=complex)
     return DampedModes(float(spin), ev)
 
