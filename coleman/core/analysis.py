@@ -207,8 +207,8 @@ def stability(rotor: Rotor, omega_max: float = 3.0, *, omega_min: float = 0.0, p
     ranges = unstable_ranges_on_grid(poly, om, np.max(-own.imag, axis=1), own=own, tolerance=tolerance, xtol=xtol)
     most = max(20_000, 4 * points) if tolerance == "exact" else 2 * points + len(sc) + len(pe)
     ends = [b.omega for r in ranges for b in (r.start, r.end) if b is not None]
-    raw = np.concatenate([own, -np.conj(own)], axis=-1) if poly.mirrored else own
-    whirl = _TrackedBranches(poly, float(omega_min), float(omega_max), points, sc + pe, most, raw, ends)
+    whirl = _TrackedBranches(poly, float(omega_min), float(omega_max), points, sc + pe, most, poly.with_mirrors(own),
+                             ends)
     return StabilityResult(rotor, (float(omega_min), float(omega_max)), sc, pe, ranges, whirl)
 
 

@@ -319,6 +319,11 @@ class _DeflatedRoots:
         omega = np.atleast_1d(np.asarray(omega, dtype=float))
         return batched_roots(self.reduced_coefficients(omega))
 
+    def with_mirrors(self, own: np.ndarray) -> np.ndarray:
+        """All the roots (:meth:`roots`) from :meth:`own_roots` ``own``: on an isotropic pylon (:attr:`mirrored`)
+        eq. 32's roots ``w`` and their mirrors ``-conj(w)``, otherwise ``own`` itself."""
+        return np.concatenate([own, -np.conj(own)], axis=-1) if self.mirrored else own
+
 
 @dataclass(frozen=True)
 class CharacteristicPolynomial(_DeflatedRoots):
@@ -516,8 +521,7 @@ class CharacteristicPolynomial(_DeflatedRoots):
         All roots of eq. 31 (or of the rotating-frame determinant), including
         the mirror roots of eq. 32 on an isotropic pylon.
         """
-        r = self.own_roots(omega)
-        return np.concatenate([r, -np.conj(r)], axis=-1) if self.mirrored else r
+        return self.with_mirrors(self.own_roots(omega))
 
     @property
     def degree(self) -> int:
