@@ -323,9 +323,9 @@ def subgrid_speeds(poly: CharacteristicPolynomial, om: np.ndarray, *, own: np.nd
     fi = np.flatnonzero(fast & (h > 1e-9 * (1.0 + np.abs(om[1:]))))
     if fi.size > max_features:  # the worst predicted first
         fi = np.sort(fi[np.argsort(-np.nan_to_num(miss[fi], nan=np.inf))[:max_features]])
-    for i in fi:
+    for i in fi:   # from the roots the grid has at the interval's ends
         found.append(track_roots(poly, float(om[i]), float(om[i + 1]), points=2, max_step=MAX_STEP,
-                                 max_points=_BISECTED_POINTS)[0][1:-1])
+                                 max_points=_BISECTED_POINTS, roots=poly.with_mirrors(own[i:i + 2]))[0][1:-1])
 
     # --- near-double roots: pairs that close in by half within an interval ---------------------
     m = own.shape[1]
