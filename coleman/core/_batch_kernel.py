@@ -37,7 +37,8 @@ _FIRST_STEPS = 60  # Aberth's steps from the circle start at a lane's first spee
 
 @njit(cache=True, error_model="numpy")
 def _monic(TL, y, m, a):
-    """Lane ``m``'s coefficients ``a`` from the tables ``TL`` at ``y`` by Horner's scheme, made monic."""
+    """Lane ``m``'s coefficients ``a`` from the tables ``TL`` (real, or eq. 32's complex ones) at ``y`` by
+    Horner's scheme, made monic."""
     K, n, _ = TL.shape
     for i in range(n):
         c = TL[K - 1, i, m]
@@ -425,19 +426,12 @@ def march_first(TL, QL, y, step_tol, sep_tol, u, v, t, g, status):
     z = np.empty(d, dtype=np.complex128)
     uu, vv, tt = np.empty(F), np.empty(F), np.empty(1)
     odd = d % 2 == 1
-    K, nq = QL.shape[0], QL.shape[1]
+    nq = QL.shape[1]
     qa = np.empty(nq, dtype=np.complex128)
     rho = np.empty(max(nq - 1, 0), dtype=np.complex128)
     for m in range(M):
         if nq:
-            for i in range(nq):  # q's coefficients at y by Horner's scheme, made monic
-                c = QL[K - 1, i, m]
-                for k in range(K - 2, -1, -1):
-                    c = c * y[m] + QL[k, i, m]
-                qa[i] = c
-            q0 = qa[0]
-            for i in range(nq):
-                qa[i] /= q0
+            _monic(QL, y[m], m, qa)
             _circle_start(qa, rho)
             ok = rho.size > 0 and _aberth(qa, rho, _FIRST_STEPS, step_tol, sep_tol, False)
             if ok:
