@@ -22,7 +22,7 @@ import numpy as np
 from ..core.search import CurvePeak, curve_peaks
 from ..errors import ParameterError, check_real
 from ..rotor.speed import speed_point
-from .lund import _pin, _setup
+from .lund import _FORCES, _MOTION, _pin, _point_couplings, _setup
 from .model import Shaft
 
 __all__ = ["Unbalance", "UnbalanceResponse", "unbalance_response", "response_at", "ResponsePeak", "response_peaks"]
@@ -50,14 +50,6 @@ class Unbalance:
         object.__setattr__(self, "angle", check_real("angle", self.angle, signed=True))
 
 
-def _impedance(bearing, s):
-    """``zxx, zxy, zyx, zyy`` of a station's bearing at ``s`` (eq. S12; zeros without one)."""
-    if bearing is None:
-        z = np.zeros(np.shape(s), dtype=complex)
-        return z, z, z, z
-    return bearing.dynamic_stiffness(s)
-
-
 def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.ndarray]:
     """Complex amplitudes ``X, Y`` [m] at every station at the spin speed ``speed`` [rad/s] (eq. S6).
 
@@ -81,20 +73,14 @@ def response_at(shaft: Shaft, unbalances, speed: float) -> tuple[np.ndarray, np.
         if not 0 <= u.station < shaft.stations:
             raise ParameterError("unbalance.station", u.station, f"must be a station 0 .. {shaft.stations - 1}")
         force[u.station] += u.magnitude * W * W * np.exp(1j * u.angle)
-    fv, fm = ell**3 / ei0, ell / ei0
+    G = _point_couplings(ell, ei0, stations, np.array([s]))[:, 0]   # every station's point matrix (eq. S5)
     # four homogeneous columns (unknowns x0, theta_x0, y0, theta_y0; at a pinned station two combinations
     # that meet x = y = 0 there and its two reactions, eq. S10) and the particular one (last)
     A = np.zeros((8, 5), dtype=complex)
-    for j, row in enumerate((0, 1, 4, 5)):
-        A[row, j] = 1.0
+    A[_MOTION, :4] = np.eye(4)
     record = []
-    for i, (m, Id, gyro, brg, pinned) in enumerate(stations):
-        x, tx, y, ty = A[0].copy(), A[1].copy(), A[4].copy(), A[5].copy()
-        zxx, zxy, zyx, zyy = (complex(z) for z in _impedance(brg, s))   # eqs. S11, S12 at the spin
-        A[3] -= ((m * s * s + zxx) * x + zxy * y) * fv
-        A[7] -= (zyx * x + (m * s * s + zyy) * y) * fv
-        A[2] += (Id * s * s * tx + gyro * s * ty) * fm
-        A[6] += (Id * s * s * ty - gyro * s * tx) * fm
+    for i, (_, _, _, _, pinned) in enumerate(stations):
+        A[_FORCES] += G[i] @ A[_MOTION]   # the bearings' dynamic stiffness at the spin (eqs. S11, S12)
         # the unbalance force in balanced units (V l^2 / EI), on the particular column
         A[3, -1] += force[i] * ell**2 / ei0
         A[7, -1] += -1j * force[i] * ell**2 / ei0
