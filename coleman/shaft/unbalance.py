@@ -260,7 +260,7 @@ def _peak_grid(shaft: Shaft, speeds: np.ndarray) -> np.ndarray:
 
     lo, hi = float(speeds[0]), float(speeds[-1])
     crit: list[float] = []
-    for plane in ("x", "y"):
+    for plane in ("x",) if shaft.isotropic else ("x", "y"):   # isotropic: the planes are the same
         for whirl in ("forward", "backward"):
             try:
                 crit.extend(critical_speeds(shaft, hi, omega_min=lo, plane=plane, whirl=whirl).speeds)
